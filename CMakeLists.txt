@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.16)
+project(lookout VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# Debian packages, installed by scripts/setup.
+find_package(box2d REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+enable_testing()
+
+# One library per layer, lowest first (see ../shared/DESIGN.md, "Layers").
+# lookout_layer(NAME PUBLIC deps... PRIVATE deps...) builds lookout_NAME from
+# NAME/*.cpp (main.cpp excepted); each layer's CMakeLists.txt calls it once.
+function(lookout_layer name)
+  cmake_parse_arguments(arg "" "" "PUBLIC;PRIVATE" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
+  if(sources)
+    add_library(lookout_${name} ${sources})
+    target_include_directories(lookout_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(lookout_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+  else()  # a layer that has only headers so far
+    add_library(lookout_${name} INTERFACE)
+    target_include_directories(lookout_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(lookout_${name} INTERFACE ${arg_PUBLIC} ${arg_PRIVATE})
+  endif()
+endfunction()
+
+set(LOOKOUT_LAYERS sim agents perception planner scenarios render apps)
+foreach(layer ${LOOKOUT_LAYERS})
+  add_subdirectory(${layer})
+endforeach()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+lookout_layer(agents PUBLIC lookout_sim)

@@ -1,0 +1,47 @@
+#pragma once
+// All humans of an episode: their bodies in the world, their triggers, route
+// following and social-force avoidance. Stepped once per physics step.
+
+#include <vector>
+
+#include "agents/human.hpp"
+#include "sim/distance_field.hpp"
+#include "sim/world.hpp"
+
+namespace lookout::agents {
+
+// What the humans know about the robot this step.
+struct RobotView {
+  sim::Pose2 pose;
+  Vec2 velocity = Vec2::Zero();
+  double radius = 0.34;
+};
+
+class Crowd {
+ public:
+  // Creates one body per human in `world`, in config order. `field` (and its
+  // grid) must outlive the crowd.
+  Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::DistanceField& field);
+
+  // Before world.step(): fires triggers, advances routes, computes the social
+  // force and sets each body's velocity for this step.
+  void beforePhysics(double time, double dt, const RobotView& robot);
+  // After world.step(): reads the bodies' new positions and velocities.
+  void afterPhysics();
+
+  const std::vector<HumanState>& states() const { return states_; }
+  const std::vector<HumanConfig>& configs() const { return configs_; }
+  sim::BodyId body(int human) const { return bodies_[human]; }
+  int size() const { return static_cast<int>(configs_.size()); }
+
+ private:
+  std::vector<HumanConfig> configs_;
+  std::vector<HumanState> states_;
+  std::vector<sim::BodyId> bodies_;
+  sim::World& world_;
+  const sim::DistanceField& field_;
+  Vec2 last_robot_position_ = Vec2::Zero();
+  bool has_last_robot_ = false;
+};
+
+}  // namespace lookout::agents

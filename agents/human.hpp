@@ -1,0 +1,73 @@
+#pragma once
+// A scripted human: a route of waypoints walked at a preferred speed, waits at
+// waypoints, a route that ends or loops, and a start trigger.
+
+#include <string>
+#include <vector>
+
+#include "sim/geometry.hpp"
+
+namespace lookout::agents {
+
+using sim::Vec2;
+
+struct Waypoint {
+  Vec2 position = Vec2::Zero();
+  double wait_s = 0.0;  // pause on arrival
+};
+
+enum class TriggerKind {
+  Immediately,       // walks from t = 0
+  AtTime,            // walks from time_s
+  RobotWithin,       // walks once the robot's centre is within distance_m of the human's centre
+  RobotCrossesLine,  // walks once the robot's centre crosses the segment `line`
+};
+
+struct StartTrigger {
+  TriggerKind kind = TriggerKind::Immediately;
+  double time_s = 0.0;
+  double distance_m = 3.0;
+  sim::Segment line;
+};
+
+// Helbing and Molnar's social force model; defaults from Helbing and Molnar
+// (1995) and Moussaid et al. (2009), scaled for 0.3 m discs.
+struct SocialForceParams {
+  double relaxation_time = 0.5;  // s, tau: how fast the desired velocity is reached
+  double human_strength = 2.1;   // m/s^2, A for other humans
+  double human_range = 0.3;      // m, B for other humans
+  double robot_strength = 3.0;   // m/s^2, A for the robot (only once seen)
+  double robot_range = 0.4;      // m, B for the robot
+  double wall_strength = 10.0;   // m/s^2, A for walls
+  double wall_range = 0.2;       // m, B for walls
+  double anisotropy = 0.5;       // lambda: weight of forces from behind
+  double max_speed_factor = 1.3; // speed never exceeds this times the preferred speed
+};
+
+struct HumanConfig {
+  std::string name;
+  Vec2 start = Vec2::Zero();
+  double radius = 0.3;           // m
+  double preferred_speed = 1.3;  // m/s
+  std::vector<Waypoint> route;   // walked in order after the start
+  bool loop = false;             // after the last waypoint, back to the first
+  StartTrigger trigger;
+  double field_of_view = sim::kPi;  // rad, full angle; the robot is seen inside it
+  double sight_range = 20.0;        // m
+  SocialForceParams social;
+};
+
+struct HumanState {
+  Vec2 position = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();
+  double yaw = 0.0;          // heading, along the last non-zero velocity
+  bool started = false;      // the trigger has fired
+  bool active = false;       // started, and walking or waiting on its route (not finished)
+  bool finished = false;     // reached the end of a non-looping route
+  bool sees_robot = false;   // line of sight and field of view, this step
+  double start_time = -1.0;  // s, when the trigger fired
+  int next_waypoint = 0;
+  double wait_left = 0.0;
+};
+
+}  // namespace lookout::agents

@@ -1,0 +1,1 @@
+lookout_layer(perception PUBLIC lookout_agents)

@@ -1,0 +1,1 @@
+lookout_layer(planner PUBLIC lookout_perception NLopt::nlopt)

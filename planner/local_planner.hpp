@@ -1,0 +1,72 @@
+#pragma once
+// The local-planner interface: every profile (simple, smb, cohan,
+// cohan-invisible) takes the same input and returns a command and the timed
+// trajectory it planned.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/distance_field.hpp"
+#include "sim/geometry.hpp"
+
+namespace lookout::planner {
+
+using sim::Pose2;
+using sim::Twist;
+using sim::Vec2;
+
+struct TimedPose {
+  Pose2 pose;
+  double t = 0.0;  // s from the start of the plan
+};
+using TimedTrajectory = std::vector<TimedPose>;
+
+struct RobotState {
+  Pose2 pose;
+  Twist twist;
+  double radius = 0.34;
+};
+
+// A human as the planner knows it (from perception): where it is, how it moves,
+// and where it is predicted to be.
+struct PlannedHuman {
+  int id = -1;
+  Vec2 position = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();
+  double radius = 0.3;
+  TimedTrajectory prediction;  // may be empty: constant velocity is assumed
+};
+
+// A place from which a human may step out (the paper's invisible human).
+struct InvisibleHuman {
+  Vec2 position = Vec2::Zero();
+  double yaw = 0.0;  // facing the robot
+  double radius = 0.3;
+};
+
+struct LocalPlannerInput {
+  double time = 0.0;  // s, episode time
+  RobotState robot;
+  Pose2 goal;
+  const std::vector<Vec2>* global_path = nullptr;  // from the robot towards the goal
+  const sim::DistanceField* field = nullptr;       // static map clearance (and its grid)
+  std::vector<PlannedHuman> humans;                // visible humans
+  std::vector<InvisibleHuman> invisible_humans;
+};
+
+struct LocalPlannerOutput {
+  Twist command;
+  TimedTrajectory trajectory;
+  bool ok = true;          // false: the planner failed and the command is a fallback
+  std::string mode = "normal";
+};
+
+class LocalPlanner {
+ public:
+  virtual ~LocalPlanner() = default;
+  virtual LocalPlannerOutput plan(const LocalPlannerInput& input) = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace lookout::planner

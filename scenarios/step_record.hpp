@@ -1,0 +1,40 @@
+#pragma once
+// What the episode records at each control step and hands to its observers
+// (the log writer, the metrics, the renderer). Plain data, no behaviour.
+
+#include <string>
+#include <vector>
+
+#include "planner/local_planner.hpp"
+#include "sim/geometry.hpp"
+#include "sim/world.hpp"
+
+namespace lookout::scenarios {
+
+struct HumanRecord {
+  sim::Vec2 position = sim::Vec2::Zero();
+  sim::Vec2 velocity = sim::Vec2::Zero();
+  double yaw = 0.0;
+  double radius = 0.3;
+  bool active = false;   // walking its route
+  bool visible = false;  // seen by the robot this step
+};
+
+struct StepRecord {
+  int index = 0;      // control step number, from 0
+  double time = 0.0;  // s
+  sim::Pose2 robot;
+  sim::Twist twist;    // applied (measured) twist
+  sim::Twist command;  // what the planner asked for
+  std::vector<HumanRecord> humans;
+  planner::TimedTrajectory plan;  // the local plan of this step
+  std::vector<sim::Vec2> global_path;
+  std::string mode = "normal";
+  bool planner_ok = true;
+  double planner_ms = 0.0;
+  sim::ContactCounts contacts;  // cumulative
+  // perception (issue 3) adds: counts of visible and invisible humans, passage kind,
+  // and the full perception result for drawing.
+};
+
+}  // namespace lookout::scenarios

@@ -1,0 +1,41 @@
+#pragma once
+// Exact Euclidean distance field over an occupancy grid (Felzenszwalb and
+// Huttenlocher's two-pass transform, with the nearest obstacle cell kept per
+// cell), built once per map, for constant-time clearance queries.
+
+#include <vector>
+
+#include "sim/occupancy_grid.hpp"
+
+namespace lookout::sim {
+
+class DistanceField {
+ public:
+  DistanceField() = default;
+  // Blocked cells (occupied or unknown) are the obstacles.
+  explicit DistanceField(const OccupancyGrid& grid);
+
+  // Metres from the centre of cell (cx, cy) to the centre of the nearest
+  // obstacle cell; 0 on obstacles and outside the grid. Infinity when the grid
+  // has no obstacle at all.
+  double cellDistance(int cx, int cy) const;
+
+  // Metres from point p to the nearest obstacle cell's square (its boundary);
+  // 0 inside an obstacle cell or outside the grid.
+  double clearance(const Vec2& p) const;
+
+  // The nearest obstacle cell to cell (cx, cy); (-1, -1) when there is none.
+  CellIndex nearestObstacle(int cx, int cy) const;
+
+  // Unit vector pointing away from the nearest obstacle at p (zero when p is
+  // inside an obstacle or there is none). For wall repulsion.
+  Vec2 awayFromObstacle(const Vec2& p) const;
+
+  const OccupancyGrid& grid() const { return grid_; }
+
+ private:
+  OccupancyGrid grid_;
+  std::vector<int> nearest_;  // index of the nearest obstacle cell, -1 if none
+};
+
+}  // namespace lookout::sim

@@ -1,0 +1,97 @@
+#pragma once
+// The Box2D world: static geometry (merged grid cells plus exact scenario
+// walls), one robot disc and the humans' discs, stepped at a fixed time step.
+// Bodies are driven by velocity: each step their commanded velocity is set and
+// the solver resolves contacts, so a body that is blocked stops.
+//
+// Contacts and determinism: Box2D is deterministic for the same binary and the
+// same sequence of calls, so the world is only ever touched in a fixed order
+// (bodies created in scenario order, one step() per physics tick).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/geometry.hpp"
+#include "sim/occupancy_grid.hpp"
+
+class b2World;
+class b2Body;
+
+namespace lookout::sim {
+
+enum class BodyKind : std::uint8_t { Robot, Human, Wall };
+
+// Contact begin events counted by the kinds of the two bodies.
+struct ContactCounts {
+  int robot_human = 0;
+  int robot_wall = 0;
+  int human_wall = 0;
+  int human_human = 0;
+};
+
+using BodyId = int;
+
+struct WorldConfig {
+  double time_step = 0.01;  // s, the physics step (100 Hz)
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+};
+
+class World {
+ public:
+  // grid: cells merged into few static boxes (may be an empty grid);
+  // walls: exact static polygons from the scenario.
+  World(const WorldConfig& config, const OccupancyGrid& grid, const std::vector<Polygon>& walls);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  BodyId addRobot(const Pose2& start, double radius);
+  BodyId addHuman(const Vec2& position, double radius);
+
+  // Velocity in the world frame applied at the next step.
+  void setVelocity(BodyId body, const Vec2& linear, double angular);
+
+  Pose2 pose(BodyId body) const;
+  Vec2 linearVelocity(BodyId body) const;
+  double angularVelocity(BodyId body) const;
+  BodyKind kind(BodyId body) const;
+
+  // Advances one time step.
+  void step();
+
+  double time() const { return steps_ * config_.time_step; }
+  long long steps() const { return steps_; }
+  double timeStep() const { return config_.time_step; }
+  const ContactCounts& contacts() const;
+  // Bodies currently touching `body` (robot-human contact now, say).
+  bool touching(BodyId a, BodyId b) const;
+
+  // Number of static fixtures built (merged grid boxes plus wall shapes).
+  int staticShapeCount() const { return static_shapes_; }
+
+  // Nearest static-geometry hit along from -> to (Box2D's own ray cast), as a
+  // fraction of the way; nullopt when nothing is hit. For cross-checking casts.
+  std::optional<double> rayCastStatic(const Vec2& from, const Vec2& to) const;
+
+ private:
+  struct ContactListener;
+  WorldConfig config_;
+  std::unique_ptr<b2World> world_;
+  std::unique_ptr<ContactListener> listener_;
+  std::vector<b2Body*> bodies_;
+  std::vector<BodyKind> kinds_;
+  long long steps_ = 0;
+  int static_shapes_ = 0;
+};
+
+// Groups blocked cells into axis-aligned rectangles (greedy: maximal runs per
+// row, then runs of equal extent stacked upwards). Returns cell rectangles as
+// (cx0, cy0, cx1, cy1), inclusive. Exposed for tests.
+struct CellRect {
+  int x0, y0, x1, y1;
+};
+std::vector<CellRect> mergeBlockedCells(const OccupancyGrid& grid);
+
+}  // namespace lookout::sim
