@@ -41,7 +41,19 @@ struct SocialForceParams {
   double wall_strength = 10.0;   // m/s^2, A for walls
   double wall_range = 0.2;       // m, B for walls
   double anisotropy = 0.5;       // lambda: weight of forces from behind
+  double step_time = 1.0;        // s, Delta t of Helbing and Molnar's elliptical potential, here
+                                 // on the relative velocity (Johansson et al. 2007); 0 = circular
+  double evasion = 0.5;          // sideways share of a disc's repulsion, to pass it on the right:
+                                 // breaks the head-on standstill of the pure model (not in HM95)
   double max_speed_factor = 1.3; // speed never exceeds this times the preferred speed
+};
+
+// How a human follows its route.
+struct RouteParams {
+  double arrival_radius = 0.1;     // m, a waypoint this close is reached
+  double pass_radius = 0.5;        // m, passing a waypoint (crossing the line through it,
+                                   // square to the leg) this close also reaches it
+  double stop_deceleration = 1.0;  // m/s^2, braking before a waypoint where the human stops
 };
 
 struct HumanConfig {
@@ -55,6 +67,7 @@ struct HumanConfig {
   double field_of_view = sim::kPi;  // rad, full angle; the robot is seen inside it
   double sight_range = 20.0;        // m
   SocialForceParams social;
+  RouteParams route_params;
 };
 
 struct HumanState {
@@ -66,8 +79,9 @@ struct HumanState {
   bool finished = false;     // reached the end of a non-looping route
   bool sees_robot = false;   // line of sight and field of view, this step
   double start_time = -1.0;  // s, when the trigger fired
-  int next_waypoint = 0;
-  double wait_left = 0.0;
+  int next_waypoint = 0;     // the waypoint walked to, or waited at
+  double wait_left = 0.0;    // s, > 0 while waiting at next_waypoint
+  Vec2 leg_start = Vec2::Zero();  // where the current leg began (the start, or the last waypoint left)
 };
 
 }  // namespace lookout::agents

@@ -1,1 +1,37 @@
-int main() { return 0; }
+// lookout: the command line. Each subcommand registers itself from its own
+// file; main() runs the chosen one and maps errors to exit codes
+// (0 done, 2 bad input, 1 internal failure).
+
+#include <cstdio>
+#include <exception>
+
+#include "apps/command.hpp"
+#include "apps/detect_command.hpp"
+#include "apps/run_command.hpp"
+#include "apps/validate_command.hpp"
+#include "sim/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Lookout: a headless 2D social-navigation simulator with invisible-human anticipation."};
+  app.require_subcommand(1);
+  lookout::apps::CommandAction action;
+  lookout::apps::addRunCommand(app, action);
+  lookout::apps::addValidateCommand(app, action);
+  lookout::apps::addDetectCommand(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return action ? action() : 2;
+  } catch (const lookout::sim::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  }
+}

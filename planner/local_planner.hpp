@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/perception_result.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/geometry.hpp"
 
@@ -39,11 +40,7 @@ struct PlannedHuman {
 };
 
 // A place from which a human may step out (the paper's invisible human).
-struct InvisibleHuman {
-  Vec2 position = Vec2::Zero();
-  double yaw = 0.0;  // facing the robot
-  double radius = 0.3;
-};
+using perception::InvisibleHuman;
 
 struct LocalPlannerInput {
   double time = 0.0;  // s, episode time
@@ -53,6 +50,7 @@ struct LocalPlannerInput {
   const sim::DistanceField* field = nullptr;       // static map clearance (and its grid)
   std::vector<PlannedHuman> humans;                // visible humans
   std::vector<InvisibleHuman> invisible_humans;
+  perception::Passage passage;  // the passage detected this step (kind None when none)
 };
 
 struct LocalPlannerOutput {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/perception_result.hpp"
 #include "planner/local_planner.hpp"
 #include "sim/geometry.hpp"
 #include "sim/world.hpp"
@@ -33,8 +34,7 @@ struct StepRecord {
   bool planner_ok = true;
   double planner_ms = 0.0;
   sim::ContactCounts contacts;  // cumulative
-  // perception (issue 3) adds: counts of visible and invisible humans, passage kind,
-  // and the full perception result for drawing.
+  perception::PerceptionResult perception;  // what the robot sensed this step
 };
 
 }  // namespace lookout::scenarios

@@ -49,4 +49,8 @@ struct Odometry {
   double distance = 0.0;  // m, path length so far
 };
 
+// Moves odometry to the body's new pose and twist, adding the straight-line
+// step to the distance. Start with odometry.pose set to the start pose.
+void advanceOdometry(Odometry& odometry, const Pose2& pose, const Twist& twist);
+
 }  // namespace lookout::sim

@@ -21,7 +21,9 @@ class DistanceField {
   double cellDistance(int cx, int cy) const;
 
   // Metres from point p to the nearest obstacle cell's square (its boundary);
-  // 0 inside an obstacle cell or outside the grid.
+  // 0 inside an obstacle cell or outside the grid, infinity with no obstacle.
+  // Exact: the candidates are the nearest obstacles of p's cell and its eight
+  // neighbours.
   double clearance(const Vec2& p) const;
 
   // The nearest obstacle cell to cell (cx, cy); (-1, -1) when there is none.

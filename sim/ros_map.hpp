@@ -4,6 +4,10 @@
 // Follows map_server's "trinary" interpretation: p = (255 - value) / 255
 // (or value / 255 when negate), occupied when p > occupied_thresh, free when
 // p < free_thresh, unknown otherwise. Errors are InputError with file and line.
+// Keys image, resolution and origin are required; negate, occupied_thresh,
+// free_thresh default as below; mode is trinary (default) or scale (read the
+// same way for a three-state grid); raw and a nonzero origin yaw are refused.
+// PGM (P5, P2) and PNG images of any bit depth; colour is averaged to gray.
 
 #include <string>
 
@@ -22,7 +26,8 @@ struct RosMapInfo {
 
 OccupancyGrid loadRosMap(const std::string& yaml_path);
 
-// The image part alone, for tests and for maps described inline.
+// The image part alone, for tests and for maps described inline (info.image is
+// ignored: image_path is read). Errors name image_path.
 OccupancyGrid gridFromImage(const std::string& image_path, const RosMapInfo& info);
 
 }  // namespace lookout::sim

@@ -8,6 +8,7 @@
 // same sequence of calls, so the world is only ever touched in a fixed order
 // (bodies created in scenario order, one step() per physics tick).
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -36,21 +37,29 @@ struct WorldConfig {
   double time_step = 0.01;  // s, the physics step (100 Hz)
   int velocity_iterations = 8;
   int position_iterations = 3;
+  double robot_mass = 100.0;  // kg, a PR2-sized base
+  double human_mass = 70.0;   // kg
 };
 
 class World {
  public:
-  // grid: cells merged into few static boxes (may be an empty grid);
-  // walls: exact static polygons from the scenario.
+  // grid: blocked cells merged into few static boxes (may be an empty grid);
+  // walls: exact static polygons from the scenario (convex ones of up to 8
+  // vertices as solid polygons, others as a one-sided loop facing out, two
+  // points closer than 1 cm merged). Throws InputError for a wall smaller
+  // than 1 cm.
   World(const WorldConfig& config, const OccupancyGrid& grid, const std::vector<Polygon>& walls);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
+  // Dynamic discs; ids count up from 0 in the order of creation. The robot may
+  // rotate, humans keep a fixed rotation.
   BodyId addRobot(const Pose2& start, double radius);
   BodyId addHuman(const Vec2& position, double radius);
 
-  // Velocity in the world frame applied at the next step.
+  // Velocity in the world frame, applied at every step from now on (until set
+  // again). Non-finite values are treated as zero.
   void setVelocity(BodyId body, const Vec2& linear, double angular);
 
   Pose2 pose(BodyId body) const;
@@ -64,9 +73,14 @@ class World {
   double time() const { return steps_ * config_.time_step; }
   long long steps() const { return steps_; }
   double timeStep() const { return config_.time_step; }
+  // Contact events: one each time two bodies start to touch (several fixtures
+  // of the static geometry touched at once count as one wall contact).
   const ContactCounts& contacts() const;
-  // Bodies currently touching `body` (robot-human contact now, say).
+  // True while bodies a and b touch (robot-human contact now, say).
   bool touching(BodyId a, BodyId b) const;
+  // True while `body` touches any static geometry.
+  bool touchingWall(BodyId body) const;
+  int bodyCount() const { return static_cast<int>(bodies_.size()); }
 
   // Number of static fixtures built (merged grid boxes plus wall shapes).
   int staticShapeCount() const { return static_shapes_; }
@@ -82,6 +96,8 @@ class World {
   std::unique_ptr<ContactListener> listener_;
   std::vector<b2Body*> bodies_;
   std::vector<BodyKind> kinds_;
+  std::vector<Vec2> commanded_linear_;
+  std::vector<double> commanded_angular_;
   long long steps_ = 0;
   int static_shapes_ = 0;
 };

@@ -1,0 +1,105 @@
+#include "apps/run_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "scenarios/csv_log.hpp"
+#include "scenarios/episode.hpp"
+#include "scenarios/scenario_loader.hpp"
+#include "sim/input_error.hpp"
+
+namespace lookout::apps {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string planner;
+  std::string out;
+  std::string video;
+  std::string frames;
+  std::uint64_t seed = 0;
+  bool has_seed = false;
+  bool quiet = false;
+};
+
+// A progress line on a terminal, at most a few times a second of wall time.
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled && isatty(fileno(stderr))) {}
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+  }
+  void operator()(double time, double limit) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\r  simulated %.1f s of at most %.0f s", time, limit);
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_{};
+};
+
+int runScenario(const RunOptions& options) {
+  const scenarios::Scenario scenario = scenarios::loadScenario(options.scenario);
+  scenarios::EpisodeOptions episode_options;
+  if (!options.planner.empty()) episode_options.planner = options.planner;
+  if (options.has_seed) episode_options.seed = options.seed;
+  auto progress = std::make_shared<Progress>(!options.quiet);
+  episode_options.progress = [progress](double t, double limit) { (*progress)(t, limit); };
+
+  scenarios::Episode episode(scenario, episode_options);
+
+  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs") / scenario.name
+                                                        : std::filesystem::path(options.out);
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error || !std::filesystem::is_directory(out)) {
+    throw sim::InputError(out.string(), 0, "--out", "cannot create the output folder: " + error.message());
+  }
+
+  scenarios::CsvLog log((out / "log.csv").string());
+  episode.addObserver(&log);
+  const scenarios::Summary summary = episode.run();
+  progress.reset();
+  scenarios::writeSummaryJson(summary, (out / "summary.json").string());
+
+  if (!options.quiet) {
+    std::printf("%s\n", scenarios::summaryLine(summary).c_str());
+    std::printf("  wrote %s\n", out.string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app.add_subcommand("run", "Run one episode of a scenario");
+  command->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
+  command->add_option("--planner", options->planner, "Planner profile (overrides the scenario's)");
+  CLI::Option* seed = command->add_option("--seed", options->seed, "Seed of the episode's random generator");
+  command->add_option("--out", options->out, "Output folder (default runs/SCENARIO_NAME)");
+  command->add_option("--video", options->video, "Write an MP4 video of the run");
+  command->add_option("--frames", options->frames, "Write PNG frames into this folder");
+  command->add_flag("--quiet", options->quiet, "Print nothing but errors");
+  command->callback([options, seed, &action] {
+    options->has_seed = seed->count() > 0;
+    action = [options] { return runScenario(*options); };
+  });
+}
+
+}  // namespace lookout::apps

@@ -1,0 +1,91 @@
+// Inflated grid: per-cell traversability and cost factor, and the segment
+// checks that the path shortcut uses. See inflated_grid.hpp for the safety margin.
+
+#include "planner/inflated_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace lookout::planner {
+
+namespace {
+
+void requireNonNegative(double value, const char* name) {
+  if (!std::isfinite(value) || value < 0.0) {
+    throw std::invalid_argument(std::string("InflatedGrid: ") + name +
+                                " must be finite and >= 0, got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+InflatedGrid::InflatedGrid(const sim::DistanceField& field, const InflationConfig& config)
+    : field_(&field), config_(config) {
+  requireNonNegative(config.robot_radius, "robot_radius");
+  requireNonNegative(config.cost_distance, "cost_distance");
+  requireNonNegative(config.cost_weight, "cost_weight");
+
+  const sim::OccupancyGrid& grid = field.grid();
+  width_ = grid.width();
+  height_ = grid.height();
+  resolution_ = grid.resolution();
+  const double r = config.robot_radius;
+  safe_clearance_ = std::sqrt(r * r + 0.5 * resolution_ * resolution_);
+
+  // One pass over the cells: the clearance of each centre decides both arrays.
+  const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  traversable_.assign(cells, 0);
+  cost_factor_.assign(cells, 1.0f);
+  for (int cy = 0; cy < height_; ++cy) {
+    for (int cx = 0; cx < width_; ++cx) {
+      const int i = index(cx, cy);
+      if (grid.blocked(cx, cy)) continue;
+      const double c = clearance(grid.cellCenter(cx, cy));
+      traversable_[i] = c >= safe_clearance_ ? 1 : 0;
+      cost_factor_[i] = static_cast<float>(costFactorFor(c));
+    }
+  }
+}
+
+double InflatedGrid::clearance(const Vec2& p) const {
+  const sim::OccupancyGrid& grid = field_->grid();
+  const Vec2 from_low = p - grid.origin();
+  const double to_edge = std::min({from_low.x(), from_low.y(), grid.widthMeters() - from_low.x(),
+                                   grid.heightMeters() - from_low.y()});
+  if (!(to_edge > 0.0)) return 0.0;  // outside the grid, or NaN
+  return std::min(field_->clearance(p), to_edge);
+}
+
+double InflatedGrid::costFactorFor(double clearance) const {
+  if (config_.cost_distance <= 0.0 || config_.cost_weight <= 0.0) return 1.0;
+  const double shortfall = std::max(0.0, config_.cost_distance - clearance);
+  return 1.0 + config_.cost_weight * shortfall / config_.cost_distance;
+}
+
+bool InflatedGrid::segmentIsSafe(const Vec2& a, const Vec2& b) const {
+  const double length = (b - a).norm();
+  if (!std::isfinite(length)) return false;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(length / resolution_)));
+  for (int k = 1; k <= pieces; ++k) {
+    const Vec2 p = a + (b - a) * (static_cast<double>(k) / pieces);
+    if (!(clearance(p) >= safe_clearance_)) return false;
+  }
+  return true;
+}
+
+double InflatedGrid::segmentCost(const Vec2& a, const Vec2& b) const {
+  const double length = (b - a).norm();
+  if (!std::isfinite(length)) return std::numeric_limits<double>::infinity();
+  const int pieces = std::max(1, static_cast<int>(std::ceil(length / resolution_)));
+  double factor_sum = 0.0;
+  for (int k = 0; k < pieces; ++k) {
+    const Vec2 mid = a + (b - a) * ((k + 0.5) / pieces);
+    factor_sum += costFactorFor(clearance(mid));
+  }
+  return length * factor_sum / pieces;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,26 @@
+// Planner profiles: name -> local planner.
+
+#include "planner/profiles.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace lookout::planner {
+
+std::vector<std::string> plannerProfileNames() { return {"simple"}; }
+
+bool isPlannerProfile(const std::string& name) {
+  const std::vector<std::string> names = plannerProfileNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params) {
+  if (params.profile == "simple") return std::make_unique<SimpleFollower>(params.simple);
+
+  std::string known;
+  for (const std::string& name : plannerProfileNames()) known += (known.empty() ? "" : ", ") + name;
+  throw std::invalid_argument("unknown planner profile '" + params.profile + "' (known: " + known +
+                              ")");
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,34 @@
+#pragma once
+// The one explicit registry of planner profiles, the names `--planner` takes.
+// Adding a profile (issue 4: smb, cohan, cohan-invisible) touches this file and
+// profiles.cpp only.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/global_planner.hpp"
+#include "planner/local_planner.hpp"
+#include "planner/simple_follower.hpp"
+
+namespace lookout::planner {
+
+// Everything a scenario says about planning: which local planner, the
+// parameters of each, and those of the global path.
+struct PlannerParams {
+  std::string profile = "simple";
+  SimpleFollowerConfig simple;
+  GlobalPlannerConfig global;
+};
+
+// The known profile names, in the order `lookout --help` lists them.
+std::vector<std::string> plannerProfileNames();
+
+bool isPlannerProfile(const std::string& name);
+
+// Throws std::invalid_argument naming the known profiles when params.profile
+// is not one of them (and whatever the profile's constructor throws on bad
+// parameters).
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params);
+
+}  // namespace lookout::planner

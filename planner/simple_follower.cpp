@@ -1,0 +1,121 @@
+// Pure pursuit with turn-in-place, goal slow-down and a stop for humans ahead.
+
+#include "planner/simple_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "planner/polyline.hpp"
+#include "planner/rollout.hpp"
+
+namespace lookout::planner {
+
+namespace {
+
+void require(bool ok, const char* rule) {
+  if (!ok) throw std::invalid_argument(std::string("SimpleFollowerConfig: ") + rule);
+}
+
+bool finitePose(const Pose2& pose) {
+  return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.yaw);
+}
+
+bool finitePath(const std::vector<Vec2>& path) {
+  return std::all_of(path.begin(), path.end(), [](const Vec2& p) { return p.allFinite(); });
+}
+
+}  // namespace
+
+SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config) : config_(config) {
+  const SimpleFollowerConfig& c = config;
+  require(std::isfinite(c.lookahead) && c.lookahead > 0.0, "lookahead must be > 0");
+  require(std::isfinite(c.max_forward) && c.max_forward >= 0.0, "max_forward must be >= 0");
+  require(std::isfinite(c.max_turn) && c.max_turn > 0.0, "max_turn must be > 0");
+  require(c.turn_in_place_angle > 0.0 && c.turn_in_place_angle <= sim::kPi,
+          "turn_in_place_angle must be in (0, pi]");
+  require(std::isfinite(c.turn_gain) && c.turn_gain > 0.0, "turn_gain must be > 0");
+  require(std::isfinite(c.goal_tolerance) && c.goal_tolerance >= 0.0, "goal_tolerance must be >= 0");
+  require(std::isfinite(c.goal_decel) && c.goal_decel > 0.0, "goal_decel must be > 0");
+  require(std::isfinite(c.stop_distance) && std::isfinite(c.slow_distance) &&
+              c.slow_distance > c.stop_distance,
+          "slow_distance must be greater than stop_distance");
+  require(std::isfinite(c.corridor_margin) && c.corridor_margin >= 0.0,
+          "corridor_margin must be >= 0");
+  require(std::isfinite(c.plan_horizon) && c.plan_horizon >= 0.0, "plan_horizon must be >= 0");
+  require(std::isfinite(c.plan_dt) && c.plan_dt > 0.0, "plan_dt must be > 0");
+}
+
+double humanSpeedScale(const RobotState& robot, const std::vector<PlannedHuman>& humans,
+                       const SimpleFollowerConfig& config) {
+  const Vec2 heading(std::cos(robot.pose.yaw), std::sin(robot.pose.yaw));
+  const Vec2 left(-heading.y(), heading.x());
+  double scale = 1.0;
+  for (const PlannedHuman& human : humans) {
+    if (!human.position.allFinite() || !std::isfinite(human.radius)) continue;
+    // In the corridor: ahead of the robot's centre, the disc overlapping its width plus margin.
+    const Vec2 offset = human.position - robot.pose.position();
+    const double half_width = robot.radius + config.corridor_margin + human.radius;
+    if (offset.dot(heading) <= 0.0 || std::abs(offset.dot(left)) >= half_width) continue;
+    const double gap = offset.norm() - robot.radius - human.radius;
+    const double factor =
+        (gap - config.stop_distance) / (config.slow_distance - config.stop_distance);
+    scale = std::min(scale, std::clamp(factor, 0.0, 1.0));
+  }
+  return scale;
+}
+
+LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
+  const Pose2& pose = input.robot.pose;
+  LocalPlannerOutput out;
+  out.mode = "normal";
+  // A stop: standing still for the whole horizon (no poses if the pose itself is bad).
+  auto stop = [&](bool ok) {
+    out.command = Twist{};
+    out.ok = ok;
+    out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
+    return out;
+  };
+  if (!finitePose(pose) || !std::isfinite(input.robot.radius)) return stop(false);
+  if (input.global_path == nullptr || input.global_path->empty() || !finitePath(*input.global_path)) {
+    return stop(false);
+  }
+  const std::vector<Vec2>& path = *input.global_path;
+
+  // Arrived: within the tolerance of the path's end.
+  const Vec2 robot = pose.position();
+  const double to_end = (path.back() - robot).norm();
+  if (to_end <= config_.goal_tolerance) return stop(true);
+
+  // The carrot: lookahead metres on from the robot's projection onto the path.
+  const PathProjection projection = projectOntoPath(path, robot);
+  const double remaining = std::max(to_end, polylineLength(path) - projection.arc_length);
+  const Vec2 to_carrot =
+      pointAtArcLength(path, projection.arc_length + config_.lookahead) - robot;
+  const double carrot_distance = to_carrot.norm();
+  if (!(carrot_distance > 1e-9)) return stop(true);
+  const double heading_error =
+      sim::wrapAngle(std::atan2(to_carrot.y(), to_carrot.x()) - pose.yaw);
+
+  Twist command;
+  if (std::abs(heading_error) > config_.turn_in_place_angle) {
+    // Far off the heading: turn on the spot.
+    command.w = std::clamp(config_.turn_gain * heading_error, -config_.max_turn, config_.max_turn);
+  } else {
+    // Speed: the limit, the goal ramp, the humans ahead; then the arc through the carrot.
+    double v = std::min(config_.max_forward, std::sqrt(2.0 * config_.goal_decel * remaining));
+    v *= humanSpeedScale(input.robot, input.humans, config_);
+    const double curvature = 2.0 * std::sin(heading_error) / carrot_distance;
+    if (std::abs(curvature) * v > config_.max_turn) v = config_.max_turn / std::abs(curvature);
+    command.v = v;
+    command.w = std::clamp(v * curvature, -config_.max_turn, config_.max_turn);
+  }
+
+  out.command = command;
+  out.ok = true;
+  out.trajectory = rolloutTwist(pose, command, config_.plan_horizon, config_.plan_dt);
+  return out;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,51 @@
+#pragma once
+// The `simple` profile: pure pursuit on the global path within the robot's
+// speed limits, turning in place when the path is far off the heading, slowing
+// towards the goal, and slowing then stopping for a visible human close ahead.
+// It knows nothing of invisible humans: the baseline of the paper's comparison.
+//
+// Human ahead: a visible human whose disc overlaps the forward corridor (ahead of
+// the robot's centre, half-width robot radius + corridor_margin) scales the
+// speed by clamp((gap - stop_distance) / (slow_distance - stop_distance), 0, 1),
+// gap measured surface to surface. The nearest such human decides.
+
+#include <string>
+
+#include "planner/local_planner.hpp"
+
+namespace lookout::planner {
+
+struct SimpleFollowerConfig {
+  double lookahead = 0.8;    // m along the path from the robot's projection onto it
+  double max_forward = 0.7;  // m/s
+  double max_turn = 1.2;     // rad/s, magnitude
+  double turn_in_place_angle = 60.0 * sim::kPi / 180.0;  // rad: carrot further off turns in place
+  double turn_gain = 2.0;    // rad/s per rad of heading error, turning in place
+  double goal_tolerance = 0.1;   // m: this close to the path's end, stop
+  double goal_decel = 0.25;      // m/s^2: speed <= sqrt(2 goal_decel distance-to-goal)
+  double slow_distance = 2.0;    // m, surface to surface: a human nearer ahead slows the robot
+  double stop_distance = 0.8;    // m, surface to surface: nearer, the robot stops
+  double corridor_margin = 0.1;  // m added to the robot radius on each side
+  double plan_horizon = 2.0;     // s, the reported trajectory
+  double plan_dt = 0.1;          // s between its poses
+};
+
+class SimpleFollower : public LocalPlanner {
+ public:
+  // Throws std::invalid_argument on a non-positive or non-finite parameter.
+  explicit SimpleFollower(const SimpleFollowerConfig& config = {});
+
+  LocalPlannerOutput plan(const LocalPlannerInput& input) override;
+  std::string name() const override { return "simple"; }
+
+  const SimpleFollowerConfig& config() const { return config_; }
+
+ private:
+  SimpleFollowerConfig config_;
+};
+
+// The speed factor in [0, 1] for the visible humans ahead (see the top of the file).
+double humanSpeedScale(const RobotState& robot, const std::vector<PlannedHuman>& humans,
+                       const SimpleFollowerConfig& config);
+
+}  // namespace lookout::planner

@@ -1,0 +1,35 @@
+#pragma once
+// log.csv: one row per recorded control step. Columns: time, the robot's
+// pose and measured twist, the planner's mode and health, what perception
+// saw (visible and invisible humans, passage), then x, y, vx, vy and active
+// for each human (h0_x, h0_y, ...). Written to a temporary file and renamed
+// when the episode ends, so that it is whole or absent.
+
+#include <cstdio>
+#include <string>
+
+#include "scenarios/episode_observer.hpp"
+
+namespace lookout::scenarios {
+
+class CsvLog : public EpisodeObserver {
+ public:
+  explicit CsvLog(std::string path);
+  ~CsvLog() override;
+
+  void begin(const EpisodeInfo& info) override;
+  void step(const StepRecord& record) override;
+  void end(const EpisodeEnd& end) override;
+
+ private:
+  std::string path_;
+  std::string temporary_;
+  std::FILE* file_ = nullptr;
+  size_t humans_ = 0;
+};
+
+// The CSV row of a record, as written (for tests and hashing).
+std::string csvHeader(size_t humans);
+std::string csvRow(const StepRecord& record);
+
+}  // namespace lookout::scenarios

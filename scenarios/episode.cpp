@@ -1,0 +1,293 @@
+#include "scenarios/episode.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "agents/crowd.hpp"
+#include "perception/perception.hpp"
+#include "planner/global_planner.hpp"
+#include "planner/profiles.hpp"
+#include "scenarios/scenario_loader.hpp"
+#include "sim/clock.hpp"
+#include "sim/diff_drive.hpp"
+#include "sim/distance_field.hpp"
+#include "sim/rng.hpp"
+#include "sim/world.hpp"
+
+namespace lookout::scenarios {
+
+namespace {
+
+std::vector<std::string> humanNames(const Scenario& scenario) {
+  std::vector<std::string> names;
+  for (const auto& h : scenario.humans) names.push_back(h.name);
+  return names;
+}
+
+std::vector<double> humanRadii(const Scenario& scenario) {
+  std::vector<double> radii;
+  for (const auto& h : scenario.humans) radii.push_back(h.radius);
+  return radii;
+}
+
+// The part of the global path still ahead: from the point nearest the robot on.
+std::vector<sim::Vec2> pathAhead(const std::vector<sim::Vec2>& path, const sim::Vec2& robot) {
+  if (path.empty()) return {};
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < path.size(); ++i) {
+    const double d = (path[i] - robot).squaredNorm();
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  return std::vector<sim::Vec2>(path.begin() + static_cast<long>(nearest), path.end());
+}
+
+}  // namespace
+
+struct Episode::State {
+  Scenario scenario;
+  StaticMap map;
+  sim::DistanceField field;
+  sim::Rng rng;
+  sim::FixedClock clock;
+  sim::World world;
+  sim::BodyId robot = -1;
+  sim::DiffDrive drive;
+  agents::Crowd crowd;
+  perception::Perception perception;
+  planner::GlobalPlanner global_planner;
+  std::unique_ptr<planner::LocalPlanner> local_planner;
+  EpisodeInfo info;
+  MetricsRecorder metrics;
+  std::vector<EpisodeObserver*> observers;
+  EpisodeOptions options;
+
+  std::vector<sim::Vec2> global_path;
+  double last_replan = -1e9;
+  int record_index = 0;
+
+  State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map)
+      : scenario(s),
+        map(std::move(static_map)),
+        field(map.grid),
+        rng(o.seed.value_or(s.simulation.seed)),
+        clock(s.simulation.time_step, s.simulation.control_rate),
+        world(sim::WorldConfig{s.simulation.time_step}, map.map_file_grid, map.wall_polygons),
+        drive(s.robot.limits),
+        crowd(s.humans, world, field),
+        perception(s.robot.perception, field),
+        global_planner(field, globalConfig(s)),
+        metrics(humanNames(s), s.robot.radius, humanRadii(s)),
+        options(o) {}
+
+  static planner::GlobalPlannerConfig globalConfig(const Scenario& s) {
+    planner::GlobalPlannerConfig config = s.planner.params.global;
+    config.robot_radius = s.robot.radius;
+    return config;
+  }
+
+  sim::Pose2 robotPose() const { return world.pose(robot); }
+
+  sim::Twist robotTwist() const {
+    const sim::Pose2 pose = robotPose();
+    const sim::Vec2 velocity = world.linearVelocity(robot);
+    return {velocity.dot(sim::Vec2(std::cos(pose.yaw), std::sin(pose.yaw))), world.angularVelocity(robot)};
+  }
+
+  std::vector<perception::HumanCircle> humanCircles() const {
+    std::vector<perception::HumanCircle> circles;
+    for (int i = 0; i < crowd.size(); ++i) {
+      circles.push_back({crowd.states()[i].position, crowd.configs()[i].radius, i});
+    }
+    return circles;
+  }
+
+  void replanIfDue(double time, const sim::Pose2& pose) {
+    if (time - last_replan < scenario.planner.replan_period && !global_path.empty()) return;
+    const planner::GlobalPath path = global_planner.plan(pose.position(), scenario.robot.goal.position());
+    last_replan = time;
+    if (path.found) global_path = path.points;
+  }
+
+  // Senses, plans and records one control step; returns the record.
+  StepRecord controlStep(double time) {
+    StepRecord record;
+    record.index = record_index++;
+    record.time = time;
+    record.robot = robotPose();
+    record.twist = robotTwist();
+    record.perception = perception.update(time, record.robot, humanCircles(), rng);
+
+    replanIfDue(time, record.robot);
+    planner::LocalPlannerInput input;
+    input.time = time;
+    input.robot = {record.robot, record.twist, scenario.robot.radius};
+    input.goal = scenario.robot.goal;
+    const std::vector<sim::Vec2> ahead = pathAhead(global_path, record.robot.position());
+    input.global_path = &ahead;
+    input.field = &field;
+    for (const auto& tracked : record.perception.humans) {
+      if (!tracked.visible) continue;
+      planner::PlannedHuman human;
+      human.id = tracked.id;
+      human.position = tracked.position;
+      human.velocity = tracked.velocity;
+      human.radius = tracked.radius;
+      double t = 0.0;
+      for (const auto& pose : tracked.prediction) {
+        human.prediction.push_back({pose, t});
+        t += tracked.prediction_dt;
+      }
+      input.humans.push_back(std::move(human));
+    }
+    input.invisible_humans = record.perception.invisible_humans;
+    input.passage = record.perception.passage;
+
+    const auto start = std::chrono::steady_clock::now();
+    planner::LocalPlannerOutput output = local_planner->plan(input);
+    record.planner_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    drive.command(output.command);
+    record.command = drive.target();
+    record.plan = std::move(output.trajectory);
+    record.mode = output.mode;
+    record.planner_ok = output.ok;
+    record.global_path = ahead;
+    record.contacts = world.contacts();
+    for (int i = 0; i < crowd.size(); ++i) {
+      const agents::HumanState& h = crowd.states()[i];
+      HumanRecord human;
+      human.position = h.position;
+      human.velocity = h.velocity;
+      human.yaw = h.yaw;
+      human.radius = crowd.configs()[i].radius;
+      human.active = h.active;
+      for (const auto& tracked : record.perception.humans) {
+        if (tracked.id == i && tracked.visible) human.visible = true;
+      }
+      record.humans.push_back(human);
+    }
+    return record;
+  }
+
+  void physicsStep() {
+    const double dt = clock.timeStep();
+    const sim::Pose2 pose = robotPose();
+    const sim::Twist twist = drive.step(dt);
+    world.setVelocity(robot, drive.worldVelocity(pose.yaw), twist.w);
+    crowd.beforePhysics(clock.time(), dt, {pose, world.linearVelocity(robot), scenario.robot.radius});
+    world.step();
+    crowd.afterPhysics();
+    clock.tick();
+
+    std::vector<sim::Vec2> humans;
+    for (const auto& h : crowd.states()) humans.push_back(h.position);
+    metrics.physicsStep(dt, robotPose().position(), robotTwist().v, humans);
+  }
+
+  bool collided() const {
+    const sim::ContactCounts& c = world.contacts();
+    switch (scenario.simulation.end_on_collision) {
+      case CollisionRule::Never: return false;
+      case CollisionRule::Human: return c.robot_human > 0;
+      case CollisionRule::Static: return c.robot_wall > 0;
+      case CollisionRule::Any: return c.robot_human > 0 || c.robot_wall > 0;
+    }
+    return false;
+  }
+};
+
+Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
+  StaticMap map = buildStaticMap(scenario);
+  {
+    const sim::DistanceField field(map.grid);
+    validatePlacement(scenario, field);
+  }
+  Scenario effective = scenario;
+  if (options.planner) effective.planner.params.profile = *options.planner;
+  std::unique_ptr<planner::LocalPlanner> local;
+  try {
+    local = planner::makeLocalPlanner(effective.planner.params);
+  } catch (const std::invalid_argument& e) {
+    throw sim::InputError(scenario.path, 0, "planner.profile", e.what());
+  }
+
+  state_ = std::make_unique<State>(effective, options, std::move(map));
+  State& s = *state_;
+  s.local_planner = std::move(local);
+  s.robot = s.world.addRobot(effective.robot.start, effective.robot.radius);
+
+  EpisodeInfo& info = s.info;
+  info.scenario_name = effective.name;
+  info.planner = effective.planner.params.profile;
+  info.grid = &s.map.grid;
+  info.walls = s.map.wall_polygons;
+  info.robot_radius = effective.robot.radius;
+  info.start = effective.robot.start;
+  info.goal = effective.robot.goal;
+  info.control_period = s.clock.controlPeriod();
+  info.render = effective.render;
+}
+
+Episode::~Episode() = default;
+
+void Episode::addObserver(EpisodeObserver* observer) { state_->observers.push_back(observer); }
+
+const EpisodeInfo& Episode::info() const { return state_->info; }
+
+Summary Episode::run() {
+  State& s = *state_;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Scenario& scenario = s.scenario;
+  for (auto* o : s.observers) o->begin(s.info);
+
+  EpisodeEnd end;
+  bool reached = false;
+  double last_progress = -1e9;
+  while (true) {
+    if (s.clock.isControlStep()) {
+      const double time = s.clock.time();
+      const StepRecord record = s.controlStep(time);
+      s.metrics.controlStep(record);
+      for (auto* o : s.observers) o->step(record);
+
+      const double to_goal = (record.robot.position() - scenario.robot.goal.position()).norm();
+      end.time = time;
+      if (to_goal <= scenario.robot.goal_tolerance) {
+        reached = true;
+        end.reason = EndReason::Goal;
+        break;
+      }
+      if (s.collided()) {
+        end.reason = EndReason::Collision;
+        break;
+      }
+      if (s.global_path.empty()) {
+        end.reason = EndReason::NoPath;
+        break;
+      }
+      if (time >= scenario.simulation.time_limit - 1e-9) {
+        end.reason = EndReason::TimeLimit;
+        break;
+      }
+      if (s.options.progress && time - last_progress >= 1.0) {
+        s.options.progress(time, scenario.simulation.time_limit);
+        last_progress = time;
+      }
+    }
+    s.physicsStep();
+  }
+
+  for (auto* o : s.observers) o->end(end);
+  Summary summary = s.metrics.finish(end, s.world.contacts(), reached);
+  summary.scenario = scenario.name;
+  summary.planner = s.info.planner;
+  summary.seed = s.options.seed.value_or(scenario.simulation.seed);
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace lookout::scenarios

@@ -1,0 +1,52 @@
+#pragma once
+// The episode: wires every layer for one run of a scenario. Physics steps at
+// the scenario's time step; sensing, planning and recording at the control
+// rate. It ends at the goal, at the time limit, or by the collision rule, and
+// reports every recorded step to its observers (log, metrics, renderer).
+//
+// Determinism: one sim::Rng seeded from the scenario (or --seed) is the only
+// source of randomness, and every layer is stepped in a fixed order, so the
+// same scenario and seed give the same log bit for bit.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenarios/episode_observer.hpp"
+#include "scenarios/metrics.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace lookout::scenarios {
+
+struct EpisodeOptions {
+  std::optional<std::string> planner;    // overrides the scenario's profile
+  std::optional<std::uint64_t> seed;     // overrides the scenario's seed
+  // Called now and then with the simulated time, for progress display.
+  std::function<void(double time, double time_limit)> progress;
+};
+
+class Episode {
+ public:
+  // Builds the map, the world, the humans and the planner; throws
+  // sim::InputError for a scenario that cannot run (a start inside a wall,
+  // an unknown planner profile).
+  Episode(const Scenario& scenario, const EpisodeOptions& options = {});
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  // Observers are not owned and must outlive run().
+  void addObserver(EpisodeObserver* observer);
+
+  Summary run();
+
+  const EpisodeInfo& info() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace lookout::scenarios

@@ -1,0 +1,112 @@
+// The `humans:` list: each human's body, route, start trigger and reaction.
+
+#include "scenarios/scenario_fields.hpp"
+
+namespace lookout::scenarios {
+
+namespace {
+
+void readTrigger(const YAML::Node& node, const std::string& file, const std::string& key,
+                 agents::StartTrigger& trigger) {
+  if (node.IsScalar() && node.Scalar() == "immediately") {
+    trigger.kind = agents::TriggerKind::Immediately;
+    return;
+  }
+  if (!node.IsMap() || node.size() != 1) {
+    throw sim::InputError(file, lineOf(node), key,
+                          "a trigger is 'immediately', {at_time: S}, {robot_within: M} or "
+                          "{robot_crosses: [[x1, y1], [x2, y2]]}");
+  }
+  FieldReader f(node, file, key);
+  if (f.has("at_time")) {
+    trigger.kind = agents::TriggerKind::AtTime;
+    f.nonNegative("at_time", trigger.time_s);
+  } else if (f.has("robot_within")) {
+    trigger.kind = agents::TriggerKind::RobotWithin;
+    f.positive("robot_within", trigger.distance_m);
+  } else if (f.has("robot_crosses")) {
+    trigger.kind = agents::TriggerKind::RobotCrossesLine;
+    const YAML::Node line = f.node("robot_crosses");
+    if (!line.IsSequence() || line.size() != 2) {
+      f.fail("robot_crosses", "expected a line [[x1, y1], [x2, y2]]");
+    }
+    trigger.line.a = readPoint(line[0], file, key + ".robot_crosses");
+    trigger.line.b = readPoint(line[1], file, key + ".robot_crosses");
+    if ((trigger.line.a - trigger.line.b).norm() == 0.0) {
+      f.fail("robot_crosses", "the line needs two different end points");
+    }
+  }
+  f.finish();
+}
+
+void readReaction(const YAML::Node& node, const std::string& file, const std::string& key,
+                  agents::HumanConfig& human) {
+  FieldReader f(node, file, key);
+  f.angleDegrees("field_of_view_deg", human.field_of_view, 1.0, 360.0);
+  f.positive("sight_range", human.sight_range);
+  agents::SocialForceParams& s = human.social;
+  f.positive("relaxation_time", s.relaxation_time);
+  f.nonNegative("human_strength", s.human_strength);
+  f.positive("human_range", s.human_range);
+  f.nonNegative("robot_strength", s.robot_strength);
+  f.positive("robot_range", s.robot_range);
+  f.nonNegative("wall_strength", s.wall_strength);
+  f.positive("wall_range", s.wall_range);
+  f.number("anisotropy", s.anisotropy, 0.0, 1.0);
+  f.number("max_speed_factor", s.max_speed_factor, 1.0, 3.0);
+  f.finish();
+}
+
+void readRoute(const YAML::Node& node, const std::string& file, const std::string& key,
+               agents::HumanConfig& human, std::vector<int>& lines) {
+  if (!node.IsSequence()) throw sim::InputError(file, lineOf(node), key, "expected a list of waypoints");
+  for (size_t k = 0; k < node.size(); ++k) {
+    const YAML::Node item = node[k];
+    const std::string item_key = key + "[" + std::to_string(k) + "]";
+    agents::Waypoint waypoint;
+    if (item.IsSequence()) {
+      waypoint.position = readPoint(item, file, item_key);
+    } else {
+      FieldReader w(item, file, item_key);
+      w.require("at");
+      w.point("at", waypoint.position);
+      w.nonNegative("wait", waypoint.wait_s);
+      w.finish();
+    }
+    human.route.push_back(waypoint);
+    lines.push_back(lineOf(item));
+  }
+}
+
+}  // namespace
+
+void readHumans(const YAML::Node& node, const std::string& file, Scenario& scenario) {
+  if (!node.IsDefined() || node.IsNull()) return;
+  if (!node.IsSequence()) throw sim::InputError(file, lineOf(node), "humans", "expected a list of humans");
+  for (size_t i = 0; i < node.size(); ++i) {
+    const std::string key = "humans[" + std::to_string(i) + "]";
+    FieldReader f(node[i], file, key);
+    agents::HumanConfig human;
+    human.name = "h" + std::to_string(i);
+    f.text("name", human.name);
+    f.require("start");
+    f.point("start", human.start);
+    f.number("radius", human.radius, 0.05, 2.0);
+    f.number("speed", human.preferred_speed, 0.0, 5.0);
+    std::vector<int> route_lines;
+    if (f.has("route")) readRoute(f.node("route"), file, key + ".route", human, route_lines);
+    f.boolean("loop", human.loop);
+    if (f.has("trigger")) readTrigger(f.node("trigger"), file, key + ".trigger", human.trigger);
+    if (f.has("reaction")) readReaction(f.node("reaction"), file, key + ".reaction", human);
+    f.finish();
+    if (human.loop && human.route.size() < 2) f.fail("loop", "a looping route needs at least 2 waypoints");
+    for (const auto& other : scenario.humans) {
+      if (other.name == human.name) f.fail("name", "two humans are named '" + human.name + "'");
+    }
+    scenario.humans.push_back(human);
+    scenario.lines.human_start.push_back(lineOf(f.node("start")));
+    scenario.lines.human_route.push_back(route_lines);
+  }
+}
+
+}  // namespace lookout::scenarios

@@ -1,0 +1,19 @@
+#pragma once
+// The pieces of the scenario loader, one per block of the file. Internal to
+// scenarios/.
+
+#include <string>
+
+#include "scenarios/scenario.hpp"
+#include "scenarios/yaml_fields.hpp"
+
+namespace lookout::scenarios {
+
+void readMap(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readRobot(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readHumans(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readSimulation(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readRender(const YAML::Node& node, const std::string& file, Scenario& scenario);
+
+}  // namespace lookout::scenarios

@@ -1,0 +1,103 @@
+#include "scenarios/scenario_loader.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "scenarios/scenario_fields.hpp"
+#include "sim/ros_map.hpp"
+
+namespace lookout::scenarios {
+
+const char* collisionRuleName(CollisionRule rule) {
+  switch (rule) {
+    case CollisionRule::Never: return "never";
+    case CollisionRule::Human: return "human";
+    case CollisionRule::Static: return "static";
+    case CollisionRule::Any: return "any";
+  }
+  return "never";
+}
+
+Scenario loadScenario(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw sim::InputError(path, 0, "", "no such scenario file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw sim::InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw sim::InputError(path, lineOf(root), "", "a scenario file is a mapping with map, robot, humans, ...");
+  }
+
+  Scenario scenario;
+  scenario.path = path;
+  scenario.name = std::filesystem::path(path).stem().string();
+  FieldReader top(root, path, "");
+  top.text("name", scenario.name);
+  top.text("description", scenario.description);
+  top.require("map");
+  top.require("robot");
+  readMap(top.node("map"), path, scenario);
+  readRobot(top.node("robot"), path, scenario);
+  readHumans(top.node("humans"), path, scenario);
+  readPlanner(top.node("planner"), path, scenario);
+  readSimulation(top.node("simulation"), path, scenario);
+  readRender(top.node("render"), path, scenario);
+  top.finish();
+  return scenario;
+}
+
+StaticMap buildStaticMap(const Scenario& scenario) {
+  StaticMap map;
+  map.wall_polygons = sim::wallPolygons(scenario.map.walls);
+  if (!scenario.map.file.empty()) {
+    map.map_file_grid = sim::loadRosMap(scenario.map.file);
+    map.grid = map.map_file_grid;
+    sim::rasterizeWalls(map.wall_polygons, map.grid);
+  } else {
+    map.grid = sim::gridForWalls(map.wall_polygons, scenario.map.resolution, scenario.map.margin);
+  }
+  return map;
+}
+
+namespace {
+
+void checkDisc(const Scenario& scenario, const sim::DistanceField& field, const sim::Vec2& centre,
+               double radius, int line, const std::string& key, const std::string& what) {
+  const sim::OccupancyGrid& grid = field.grid();
+  if (!grid.contains(centre)) {
+    throw sim::InputError(scenario.path, line, key, what + " lies outside the map");
+  }
+  const double clearance = field.clearance(centre);
+  if (clearance < radius) {
+    throw sim::InputError(scenario.path, line, key,
+                          what + " is inside a wall or closer to one than its radius (clearance " +
+                              std::to_string(clearance) + " m < radius " + std::to_string(radius) + " m)");
+  }
+}
+
+}  // namespace
+
+void validatePlacement(const Scenario& scenario, const sim::DistanceField& field) {
+  const RobotSpec& robot = scenario.robot;
+  checkDisc(scenario, field, robot.start.position(), robot.radius, scenario.lines.robot_start,
+            "robot.start", "the robot's start");
+  checkDisc(scenario, field, robot.goal.position(), robot.radius, scenario.lines.robot_goal,
+            "robot.goal", "the robot's goal");
+  for (size_t i = 0; i < scenario.humans.size(); ++i) {
+    const agents::HumanConfig& human = scenario.humans[i];
+    const std::string key = "humans[" + std::to_string(i) + "]";
+    const std::string who = "human '" + human.name + "'";
+    checkDisc(scenario, field, human.start, human.radius, scenario.lines.human_start[i], key + ".start",
+              who + "'s start");
+    for (size_t k = 0; k < human.route.size(); ++k) {
+      checkDisc(scenario, field, human.route[k].position, human.radius, scenario.lines.human_route[i][k],
+                key + ".route[" + std::to_string(k) + "]", who + "'s waypoint " + std::to_string(k));
+    }
+  }
+}
+
+}  // namespace lookout::scenarios

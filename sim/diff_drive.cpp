@@ -1,0 +1,50 @@
+// The differential-drive base: speed limits clip the command, acceleration
+// limits shape the ramp from the applied twist towards it.
+
+#include "sim/diff_drive.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lookout::sim {
+
+namespace {
+
+double finiteOrZero(double v) { return std::isfinite(v) ? v : 0.0; }
+
+double approach(double current, double target, double max_change) {
+  return current + std::clamp(target - current, -max_change, max_change);
+}
+
+}  // namespace
+
+DiffDrive::DiffDrive(const DiffDriveLimits& limits) : limits_(limits) {}
+
+void DiffDrive::command(const Twist& target) {
+  target_ = {finiteOrZero(target.v), finiteOrZero(target.w)};
+}
+
+Twist DiffDrive::clip(const Twist& twist) const {
+  return {std::clamp(finiteOrZero(twist.v), -limits_.max_backward, limits_.max_forward),
+          std::clamp(finiteOrZero(twist.w), -limits_.max_turn, limits_.max_turn)};
+}
+
+Twist DiffDrive::step(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) return applied_;
+  const Twist goal = clip(target_);
+  applied_.v = approach(applied_.v, goal.v, limits_.max_linear_accel * dt);
+  applied_.w = approach(applied_.w, goal.w, limits_.max_angular_accel * dt);
+  return applied_;
+}
+
+Vec2 DiffDrive::worldVelocity(double yaw) const {
+  return applied_.v * Vec2(std::cos(yaw), std::sin(yaw));
+}
+
+void advanceOdometry(Odometry& odometry, const Pose2& pose, const Twist& twist) {
+  odometry.distance += (pose.position() - odometry.pose.position()).norm();
+  odometry.pose = pose;
+  odometry.twist = twist;
+}
+
+}  // namespace lookout::sim

@@ -1,0 +1,46 @@
+#include "scenario_file_fixture.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+
+namespace lookout::scenarios::testing {
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  path_ = std::filesystem::temp_directory_path() /
+          ("lookout_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text) const {
+  const std::filesystem::path file = path_ / name;
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+std::string validScenario() {
+  return R"(name: room
+map:
+  resolution: 0.05
+  walls:
+    - box: {center: [2, -0.1], size: [4.4, 0.2]}
+    - box: {center: [2, 3.1], size: [4.4, 0.2]}
+    - box: {center: [-0.1, 1.5], size: [0.2, 3]}
+    - box: {center: [4.1, 1.5], size: [0.2, 3]}
+robot:
+  start: [0.8, 1.5, 0]
+  goal: [3.2, 1.5]
+humans:
+  - name: a
+    start: [2.0, 0.6]
+    route: [[2.0, 2.4]]
+)";
+}
+
+}  // namespace lookout::scenarios::testing

@@ -1,0 +1,162 @@
+// The scenario loader: defaults, and each class of bad input gives an
+// InputError naming the file, the line and the key.
+
+#include "scenarios/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scenario_file_fixture.hpp"
+#include "sim/distance_field.hpp"
+#include "sim/input_error.hpp"
+
+namespace lookout::scenarios {
+namespace {
+
+using testing::TempDir;
+using testing::validScenario;
+
+// Replaces the first occurrence of `from` in the valid scenario by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = validScenario();
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// Loads `text` (and places it on its map) expecting an InputError.
+sim::InputError loadError(const TempDir& dir, const std::string& text) {
+  const std::string file = dir.write("bad.yaml", text);
+  try {
+    const Scenario scenario = loadScenario(file);
+    const StaticMap map = buildStaticMap(scenario);
+    validatePlacement(scenario, sim::DistanceField(map.grid));
+  } catch (const sim::InputError& e) {
+    EXPECT_EQ(e.file(), file);
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return sim::InputError("", 0, "", "");
+}
+
+TEST(ScenarioLoader, ValidFileGetsDefaults) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("room.yaml", validScenario()));
+  EXPECT_EQ(s.name, "room");
+  EXPECT_EQ(s.map.walls.boxes.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.robot.start.x, 0.8);
+  EXPECT_DOUBLE_EQ(s.robot.goal.y, 1.5);
+  EXPECT_DOUBLE_EQ(s.robot.radius, 0.34);          // the paper's PR2
+  EXPECT_DOUBLE_EQ(s.robot.limits.max_forward, 0.7);
+  ASSERT_EQ(s.humans.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.humans[0].radius, 0.3);       // default human radius
+  EXPECT_DOUBLE_EQ(s.humans[0].preferred_speed, 1.3);
+  EXPECT_EQ(s.humans[0].trigger.kind, agents::TriggerKind::Immediately);
+  EXPECT_DOUBLE_EQ(s.simulation.control_rate, 10.0);
+  EXPECT_EQ(s.planner.params.profile, "simple");
+  // line numbers kept for placement errors: "  start: [0.8, 1.5, 0]" is line 10
+  EXPECT_EQ(s.lines.robot_start, 10);
+  EXPECT_EQ(s.lines.human_start[0], 14);
+}
+
+TEST(ScenarioLoader, UnknownKeyNamesLineAndKey) {
+  TempDir dir;
+  // "  radios: 0.3" is inserted as line 12, under robot: (the valid file: 1 name, 2-8 map,
+  // 9 robot, 10 start, 11 goal, 12 humans, 13 name, 14 start, 15 route)
+  const auto e = loadError(dir, edited("  goal: [3.2, 1.5]\n", "  goal: [3.2, 1.5]\n  radios: 0.3\n"));
+  EXPECT_EQ(e.line(), 12);
+  EXPECT_EQ(e.key(), "robot.radios");
+  EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
+}
+
+TEST(ScenarioLoader, WrongTypeNamesLineAndKey) {
+  TempDir dir;
+  const auto e = loadError(dir, edited("goal: [3.2, 1.5]", "goal: [3.2, north]"));
+  EXPECT_EQ(e.line(), 11);
+  EXPECT_EQ(e.key(), "robot.goal");
+  EXPECT_NE(e.rule().find("expected a number"), std::string::npos);
+}
+
+TEST(ScenarioLoader, ValueOutOfRangeNamesLineAndKey) {
+  TempDir dir;
+  std::string text = validScenario() + "simulation:\n  control_rate: 1000\n";
+  const auto e = loadError(dir, text);
+  EXPECT_EQ(e.line(), 17);  // the file has 15 lines, then "simulation:" and this one
+  EXPECT_EQ(e.key(), "simulation.control_rate");
+  EXPECT_NE(e.rule().find("between 0.5 and 100"), std::string::npos);
+}
+
+TEST(ScenarioLoader, NegativeRadiusIsRejected) {
+  TempDir dir;
+  const auto e = loadError(dir, edited("    start: [2.0, 0.6]\n", "    start: [2.0, 0.6]\n    radius: -1\n"));
+  EXPECT_EQ(e.line(), 15);
+  EXPECT_EQ(e.key(), "humans[0].radius");
+}
+
+TEST(ScenarioLoader, MissingMapFileIsAnError) {
+  TempDir dir;
+  const auto e = loadError(dir, edited("  resolution: 0.05\n", "  file: nowhere.yaml\n"));
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "map.file");
+  EXPECT_NE(e.rule().find("no such map file"), std::string::npos);
+}
+
+TEST(ScenarioLoader, MissingScenarioFileIsAnError) {
+  try {
+    loadScenario("/nonexistent/scenario.yaml");
+    FAIL() << "no error";
+  } catch (const sim::InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_NE(e.rule().find("no such scenario file"), std::string::npos);
+  }
+}
+
+TEST(ScenarioLoader, RobotStartInsideWallIsAnError) {
+  TempDir dir;
+  // (0.1, 1.5) is 0.1 m from the left wall's face at x = 0: less than the 0.34 m radius.
+  const auto e = loadError(dir, edited("start: [0.8, 1.5, 0]", "start: [0.1, 1.5, 0]"));
+  EXPECT_EQ(e.line(), 10);
+  EXPECT_EQ(e.key(), "robot.start");
+  EXPECT_NE(e.rule().find("inside a wall"), std::string::npos);
+}
+
+TEST(ScenarioLoader, HumanStartInsideWallIsAnError) {
+  TempDir dir;
+  // y = 3.0 lies inside the top wall (y from 3.0 to 3.2).
+  const auto e = loadError(dir, edited("start: [2.0, 0.6]", "start: [2.0, 3.05]"));
+  EXPECT_EQ(e.line(), 14);
+  EXPECT_EQ(e.key(), "humans[0].start");
+}
+
+TEST(ScenarioLoader, WaypointInsideWallIsAnError) {
+  TempDir dir;
+  const auto e = loadError(dir, edited("route: [[2.0, 2.4]]", "route: [[2.0, 2.4], [4.2, 1.0]]"));
+  EXPECT_EQ(e.line(), 15);
+  EXPECT_EQ(e.key(), "humans[0].route[1]");
+}
+
+TEST(ScenarioLoader, BrokenYamlNamesTheLine) {
+  TempDir dir;
+  const auto e = loadError(dir, edited("  goal: [3.2, 1.5]", "  goal: [3.2, 1.5"));
+  EXPECT_GE(e.line(), 11);
+  EXPECT_NE(e.rule().find("not valid YAML"), std::string::npos);
+}
+
+TEST(ScenarioLoader, UnknownTriggerAndWallKinds) {
+  TempDir dir;
+  auto e = loadError(dir, edited("    route: [[2.0, 2.4]]\n", "    route: [[2.0, 2.4]]\n    trigger: {at_dawn: 1}\n"));
+  EXPECT_EQ(e.line(), 16);
+  EXPECT_EQ(e.key(), "humans[0].trigger.at_dawn");
+  e = loadError(dir, edited("    - box: {center: [2, -0.1], size: [4.4, 0.2]}", "    - circle: {center: [2, 1]}"));
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "map.walls[0].circle");
+}
+
+TEST(ScenarioLoader, NoMapAtAllIsAnError) {
+  TempDir dir;
+  const auto e = loadError(dir, "robot:\n  start: [0, 0, 0]\n  goal: [1, 0]\n");
+  EXPECT_EQ(e.key(), "map");
+  EXPECT_NE(e.rule().find("required"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lookout::scenarios
