@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "agents/human.hpp"
+#include "agents/social_force.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/world.hpp"
 
@@ -20,7 +21,8 @@ struct RobotView {
 class Crowd {
  public:
   // Creates one body per human in `world`, in config order. `field` (and its
-  // grid) must outlive the crowd.
+  // grid) must outlive the crowd. Throws sim::InputError for a config the
+  // model cannot use or a start or waypoint overlapping a wall (checkHuman).
   Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::DistanceField& field);
 
   // Before world.step(): fires triggers, advances routes, computes the social
@@ -33,11 +35,15 @@ class Crowd {
   const std::vector<HumanConfig>& configs() const { return configs_; }
   sim::BodyId body(int human) const { return bodies_[human]; }
   int size() const { return static_cast<int>(configs_.size()); }
+  // The social force terms of the last beforePhysics (zero for a human that
+  // has not started).
+  const std::vector<ForceTerms>& forces() const { return forces_; }
 
  private:
   std::vector<HumanConfig> configs_;
   std::vector<HumanState> states_;
   std::vector<sim::BodyId> bodies_;
+  std::vector<ForceTerms> forces_;
   sim::World& world_;
   const sim::DistanceField& field_;
   Vec2 last_robot_position_ = Vec2::Zero();

@@ -2,10 +2,14 @@
 // (crosses the line through it square to the leg) close by: a human pushed
 // aside by another would otherwise turn back for the last few centimetres.
 //
-// Braking: the desired speed near a stop is min(v0, sqrt(2 b d), d / tau) for
-// the distance d left: the square-root law stops at a comfortable
-// deceleration b, and the linear law near d = 0 (where the square root's slope
-// is unbounded) makes holding a place a damped spring instead of a jitter.
+// Braking: a human that stops on a point (a waypoint with a wait, the end of
+// the route) walks at most at the speed it can still stop from, sqrt(2 b d)
+// for the distance d left and the comfortable deceleration b. Once the
+// deceleration a = u^2 / (2 d) that stops it there from its speed u towards
+// the point reaches b, it asks for the desired speed u - tau a, which the
+// driving term (v_d - v) / tau turns into that deceleration exactly: feeding
+// the profile speed itself would lag by b tau and overshoot by about 0.2 m.
+// In the last 2 cm a spring d / tau holds it on the point (also while it waits).
 
 #include "agents/route_follower.hpp"
 
@@ -47,15 +51,22 @@ void depart(const HumanConfig& human, HumanState& state) {
   }
 }
 
-// Towards target, at most max_speed, slowing down to stop on it.
-Vec2 approach(const HumanConfig& human, const Vec2& position, const Vec2& target,
-              double max_speed) {
-  const Vec2 offset = target - position;
-  const double distance = offset.norm();
-  if (distance == 0.0) return Vec2::Zero();
-  const double braking = std::sqrt(2.0 * human.route_params.stop_deceleration * distance);
-  const double spring = distance / human.social.relaxation_time;
-  return std::min({max_speed, braking, spring}) / distance * offset;
+// Within this distance (m) of a point it stops on, a human is held by a spring.
+constexpr double kHoldZone = 0.02;
+
+// Towards target, stopping on it (see the top of the file).
+Vec2 stopOn(const HumanConfig& human, const HumanState& state, const Vec2& target) {
+  const Vec2 offset = target - state.position;
+  const double d = offset.norm();
+  const double tau = human.social.relaxation_time;
+  const double v0 = human.preferred_speed;
+  if (d <= kHoldZone) return offset / tau;
+  const Vec2 e = offset / d;
+  const double u = state.velocity.dot(e);
+  const double b = human.route_params.stop_deceleration;
+  const double a = u > 0.0 ? u * u / (2.0 * d) : 0.0;
+  if (a < b) return std::min(v0, std::sqrt(2.0 * b * d)) * e;
+  return std::clamp(u - tau * a, -v0, v0) * e;
 }
 
 }  // namespace
@@ -87,15 +98,13 @@ void advanceRoute(const HumanConfig& human, double dt, HumanState& state) {
 }
 
 Vec2 desiredVelocity(const HumanConfig& human, const HumanState& state) {
-  const double v0 = human.preferred_speed;
   if (!state.started) return Vec2::Zero();
-  if (state.finished) return approach(human, state.position, state.leg_start, v0);
+  if (state.finished) return stopOn(human, state, state.leg_start);
   const Vec2& target = human.route[state.next_waypoint].position;
-  if (state.wait_left > 0.0) return approach(human, state.position, target, v0);
-  if (stopsAt(human, state.next_waypoint)) return approach(human, state.position, target, v0);
+  if (state.wait_left > 0.0 || stopsAt(human, state.next_waypoint)) return stopOn(human, state, target);
   const Vec2 offset = target - state.position;
   const double distance = offset.norm();
-  return distance > 0.0 ? Vec2(v0 / distance * offset) : Vec2::Zero();
+  return distance > 0.0 ? Vec2(human.preferred_speed / distance * offset) : Vec2::Zero();
 }
 
 }  // namespace lookout::agents

@@ -11,9 +11,17 @@
 
 #include "agents/social_force.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lookout::agents {
+
+namespace {
+
+// exp, bounded: a range of a few millimetres must not overflow to infinity.
+double boundedExp(double x) { return std::exp(std::min(x, 50.0)); }
+
+}  // namespace
 
 Vec2 drivingForce(const Vec2& desired_velocity, const Vec2& velocity, double relaxation_time) {
   return (desired_velocity - velocity) / relaxation_time;
@@ -42,7 +50,7 @@ Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, dou
                                                            : Vec2(-1.0, 0.0));
   const Vec2 step = (other.velocity - self.velocity) * params.step_time;
   const double b = ellipseSemiMinor(offset, step);
-  const double magnitude = strength * std::exp((self.radius + other.radius - b) / range) *
+  const double magnitude = strength * boundedExp((self.radius + other.radius - b) / range) *
                            anisotropicWeight(params.anisotropy, heading, -away);
   // -away points at the other; its right-hand normal passes it on the right.
   const Vec2 to_the_right(-away.y(), away.x());
@@ -55,7 +63,7 @@ Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double
   const double clearance = field.clearance(position);
   if (!std::isfinite(clearance)) return Vec2::Zero();
   const Vec2 away = field.awayFromObstacle(position);
-  return strength * std::exp((radius - clearance) / range) * away;
+  return strength * boundedExp((radius - clearance) / range) * away;
 }
 
 }  // namespace lookout::agents

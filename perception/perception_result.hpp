@@ -47,7 +47,8 @@ struct TrackedHuman {
 struct CornerPair {
   Vec2 v1 = Vec2::Zero();
   Vec2 v2 = Vec2::Zero();
-  int ray = -1;  // index of the corner's ray in the map scan
+  int ray = -1;      // index of the corner's ray in the map scan
+  int far_ray = -1;  // index of V2's ray (ray - 1 or ray + 1): gives the hidden side
 };
 
 struct InvisibleHuman {

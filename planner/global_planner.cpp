@@ -118,10 +118,10 @@ GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
     return path;
   }
   const int width = grid_.width();
-  path.start = path.start_snapped ? grid_.grid().cellCenter(start_cell % width, start_cell / width)
-                                  : start;
-  path.goal = path.goal_snapped ? grid_.grid().cellCenter(goal_cell % width, goal_cell / width)
-                                : goal;
+  path.start =
+      path.start_snapped ? grid_.grid().cellCenter(start_cell % width, start_cell / width) : start;
+  path.goal =
+      path.goal_snapped ? grid_.grid().cellCenter(goal_cell % width, goal_cell / width) : goal;
 
   // A* on the cells.
   const GridSearchResult search = searchGrid(grid_, start_cell, goal_cell);
@@ -140,8 +140,8 @@ GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
   path.raw_length = polylineLength(path.raw_points);
   const std::vector<Vec2> shortened =
       config_.shortcut ? shortcutPath(path.raw_points, grid_) : path.raw_points;
-  path.points = config_.resample_step > 0.0 ? resamplePolyline(shortened, config_.resample_step)
-                                            : shortened;
+  path.points =
+      config_.resample_step > 0.0 ? resamplePolyline(shortened, config_.resample_step) : shortened;
   if (path.points.size() == 1) path.points.push_back(path.points.front());  // start == goal
   path.length = polylineLength(path.points);
   return path;

@@ -25,8 +25,8 @@ struct GlobalPlannerConfig {
   double robot_radius = 0.34;  // m, the grid is inflated by it
   double cost_distance = 1.0;  // m: beyond this clearance no extra cost
   double cost_weight = 2.0;    // extra step-cost factor at zero clearance
-  double snap_radius = 0.5;    // m: a start or goal inside the inflated walls moves this far at most
-  bool shortcut = true;        // shorten the A* path by line of sight
+  double snap_radius = 0.5;  // m: a start or goal inside the inflated walls moves this far at most
+  bool shortcut = true;      // shorten the A* path by line of sight
   double resample_step = 0.1;  // m, the largest spacing of the output points (<= 0: no resampling)
 };
 
@@ -39,13 +39,13 @@ struct GlobalPath {
   // The A* path itself: the start, the centres of the cells where the grid path
   // turns, the goal. For tests and drawing.
   std::vector<Vec2> raw_points;
-  double raw_length = 0.0;   // m, of raw_points
-  double raw_cost = 0.0;     // the A* cost of the grid path (m, weighted)
+  double raw_length = 0.0;    // m, of raw_points
+  double raw_cost = 0.0;      // the A* cost of the grid path (m, weighted)
   Vec2 start = Vec2::Zero();  // the start as planned from (moved when snapped)
   Vec2 goal = Vec2::Zero();   // the goal as planned to (moved when snapped)
   bool start_snapped = false;
   bool goal_snapped = false;
-  int expanded_cells = 0;    // A* work, for benchmarks
+  int expanded_cells = 0;  // A* work, for benchmarks
 };
 
 class GlobalPlanner {

@@ -1,7 +1,7 @@
 #pragma once
 // A* over the cells of an inflated grid (see global_planner.hpp for the step
 // cost and the heuristic). Flat per-cell arrays and a binary heap of cell
-// indices with lazy deletion; ties in f go to the deeper node (larger g), which
+// indices with decrease-key; ties in f go to the deeper node (larger g), which
 // keeps the search narrow in open space without losing optimality.
 
 #include <vector>

@@ -32,20 +32,36 @@ InflatedGrid::InflatedGrid(const sim::DistanceField& field, const InflationConfi
   width_ = grid.width();
   height_ = grid.height();
   resolution_ = grid.resolution();
+  if (width_ > 0 && height_ > 0 && !(std::isfinite(resolution_) && resolution_ > 0.0)) {
+    throw std::invalid_argument("InflatedGrid: the grid's resolution must be > 0");
+  }
   const double r = config.robot_radius;
   safe_clearance_ = std::sqrt(r * r + 0.5 * resolution_ * resolution_);
 
-  // One pass over the cells: the clearance of each centre decides both arrays.
+  // One pass over the cells. The distance field gives the distance d between
+  // cell centres; the clearance c of a centre to the nearest obstacle square lies
+  // in [d - res / sqrt2, d - res / 2]. The exact (slower) clearance query is
+  // made only when that bracket straddles the safe clearance; the cost factor
+  // uses d - res / 2, exact along the axes and at most 0.21 cells high otherwise
+  // (it only steers A*, the shortcut measures cost exactly).
+  const double half_diagonal = resolution_ / std::sqrt(2.0);
   const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   traversable_.assign(cells, 0);
   cost_factor_.assign(cells, 1.0f);
   for (int cy = 0; cy < height_; ++cy) {
     for (int cx = 0; cx < width_; ++cx) {
-      const int i = index(cx, cy);
       if (grid.blocked(cx, cy)) continue;
-      const double c = clearance(grid.cellCenter(cx, cy));
-      traversable_[i] = c >= safe_clearance_ ? 1 : 0;
-      cost_factor_[i] = static_cast<float>(costFactorFor(c));
+      const int i = index(cx, cy);
+      const double to_edge =
+          resolution_ * (std::min({cx, cy, width_ - 1 - cx, height_ - 1 - cy}) + 0.5);
+      const double d = field.cellDistance(cx, cy);
+      const double estimate = std::min(d - 0.5 * resolution_, to_edge);
+      bool safe = std::min(d - half_diagonal, to_edge) >= safe_clearance_;
+      if (!safe && estimate >= safe_clearance_) {
+        safe = clearance(grid.cellCenter(cx, cy)) >= safe_clearance_;
+      }
+      traversable_[i] = safe ? 1 : 0;
+      cost_factor_[i] = static_cast<float>(costFactorFor(estimate));
     }
   }
 }

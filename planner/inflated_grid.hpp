@@ -16,6 +16,9 @@
 //
 // The grid's edge counts as a wall (OccupancyGrid::blocked says the same of
 // cells outside it), so clearance here is min(distance field, distance to edge).
+// A border cell's centre is res / 2 from the edge, below the safe clearance for
+// any radius: border cells are never traversable, so the eight neighbours of a
+// traversable cell are always inside the grid.
 
 #include <cstdint>
 #include <vector>
@@ -52,7 +55,8 @@ class InflatedGrid {
     return cx >= 0 && cy >= 0 && cx < width_ && cy < height_ && traversable_[index(cx, cy)] != 0;
   }
   bool traversable(int index) const { return traversable_[index] != 0; }
-  // 1 + cost_weight * max(0, cost_distance - clearance) / cost_distance, of the cell centre.
+  // 1 + cost_weight * max(0, cost_distance - clearance) / cost_distance for the
+  // cell centre's clearance (estimated from the distance field, see the .cpp).
   double costFactor(int index) const { return cost_factor_[index]; }
 
   // Metres from p to the nearest wall or the grid's edge; 0 outside the grid.

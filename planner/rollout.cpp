@@ -8,8 +8,9 @@ namespace lookout::planner {
 
 TimedTrajectory rolloutTwist(const Pose2& start, const Twist& twist, double horizon, double dt) {
   TimedTrajectory trajectory;
-  const bool finite = std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.yaw) &&
-                      std::isfinite(twist.v) && std::isfinite(twist.w) && std::isfinite(horizon);
+  const bool finite = std::isfinite(start.x) && std::isfinite(start.y) &&
+                      std::isfinite(start.yaw) && std::isfinite(twist.v) &&
+                      std::isfinite(twist.w) && std::isfinite(horizon);
   if (!finite || !(dt > 0.0) || horizon < 0.0) return trajectory;
 
   const double whole_steps = std::floor(horizon / dt + 1e-9);

@@ -36,7 +36,8 @@ SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config) : config_(con
   require(c.turn_in_place_angle > 0.0 && c.turn_in_place_angle <= sim::kPi,
           "turn_in_place_angle must be in (0, pi]");
   require(std::isfinite(c.turn_gain) && c.turn_gain > 0.0, "turn_gain must be > 0");
-  require(std::isfinite(c.goal_tolerance) && c.goal_tolerance >= 0.0, "goal_tolerance must be >= 0");
+  require(std::isfinite(c.goal_tolerance) && c.goal_tolerance >= 0.0,
+          "goal_tolerance must be >= 0");
   require(std::isfinite(c.goal_decel) && c.goal_decel > 0.0, "goal_decel must be > 0");
   require(std::isfinite(c.stop_distance) && std::isfinite(c.slow_distance) &&
               c.slow_distance > c.stop_distance,
@@ -78,7 +79,8 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
     return out;
   };
   if (!finitePose(pose) || !std::isfinite(input.robot.radius)) return stop(false);
-  if (input.global_path == nullptr || input.global_path->empty() || !finitePath(*input.global_path)) {
+  if (input.global_path == nullptr || input.global_path->empty() ||
+      !finitePath(*input.global_path)) {
     return stop(false);
   }
   const std::vector<Vec2>& path = *input.global_path;
@@ -91,12 +93,10 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   // The carrot: lookahead metres on from the robot's projection onto the path.
   const PathProjection projection = projectOntoPath(path, robot);
   const double remaining = std::max(to_end, polylineLength(path) - projection.arc_length);
-  const Vec2 to_carrot =
-      pointAtArcLength(path, projection.arc_length + config_.lookahead) - robot;
+  const Vec2 to_carrot = pointAtArcLength(path, projection.arc_length + config_.lookahead) - robot;
   const double carrot_distance = to_carrot.norm();
   if (!(carrot_distance > 1e-9)) return stop(true);
-  const double heading_error =
-      sim::wrapAngle(std::atan2(to_carrot.y(), to_carrot.x()) - pose.yaw);
+  const double heading_error = sim::wrapAngle(std::atan2(to_carrot.y(), to_carrot.x()) - pose.yaw);
 
   Twist command;
   if (std::abs(heading_error) > config_.turn_in_place_angle) {

@@ -20,7 +20,7 @@ struct SimpleFollowerConfig {
   double max_forward = 0.7;  // m/s
   double max_turn = 1.2;     // rad/s, magnitude
   double turn_in_place_angle = 60.0 * sim::kPi / 180.0;  // rad: carrot further off turns in place
-  double turn_gain = 2.0;    // rad/s per rad of heading error, turning in place
+  double turn_gain = 2.0;        // rad/s per rad of heading error, turning in place
   double goal_tolerance = 0.1;   // m: this close to the path's end, stop
   double goal_decel = 0.25;      // m/s^2: speed <= sqrt(2 goal_decel distance-to-goal)
   double slow_distance = 2.0;    // m, surface to surface: a human nearer ahead slows the robot

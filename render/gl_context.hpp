@@ -53,6 +53,8 @@ class GlContext {
   int samples() const;                // samples per pixel actually taken
   std::string renderer() const;       // GL_RENDERER, e.g. "llvmpipe (LLVM 15...)"
 
+  // Makes this context the current one (the others keep their state).
+  void makeCurrent();
   // Makes the context current, binds the drawing buffer, clears it to
   // `clear`, and sets a projection in output pixels: x right, y down, (0, 0)
   // the image's top-left corner.

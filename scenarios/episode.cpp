@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "agents/crowd.hpp"
 #include "perception/perception.hpp"
@@ -10,6 +11,7 @@
 #include "scenarios/scenario_loader.hpp"
 #include "sim/clock.hpp"
 #include "sim/diff_drive.hpp"
+#include "sim/input_error.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/rng.hpp"
 #include "sim/world.hpp"

@@ -26,6 +26,7 @@ void readRobot(const YAML::Node& node, const std::string& file, Scenario& scenar
     l.positive("max_angular_accel", limits.max_angular_accel);
     l.finish();
   }
+  if (f.has("sensors")) readSensors(f.node("sensors"), file, scenario);
   f.finish();
 }
 

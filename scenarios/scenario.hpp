@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agents/human.hpp"
+#include "perception/perception.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/episode_observer.hpp"
 #include "sim/diff_drive.hpp"
@@ -27,6 +28,7 @@ struct RobotSpec {
   double goal_tolerance = 0.3;  // m, centre to goal
   double radius = 0.34;         // m, circular footprint (the paper's PR2)
   sim::DiffDriveLimits limits;
+  perception::PerceptionConfig perception;  // the robot's sensors and detectors
 };
 
 enum class CollisionRule { Never, Human, Static, Any };

@@ -11,6 +11,8 @@ namespace lookout::scenarios {
 
 void readMap(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readRobot(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readSensors(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readPerception(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readHumans(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readSimulation(const YAML::Node& node, const std::string& file, Scenario& scenario);

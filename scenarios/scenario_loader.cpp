@@ -43,6 +43,7 @@ Scenario loadScenario(const std::string& path) {
   readMap(top.node("map"), path, scenario);
   readRobot(top.node("robot"), path, scenario);
   readHumans(top.node("humans"), path, scenario);
+  readPerception(top.node("perception"), path, scenario);
   readPlanner(top.node("planner"), path, scenario);
   readSimulation(top.node("simulation"), path, scenario);
   readRender(top.node("render"), path, scenario);

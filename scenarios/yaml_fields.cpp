@@ -44,7 +44,7 @@ sim::Vec2 readPoint(const YAML::Node& node, const std::string& file, const std::
 }
 
 FieldReader::FieldReader(const YAML::Node& node, std::string file, std::string path)
-    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+    : node_(node.IsDefined() ? node : YAML::Node()), file_(std::move(file)), path_(std::move(path)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     throw sim::InputError(file_, lineOf(node_), path_.empty() ? "(top level)" : path_,
                           "expected a mapping of keys to values");

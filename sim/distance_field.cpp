@@ -1,11 +1,20 @@
 // Exact Euclidean distance transform (Felzenszwalb and Huttenlocher, "Distance
 // Transforms of Sampled Functions", 2012), carrying the nearest obstacle cell
 // through both passes. Squared distances are in whole cells, held as integers,
-// so the transform is exact. Clearance from a point then compares the point
-// against the squares of the few obstacle cells stored around it.
+// so the transform is exact.
+//
+// Clearance from a point to the obstacle squares is not given exactly by the
+// nearest centres stored around the point (a square nearer by its face can
+// have a farther centre), so it is computed exactly from its separable form:
+// d^2 = min over columns of dx^2 + dy^2, dy from the nearest obstacle above
+// and below in each column (stored per cell). Columns are scanned outwards
+// from the point, starting from the bound that the stored nearest obstacles
+// give, and stop once dx alone exceeds the best: the cost grows with the
+// clearance in cells, and stays small near walls, where it matters.
 
 #include "sim/distance_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -15,15 +24,7 @@ namespace lookout::sim {
 namespace {
 
 constexpr std::int64_t kNone = -1;
-
-// Distance from point u to the unit square [ox, ox + 1] x [oy, oy + 1], all in
-// cell units; also returns the closest point of the square.
-double pointToCellSquare(const Vec2& u, int ox, int oy, Vec2* closest = nullptr) {
-  const double qx = std::min(std::max(u.x(), double(ox)), double(ox) + 1.0);
-  const double qy = std::min(std::max(u.y(), double(oy)), double(oy) + 1.0);
-  if (closest) *closest = Vec2(qx, qy);
-  return std::hypot(u.x() - qx, u.y() - qy);
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -32,34 +33,45 @@ DistanceField::DistanceField(const OccupancyGrid& grid) : grid_(grid) {
   const int h = grid.height();
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   nearest_.assign(n, -1);
+  above_.assign(n, -1);
+  below_.assign(n, -1);
   if (n == 0) return;
 
-  // Pass 1, along each column: vertical distance to the nearest obstacle in
-  // the column (two sweeps), and that obstacle's row.
-  std::vector<int> col_row(n, -1);  // row of the nearest obstacle in the column
+  // Pass 1, along each column: the nearest obstacle at or above and at or
+  // below each cell (two sweeps); the nearer of the two is the column's
+  // nearest.
   for (int cx = 0; cx < w; ++cx) {
     int last = -1;
     for (int cy = 0; cy < h; ++cy) {
       if (grid.at(cx, cy) != Cell::Free) last = cy;
-      col_row[grid.index(cx, cy)] = last;
+      below_[grid.index(cx, cy)] = last;
     }
     last = -1;
     for (int cy = h - 1; cy >= 0; --cy) {
       if (grid.at(cx, cy) != Cell::Free) last = cy;
-      const int i = grid.index(cx, cy);
-      if (last >= 0 && (col_row[i] < 0 || last - cy < cy - col_row[i])) col_row[i] = last;
+      above_[grid.index(cx, cy)] = last;
     }
   }
+  auto columnNearest = [&](int cx, int cy) {
+    const int i = grid.index(cx, cy);
+    const int up = above_[i];
+    const int down = below_[i];
+    if (up < 0) return down;
+    if (down < 0) return up;
+    return up - cy < cy - down ? up : down;
+  };
 
   // Pass 2, along each row: lower envelope of the parabolas
   // (x - q)^2 + f(q), f(q) = squared vertical distance in column q.
   std::vector<int> sites(w);
+  std::vector<int> site_rows(w);
   std::vector<double> bounds(w + 1);
   std::vector<std::int64_t> f(w);
+  std::vector<int> rows(w);
   for (int cy = 0; cy < h; ++cy) {
     for (int q = 0; q < w; ++q) {
-      const int r = col_row[grid.index(q, cy)];
-      f[q] = r < 0 ? kNone : std::int64_t(r - cy) * (r - cy);
+      rows[q] = columnNearest(q, cy);
+      f[q] = rows[q] < 0 ? kNone : std::int64_t(rows[q] - cy) * (rows[q] - cy);
     }
     int k = -1;
     for (int q = 0; q < w; ++q) {
@@ -67,8 +79,8 @@ DistanceField::DistanceField(const OccupancyGrid& grid) : grid_(grid) {
       if (k < 0) {
         k = 0;
         sites[0] = q;
-        bounds[0] = -std::numeric_limits<double>::infinity();
-        bounds[1] = std::numeric_limits<double>::infinity();
+        bounds[0] = -kInf;
+        bounds[1] = kInf;
         continue;
       }
       // Drop the parabolas the new one hides (bounds[0] is -inf, so k >= 0).
@@ -82,14 +94,14 @@ DistanceField::DistanceField(const OccupancyGrid& grid) : grid_(grid) {
       ++k;
       sites[k] = q;
       bounds[k] = s;
-      bounds[k + 1] = std::numeric_limits<double>::infinity();
+      bounds[k + 1] = kInf;
     }
     if (k < 0) continue;  // no obstacle anywhere in the grid
     int j = 0;
     for (int x = 0; x < w; ++x) {
       while (bounds[j + 1] < x) ++j;
       const int q = sites[j];
-      nearest_[grid.index(x, cy)] = grid.index(q, col_row[grid.index(q, cy)]);
+      nearest_[grid.index(x, cy)] = grid.index(q, rows[q]);
     }
   }
 }
@@ -104,60 +116,75 @@ CellIndex DistanceField::nearestObstacle(int cx, int cy) const {
 double DistanceField::cellDistance(int cx, int cy) const {
   if (!grid_.inBounds(cx, cy)) return 0.0;
   const CellIndex o = nearestObstacle(cx, cy);
-  if (o.x() < 0) return std::numeric_limits<double>::infinity();
+  if (o.x() < 0) return kInf;
   return grid_.resolution() * std::hypot(double(o.x() - cx), double(o.y() - cy));
 }
 
-namespace {
-
-struct SquareHit {
-  double distance = std::numeric_limits<double>::infinity();  // cell units
-  Vec2 closest = Vec2::Zero();                                // cell units
-  bool found = false;
-};
-
-// The nearest obstacle square to p is among those stored for p's cell and its
-// eight neighbours (checked against brute force in the tests).
-SquareHit nearestSquare(const OccupancyGrid& grid, const std::vector<int>& nearest,
-                               const Vec2& u, const CellIndex& c) {
+DistanceField::SquareHit DistanceField::nearestSquare(const Vec2& p) const {
   SquareHit best;
+  const CellIndex c = grid_.cellOf(p);
+  if (!grid_.inBounds(c.x(), c.y())) return best;
+  const Vec2 u = (p - grid_.origin()) / grid_.resolution();  // cell units
+  const int w = grid_.width();
+
+  // Squared distance from u to obstacle square (ox, oy); keeps the best.
+  double best_d2 = kInf;
+  auto consider = [&](int ox, int oy) {
+    const double qx = std::clamp(u.x(), double(ox), double(ox) + 1.0);
+    const double qy = std::clamp(u.y(), double(oy), double(oy) + 1.0);
+    const double d2 = (u.x() - qx) * (u.x() - qx) + (u.y() - qy) * (u.y() - qy);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best.closest = grid_.origin() + grid_.resolution() * Vec2(qx, qy);
+      best.found = true;
+    }
+  };
+
+  // An upper bound first: the nearest centres stored at the cell and around it.
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
-      const int nx = c.x() + dx;
-      const int ny = c.y() + dy;
-      if (!grid.inBounds(nx, ny)) continue;
-      const int i = nearest[grid.index(nx, ny)];
-      if (i < 0) continue;
-      Vec2 q;
-      const double d = pointToCellSquare(u, i % grid.width(), i / grid.width(), &q);
-      if (d < best.distance) {
-        best.distance = d;
-        best.closest = q;
-        best.found = true;
-      }
+      if (!grid_.inBounds(c.x() + dx, c.y() + dy)) continue;
+      const int i = nearest_[grid_.index(c.x() + dx, c.y() + dy)];
+      if (i >= 0) consider(i % w, i / w);
     }
   }
+  if (!best.found) return best;  // no obstacle in the grid
+
+  // Then every column whose horizontal gap alone is below the best.
+  auto scanColumn = [&](int ox) {
+    const int i = grid_.index(ox, c.y());
+    if (above_[i] >= 0) consider(ox, above_[i]);
+    if (below_[i] >= 0) consider(ox, below_[i]);
+  };
+  scanColumn(c.x());
+  for (int k = 1;; ++k) {
+    const double gap = k - 1 + std::min(u.x() - c.x(), c.x() + 1 - u.x());  // nearer side
+    if (gap * gap >= best_d2) break;
+    const int right = c.x() + k;
+    const int left = c.x() - k;
+    if (right >= w && left < 0) break;
+    if (right < w && (right - u.x()) * (right - u.x()) < best_d2) scanColumn(right);
+    if (left >= 0 && (u.x() - left - 1) * (u.x() - left - 1) < best_d2) scanColumn(left);
+  }
+  best.distance = std::sqrt(best_d2) * grid_.resolution();
   return best;
 }
-
-}  // namespace
 
 double DistanceField::clearance(const Vec2& p) const {
   const CellIndex c = grid_.cellOf(p);
   if (!grid_.inBounds(c.x(), c.y()) || grid_.at(c.x(), c.y()) != Cell::Free) return 0.0;
-  const Vec2 u = (p - grid_.origin()) / grid_.resolution();
-  const SquareHit hit = nearestSquare(grid_, nearest_, u, c);
-  if (!hit.found) return std::numeric_limits<double>::infinity();
-  return hit.distance * grid_.resolution();
+  const SquareHit hit = nearestSquare(p);
+  return hit.found ? hit.distance : kInf;
 }
 
 Vec2 DistanceField::awayFromObstacle(const Vec2& p) const {
   const CellIndex c = grid_.cellOf(p);
   if (!grid_.inBounds(c.x(), c.y()) || grid_.at(c.x(), c.y()) != Cell::Free) return Vec2::Zero();
-  const Vec2 u = (p - grid_.origin()) / grid_.resolution();
-  const SquareHit hit = nearestSquare(grid_, nearest_, u, c);
-  if (!hit.found || hit.distance <= 0.0) return Vec2::Zero();
-  return (u - hit.closest) / hit.distance;
+  const SquareHit hit = nearestSquare(p);
+  if (!hit.found || !(hit.distance > 0.0)) return Vec2::Zero();
+  const Vec2 away = p - hit.closest;
+  const double norm = away.norm();
+  return norm > 0.0 ? Vec2(away / norm) : Vec2::Zero();
 }
 
 }  // namespace lookout::sim

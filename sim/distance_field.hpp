@@ -22,8 +22,8 @@ class DistanceField {
 
   // Metres from point p to the nearest obstacle cell's square (its boundary);
   // 0 inside an obstacle cell or outside the grid, infinity with no obstacle.
-  // Exact: the candidates are the nearest obstacles of p's cell and its eight
-  // neighbours.
+  // Exact (not an approximation from cell centres); the cost grows with the
+  // clearance in cells, a few dozen column lookups at a metre.
   double clearance(const Vec2& p) const;
 
   // The nearest obstacle cell to cell (cx, cy); (-1, -1) when there is none.
@@ -33,11 +33,21 @@ class DistanceField {
   // inside an obstacle or there is none). For wall repulsion.
   Vec2 awayFromObstacle(const Vec2& p) const;
 
+  // The point of the obstacle squares nearest to p, with its distance (m).
+  struct SquareHit {
+    double distance = 0.0;
+    Vec2 closest = Vec2::Zero();
+    bool found = false;  // false outside the grid or with no obstacle
+  };
+  SquareHit nearestSquare(const Vec2& p) const;
+
   const OccupancyGrid& grid() const { return grid_; }
 
  private:
   OccupancyGrid grid_;
   std::vector<int> nearest_;  // index of the nearest obstacle cell, -1 if none
+  std::vector<int> above_;    // per cell: nearest obstacle row >= cy in its column, -1 if none
+  std::vector<int> below_;    // per cell: nearest obstacle row <= cy in its column, -1 if none
 };
 
 }  // namespace lookout::sim

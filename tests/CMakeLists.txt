@@ -9,7 +9,7 @@ foreach(layer ${LOOKOUT_LAYERS})
   endif()
   file(GLOB helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_fixture.cpp)
   add_executable(lookout_${layer}_tests ${sources} ${helpers})
-  target_link_libraries(lookout_${layer}_tests PRIVATE lookout_${layer} GTest::gtest_main GTest::gmock)
+  target_link_libraries(lookout_${layer}_tests PRIVATE lookout_${layer} GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)
   target_compile_definitions(lookout_${layer}_tests PRIVATE
     LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LOOKOUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -19,3 +19,8 @@ foreach(layer ${LOOKOUT_LAYERS})
     DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The command-line tests run the built `lookout` itself.
+if(TARGET lookout_apps_tests)
+  add_dependencies(lookout_apps_tests lookout)
+endif()

@@ -1,0 +1,121 @@
+// The crowd's step. beforePhysics reads only the states of the last
+// afterPhysics (one snapshot), so the forces do not depend on the order in
+// which humans are visited; the world is then touched in config order, which
+// keeps Box2D's replay deterministic.
+
+#include "agents/crowd.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "agents/human_checks.hpp"
+#include "agents/line_of_sight.hpp"
+#include "agents/route_follower.hpp"
+#include "agents/start_trigger.hpp"
+
+namespace lookout::agents {
+
+namespace {
+
+// Below this speed (m/s) the heading stays put: a human holding its place
+// sways by millimetres and should not spin round.
+constexpr double kTurnSpeed = 0.05;
+
+Vec2 headingOf(const HumanState& state) { return {std::cos(state.yaw), std::sin(state.yaw)}; }
+
+bool seesRobot(const HumanConfig& human, const HumanState& state, const sim::OccupancyGrid& grid,
+               const Vec2& robot) {
+  return inFieldOfView(state.position, state.yaw, human.field_of_view, human.sight_range, robot) &&
+         lineOfSight(grid, state.position, robot);
+}
+
+Vec2 capSpeed(const Vec2& velocity, double max_speed) {
+  const double speed = velocity.norm();
+  if (speed <= max_speed) return velocity;
+  return max_speed > 0.0 ? Vec2(velocity * (max_speed / speed)) : Vec2::Zero();
+}
+
+}  // namespace
+
+Crowd::Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::DistanceField& field)
+    : configs_(std::move(configs)), world_(world), field_(field) {
+  for (int i = 0; i < size(); ++i) checkHuman(configs_[i], i, field_);
+  states_.resize(configs_.size());
+  forces_.resize(configs_.size());
+  for (int i = 0; i < size(); ++i) {
+    const HumanConfig& human = configs_[i];
+    HumanState& state = states_[i];
+    state.position = human.start;
+    state.leg_start = human.start;
+    // Facing the first waypoint until it moves.
+    if (!human.route.empty() && human.route.front().position != human.start) {
+      const Vec2 d = human.route.front().position - human.start;
+      state.yaw = std::atan2(d.y(), d.x());
+    }
+    bodies_.push_back(world_.addHuman(human.start, human.radius));
+  }
+}
+
+void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
+  const Vec2 robot_position = robot.pose.position();
+  const std::optional<Vec2> robot_before =
+      has_last_robot_ ? std::optional<Vec2>(last_robot_position_) : std::nullopt;
+
+  // Triggers, sight and route progress, each human on its own.
+  for (int i = 0; i < size(); ++i) {
+    const HumanConfig& human = configs_[i];
+    HumanState& state = states_[i];
+    if (!state.started &&
+        triggerFires(human.trigger, time, state.position, robot_position, robot_before)) {
+      startRoute(human, time, state);
+    }
+    state.sees_robot = seesRobot(human, state, field_.grid(), robot_position);
+    advanceRoute(human, dt, state);
+  }
+
+  // Social force, then the velocity for this step.
+  const Disc robot_disc{robot_position, robot.radius, robot.velocity};
+  for (int i = 0; i < size(); ++i) {
+    const HumanConfig& human = configs_[i];
+    const HumanState& state = states_[i];
+    const SocialForceParams& p = human.social;
+    ForceTerms& f = forces_[i];
+    f = ForceTerms{};
+    if (!state.started) {
+      world_.setVelocity(bodies_[i], Vec2::Zero(), 0.0);
+      continue;
+    }
+    const Disc self{state.position, human.radius, state.velocity};
+    const Vec2 heading = headingOf(state);
+    f.driving = drivingForce(desiredVelocity(human, state), state.velocity, p.relaxation_time);
+    for (int j = 0; j < size(); ++j) {
+      if (j == i) continue;
+      const Disc other{states_[j].position, configs_[j].radius, states_[j].velocity};
+      f.humans += discRepulsion(self, heading, other, p.human_strength, p.human_range, p);
+    }
+    if (state.sees_robot) {
+      f.robot = discRepulsion(self, heading, robot_disc, p.robot_strength, p.robot_range, p);
+    }
+    f.walls = wallRepulsion(field_, state.position, human.radius, p.wall_strength, p.wall_range);
+    Vec2 velocity = state.velocity + f.total() * dt;
+    if (!velocity.allFinite()) velocity = Vec2::Zero();  // never hand Box2D a NaN
+    velocity = capSpeed(velocity, p.max_speed_factor * human.preferred_speed);
+    world_.setVelocity(bodies_[i], velocity, 0.0);
+  }
+
+  last_robot_position_ = robot_position;
+  has_last_robot_ = true;
+}
+
+void Crowd::afterPhysics() {
+  for (int i = 0; i < size(); ++i) {
+    HumanState& state = states_[i];
+    state.position = world_.pose(bodies_[i]).position();
+    state.velocity = world_.linearVelocity(bodies_[i]);
+    if (state.velocity.norm() > kTurnSpeed) {
+      state.yaw = std::atan2(state.velocity.y(), state.velocity.x());
+    }
+  }
+}
+
+}  // namespace lookout::agents

@@ -1,0 +1,16 @@
+#pragma once
+// Checks of a human's configuration, a last guard behind the scenario loader
+// (which reports the file and line): a value the model cannot use, or a start
+// or waypoint where the human's disc would overlap a wall.
+
+#include "agents/human.hpp"
+#include "sim/distance_field.hpp"
+
+namespace lookout::agents {
+
+// Throws sim::InputError (no file or line; key "humans[index].FIELD") for a
+// non-finite or out-of-range value, or when the start or a waypoint has a
+// clearance under the human's radius in `field`.
+void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& field);
+
+}  // namespace lookout::agents

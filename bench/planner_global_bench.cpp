@@ -1,0 +1,67 @@
+// Global planner speed on a real floor plan: hospital_section (1086 x 443
+// cells of 3.75 cm, ../shared/maps), robot radius 0.34 m. The inflated grid is
+// built once per map; plan() runs once per episode (and on replanning).
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "planner/global_planner.hpp"
+#include "sim/distance_field.hpp"
+#include "sim/ros_map.hpp"
+
+namespace {
+
+using lookout::planner::GlobalPath;
+using lookout::planner::GlobalPlanner;
+using lookout::sim::Vec2;
+
+const lookout::sim::DistanceField& hospitalField() {
+  static const lookout::sim::DistanceField field(
+      lookout::sim::loadRosMap(std::string(LOOKOUT_SHARED_DIR) + "/maps/hospital_section.yaml"));
+  return field;
+}
+
+const GlobalPlanner& hospitalPlanner() {
+  static const GlobalPlanner planner(hospitalField());
+  return planner;
+}
+
+void BM_InflatedGridBuild(benchmark::State& state) {
+  const lookout::sim::DistanceField& field = hospitalField();
+  for (auto _ : state) {
+    GlobalPlanner planner(field);
+    benchmark::DoNotOptimize(&planner);
+  }
+}
+BENCHMARK(BM_InflatedGridBuild)->Unit(benchmark::kMillisecond);
+
+// One plan between two points; counters report the path and the A* work.
+void planBetween(benchmark::State& state, Vec2 start, Vec2 goal) {
+  const GlobalPlanner& planner = hospitalPlanner();
+  GlobalPath path;
+  for (auto _ : state) {
+    path = planner.plan(start, goal);
+    benchmark::DoNotOptimize(path.points.data());
+  }
+  state.counters["found"] = path.found ? 1 : 0;
+  state.counters["length_m"] = path.length;
+  state.counters["expanded"] = path.expanded_cells;
+}
+
+// The long corridor, end to end (about 39 m).
+BENCHMARK_CAPTURE(planBetween, corridor, Vec2(1.5, 11.0), Vec2(40.0, 11.0))
+    ->Unit(benchmark::kMillisecond);
+// Upper-left room to a lower-right room, across the map.
+BENCHMARK_CAPTURE(planBetween, across, Vec2(2.0, 14.0), Vec2(37.0, 5.0))
+    ->Unit(benchmark::kMillisecond);
+// Between two rooms in the middle.
+BENCHMARK_CAPTURE(planBetween, rooms, Vec2(14.0, 15.0), Vec2(24.0, 6.0))
+    ->Unit(benchmark::kMillisecond);
+// A goal in another component: A* searches all 212k reachable cells, the worst case.
+BENCHMARK_CAPTURE(planBetween, unreachable, Vec2(2.0, 14.0), Vec2(39.0, 1.5))
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,153 @@
+// Amanatides and Woo's traversal in cell units (the ray's parameter t counts
+// cells travelled), with the free-span jump. Why a jump is safe: when the
+// nearest blocked cell is k cells away in Chebyshev distance, every cell within
+// k - 1 of the current one is free, and those cells form a square whose edge
+// is at least k - 1 from any point of the current cell; so the ray can advance
+// k - 1 cells from where it entered the current cell without touching a
+// blocked cell.
+
+#include "perception/grid_ray_caster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lookout::perception {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Jump only when it skips at least this many cells: shorter jumps cost more
+// (a restart of the traversal) than the cell steps they save.
+constexpr int kMinJumpSpan = 3;
+
+}  // namespace
+
+GridRayCaster::GridRayCaster(const sim::OccupancyGrid& grid)
+    : width_(grid.width()),
+      height_(grid.height()),
+      resolution_(grid.resolution()),
+      origin_(grid.origin()) {
+  const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  std::vector<int> d(n, 0);
+  // Start from the distance to the cells outside the grid (they count as
+  // blocked), then two raster passes of the 3 x 3 chessboard mask, which give
+  // the exact Chebyshev distance (Rosenfeld and Pfaltz).
+  for (int cy = 0; cy < height_; ++cy) {
+    for (int cx = 0; cx < width_; ++cx) {
+      d[index(cx, cy)] = grid.blocked(cx, cy)
+                             ? 0
+                             : std::min({cx + 1, cy + 1, width_ - cx, height_ - cy});
+    }
+  }
+  auto relax = [&](int cx, int cy, int nx, int ny) {
+    if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) return;
+    int& here = d[index(cx, cy)];
+    here = std::min(here, d[index(nx, ny)] + 1);
+  };
+  for (int cy = 0; cy < height_; ++cy) {
+    for (int cx = 0; cx < width_; ++cx) {
+      relax(cx, cy, cx - 1, cy);
+      relax(cx, cy, cx - 1, cy - 1);
+      relax(cx, cy, cx, cy - 1);
+      relax(cx, cy, cx + 1, cy - 1);
+    }
+  }
+  for (int cy = height_ - 1; cy >= 0; --cy) {
+    for (int cx = width_ - 1; cx >= 0; --cx) {
+      relax(cx, cy, cx + 1, cy);
+      relax(cx, cy, cx + 1, cy + 1);
+      relax(cx, cy, cx, cy + 1);
+      relax(cx, cy, cx - 1, cy + 1);
+    }
+  }
+  span_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) span_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
+}
+
+double GridRayCaster::cast(const Vec2& from, const Vec2& direction, double max_range) const {
+  return traverse<true>(from, direction, max_range);
+}
+
+double GridRayCaster::castCellByCell(const Vec2& from, const Vec2& direction, double max_range) const {
+  return traverse<false>(from, direction, max_range);
+}
+
+template <bool kJump>
+double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double max_range) const {
+  const double dx = direction.x();
+  const double dy = direction.y();
+  if (!(max_range > 0.0) || !std::isfinite(max_range) || !std::isfinite(dx) || !std::isfinite(dy) ||
+      (dx == 0.0 && dy == 0.0)) {
+    return 0.0;
+  }
+  const double inv_res = 1.0 / resolution_;
+  const double ux = (from.x() - origin_.x()) * inv_res;  // start, in cell units
+  const double uy = (from.y() - origin_.y()) * inv_res;
+  if (!std::isfinite(ux) || !std::isfinite(uy)) return 0.0;
+  const double t_end = max_range * inv_res;
+  const int step_x = dx > 0.0 ? 1 : -1;
+  const int step_y = dy > 0.0 ? 1 : -1;
+  const double delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInfinity;  // t per cell along x
+  const double delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInfinity;
+
+  double t = 0.0;  // where the ray entered the current cell
+  int cx = 0;
+  int cy = 0;
+  double next_x = kInfinity;  // t at the next x boundary
+  double next_y = kInfinity;  // t at the next y boundary
+  // (Re)starts the traversal at parameter t0; false when that point is outside
+  // the grid. A point on a cell boundary belongs to the cell the ray moves into.
+  auto start = [&](double t0) {
+    const double px = ux + t0 * dx;
+    const double py = uy + t0 * dy;
+    if (!(px >= 0.0 && py >= 0.0 && px <= width_ && py <= height_)) return false;
+    double fx = std::floor(px);
+    double fy = std::floor(py);
+    if (dx < 0.0 && fx == px) fx -= 1.0;
+    if (dy < 0.0 && fy == py) fy -= 1.0;
+    cx = static_cast<int>(fx);
+    cy = static_cast<int>(fy);
+    next_x = dx > 0.0 ? t0 + (fx + 1.0 - px) * delta_x : dx < 0.0 ? t0 + (px - fx) * delta_x : kInfinity;
+    next_y = dy > 0.0 ? t0 + (fy + 1.0 - py) * delta_y : dy < 0.0 ? t0 + (py - fy) * delta_y : kInfinity;
+    return true;
+  };
+  if (!start(0.0)) return 0.0;
+
+  for (;;) {
+    // The current cell: stop on a blocked one, jump across open space.
+    if (blocked(cx, cy)) return t * resolution_;
+    if constexpr (kJump) {
+      const int span = span_[index(cx, cy)];
+      if (span >= kMinJumpSpan) {
+        t += span - 1;
+        if (t >= t_end) return max_range;
+        if (!start(t)) return t * resolution_;
+        continue;
+      }
+    }
+    // Step into the next cell; through a lattice corner, the two side cells
+    // are touched too.
+    if (next_x < next_y) {
+      t = next_x;
+      if (t >= t_end) return max_range;
+      cx += step_x;
+      next_x += delta_x;
+    } else if (next_y < next_x) {
+      t = next_y;
+      if (t >= t_end) return max_range;
+      cy += step_y;
+      next_y += delta_y;
+    } else {
+      t = next_x;
+      if (t >= t_end) return max_range;
+      if (blocked(cx + step_x, cy) || blocked(cx, cy + step_y)) return t * resolution_;
+      cx += step_x;
+      cy += step_y;
+      next_x += delta_x;
+      next_y += delta_y;
+    }
+  }
+}
+
+}  // namespace lookout::perception

@@ -1,0 +1,127 @@
+// Velocity by exponentially smoothed finite differences: the first difference
+// is taken as it is, each later one moves the estimate by velocity_smoothing of
+// the way. Successive observations of a steady walker give its velocity
+// exactly; noise is averaged down.
+
+#include "perception/human_tracker.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/input_error.hpp"
+
+namespace lookout::perception {
+
+namespace {
+
+void require(bool ok, const char* key, const char* rule) {
+  if (!ok) throw sim::InputError("", 0, std::string("tracker.") + key, rule);
+}
+
+// Times are sums of control periods: a track unseen for "exactly" the forget
+// time must not be dropped by a rounding error.
+constexpr double kTimeTolerance = 1e-9;
+
+}  // namespace
+
+bool humanVisible(const Scan& full_scan, const HumanCircle& human, int index, int min_beams) {
+  const int n = static_cast<int>(full_scan.ranges.size());
+  if (n == 0) return false;
+  const double distance = (human.position - full_scan.sensor_pose.position()).norm();
+  if (!(distance <= full_scan.range_max)) return false;
+  if (nearestRay(full_scan, bearingInScan(full_scan, human.position)) < 0) return false;
+  int beams = 0;
+  for (int i = 0; i < static_cast<int>(full_scan.hit_human.size()); ++i) {
+    if (full_scan.hit_human[i] == index) ++beams;
+  }
+  return beams >= min_beams;
+}
+
+HumanTracker::HumanTracker(const TrackerConfig& config) : config_(config) {
+  require(config.min_beams >= 1, "min_beams", "must be at least 1");
+  require(std::isfinite(config.forget_time) && config.forget_time >= 0.0, "forget_time", "must be a number >= 0");
+  require(std::isfinite(config.position_noise_stddev) && config.position_noise_stddev >= 0.0,
+          "position_noise_stddev", "must be a number >= 0");
+  require(config.velocity_smoothing > 0.0 && config.velocity_smoothing <= 1.0, "velocity_smoothing",
+          "must be in (0, 1]");
+  require(std::isfinite(config.prediction_horizon) && config.prediction_horizon >= 0.0, "prediction_horizon",
+          "must be a number >= 0");
+  require(std::isfinite(config.prediction_dt) && config.prediction_dt > 0.0, "prediction_dt",
+          "must be a positive number");
+}
+
+std::vector<TrackedHuman> HumanTracker::update(double time, const Scan& full_scan,
+                                               const std::vector<HumanCircle>& humans, sim::Rng& rng) {
+  if (!std::isfinite(time)) throw std::invalid_argument("HumanTracker::update: time must be finite");
+  std::map<int, bool> seen_now;
+  for (int index = 0; index < static_cast<int>(humans.size()); ++index) {
+    const HumanCircle& human = humans[index];
+    if (!humanVisible(full_scan, human, index, config_.min_beams)) continue;
+
+    // The observation, with optional noise.
+    Vec2 observed = human.position;
+    if (config_.position_noise_stddev > 0.0) {
+      observed.x() += rng.normal(0.0, config_.position_noise_stddev);
+      observed.y() += rng.normal(0.0, config_.position_noise_stddev);
+    }
+
+    // A new track, or a finite difference against the last observation.
+    auto found = tracks_.find(human.id);
+    if (found == tracks_.end() || time - found->second.last_seen > config_.forget_time + kTimeTolerance) {
+      Track track;
+      track.position = observed;
+      track.radius = human.radius;
+      track.last_seen = time;
+      tracks_[human.id] = track;
+    } else {
+      Track& track = found->second;
+      const double dt = time - track.last_seen;
+      if (dt > 0.0) {
+        const Vec2 difference = (observed - track.position) / dt;
+        track.velocity = track.has_velocity
+                             ? Vec2(track.velocity + config_.velocity_smoothing * (difference - track.velocity))
+                             : difference;
+        track.has_velocity = true;
+        if (track.velocity.norm() > 1e-3) track.yaw = std::atan2(track.velocity.y(), track.velocity.x());
+      }
+      track.position = observed;
+      track.radius = human.radius;
+      track.last_seen = time;
+    }
+    seen_now[human.id] = true;
+  }
+
+  // Forget the tracks unseen for too long, report the others.
+  std::vector<TrackedHuman> out;
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    if (time - it->second.last_seen > config_.forget_time + kTimeTolerance) {
+      it = tracks_.erase(it);
+      continue;
+    }
+    out.push_back(report(it->first, it->second, time, seen_now.count(it->first) > 0));
+    ++it;
+  }
+  return out;
+}
+
+TrackedHuman HumanTracker::report(int id, const Track& track, double time, bool visible) const {
+  TrackedHuman h;
+  h.id = id;
+  h.position = track.position;
+  h.velocity = track.velocity;
+  h.radius = track.radius;
+  h.visible = visible;
+  h.time_since_seen = visible ? 0.0 : time - track.last_seen;
+  h.prediction_dt = config_.prediction_dt;
+  // Poses at now, now + dt, ... now + horizon, walked on from the last
+  // observation at the estimated velocity.
+  const int steps = static_cast<int>(std::floor(config_.prediction_horizon / config_.prediction_dt + 1e-9));
+  h.prediction.reserve(steps + 1);
+  for (int k = 0; k <= steps; ++k) {
+    const Vec2 p = track.position + track.velocity * (h.time_since_seen + k * config_.prediction_dt);
+    h.prediction.push_back(Pose2{p.x(), p.y(), track.yaw});
+  }
+  return h;
+}
+
+}  // namespace lookout::perception

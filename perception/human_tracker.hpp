@@ -1,0 +1,60 @@
+#pragma once
+// The visible-human tracker: which humans the full scan sees, and what the
+// planner may know about them. Identity is given (the simulator's index), but
+// position comes from the observation (optionally noisy) and velocity from
+// successive observations only, never from the simulator. A human out of
+// sight is kept for a while with its last estimate, then forgotten.
+
+#include <map>
+#include <vector>
+
+#include "perception/lidar.hpp"
+#include "perception/perception_result.hpp"
+#include "sim/rng.hpp"
+
+namespace lookout::perception {
+
+struct TrackerConfig {
+  int min_beams = 3;                   // full-scan rays that must hit a human for it to be visible
+  double forget_time = 2.0;            // s, a track unseen for longer is dropped
+  double position_noise_stddev = 0.0;  // m, Gaussian noise on each observed coordinate
+  double velocity_smoothing = 0.5;     // weight of the newest finite difference (1: no smoothing)
+  double prediction_horizon = 3.0;     // s, constant-velocity prediction for the planner
+  double prediction_dt = 0.1;          // s between predicted poses
+};
+
+// True when human `index` of the scanned list is inside the scan's field of
+// view and range (by its centre) and at least min_beams rays hit it.
+bool humanVisible(const Scan& full_scan, const HumanCircle& human, int index, int min_beams);
+
+class HumanTracker {
+ public:
+  // Throws sim::InputError (key "tracker.<field>") for a config it cannot use.
+  explicit HumanTracker(const TrackerConfig& config = {});
+
+  // One control step at `time`: `full_scan` was taken among `humans`
+  // (its hit_human indexes that list). Position noise, when configured, is
+  // drawn from rng for each visible human in list order, x then y. Returns the
+  // tracks, visible now or seen within forget_time, sorted by id.
+  std::vector<TrackedHuman> update(double time, const Scan& full_scan, const std::vector<HumanCircle>& humans,
+                                   sim::Rng& rng);
+
+  void reset() { tracks_.clear(); }
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  struct Track {
+    Vec2 position = Vec2::Zero();  // last observation
+    Vec2 velocity = Vec2::Zero();
+    double radius = 0.3;
+    double last_seen = 0.0;        // s
+    double yaw = 0.0;              // heading of the last non-zero velocity
+    bool has_velocity = false;     // two observations so far
+  };
+  TrackedHuman report(int id, const Track& track, double time, bool visible) const;
+
+  TrackerConfig config_;
+  std::map<int, Track> tracks_;  // by human id
+};
+
+}  // namespace lookout::perception

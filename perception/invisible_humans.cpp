@@ -1,0 +1,125 @@
+// Corners and Algorithm 1.
+//
+// The hidden side. V1 and V2 are the end points of two neighbouring rays, so
+// the robot O, V1 and V2 form a thin triangle. The corner's own ray, from O
+// through V1, crosses the line V1V2 at V1: beyond V1 it runs on the side of
+// V1V2 away from O, and that side, behind the surface at V1, is the one the
+// robot cannot see. Which side that is follows from the ray order: with
+// r1, r2 the ranges and theta1, theta2 the ray angles,
+//   cross(V2 - V1, O - V1) = r1 r2 sin(theta2 - theta1)   (O at the origin),
+// so the robot is on the right of V1 -> V2, and the hidden side on the left,
+// exactly when V1's ray comes after V2's (theta1 > theta2). This is robust
+// where the cross product itself is tiny. The paper's "H to the right of
+// V1V2" is the same rule for its ordering (V1 the lower ray index).
+
+#include "perception/invisible_humans.hpp"
+
+#include <cmath>
+
+#include "perception/lidar.hpp"
+#include "sim/input_error.hpp"
+
+namespace lookout::perception {
+
+namespace {
+
+void require(bool ok, const char* key, const char* rule) {
+  if (!ok) throw sim::InputError("", 0, std::string("invisible_humans.") + key, rule);
+}
+
+bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+InvisibleHumanDetector::InvisibleHumanDetector(const InvisibleHumanConfig& config) : config_(config) {
+  require(positiveFinite(config.front_half_angle) && config.front_half_angle <= sim::kPi, "front_half_angle",
+          "must be in (0, pi] radians");
+  require(positiveFinite(config.detection_radius), "detection_radius", "must be a positive number");
+  require(positiveFinite(config.gap_threshold), "gap_threshold", "must be a positive number");
+  require(positiveFinite(config.alpha), "alpha", "must be a positive number");
+  require(positiveFinite(config.human_radius), "human_radius", "must be a positive number");
+  require(std::isfinite(config.epsilon) && config.epsilon >= 0.0, "epsilon", "must be a number >= 0");
+  require(std::isfinite(config.walk_start) && config.walk_start >= 0.0, "walk_start", "must be a number >= 0");
+}
+
+bool hiddenInScan(const Scan& scan, const Vec2& p) {
+  const int ray = nearestRay(scan, bearingInScan(scan, p));
+  if (ray < 0) return true;
+  return (p - scan.sensor_pose.position()).norm() >= scan.ranges[ray];
+}
+
+std::vector<CornerPair> InvisibleHumanDetector::findCorners(const Scan& map_scan) const {
+  std::vector<CornerPair> corners;
+  const int n = static_cast<int>(map_scan.ranges.size());
+  const double c = std::cos(map_scan.sensor_pose.yaw);
+  const double s = std::sin(map_scan.sensor_pose.yaw);
+  for (int i = 0; i + 1 < n; ++i) {
+    // Both rays in the front half.
+    if (std::abs(map_scan.angle(i)) >= config_.front_half_angle ||
+        std::abs(map_scan.angle(i + 1)) >= config_.front_half_angle) {
+      continue;
+    }
+    // A gap between their end points.
+    const Vec2 a = map_scan.endPoint(i);
+    const Vec2 b = map_scan.endPoint(i + 1);
+    const Vec2 gap = b - a;
+    bool is_gap = gap.norm() > config_.gap_threshold;
+    if (config_.code_gap_test) {
+      const double gx = c * gap.x() + s * gap.y();  // in the sensor frame
+      const double gy = -s * gap.x() + c * gap.y();
+      is_gap = gap.norm() > 0.15 && (std::abs(gx) >= config_.gap_threshold || std::abs(gy) >= config_.gap_threshold);
+    }
+    if (!is_gap) continue;
+    // V1 is the nearer end, and must lie within the detection radius.
+    const int near = map_scan.ranges[i] <= map_scan.ranges[i + 1] ? i : i + 1;
+    const int far = near == i ? i + 1 : i;
+    if (map_scan.ranges[near] > config_.detection_radius) continue;
+    corners.push_back(CornerPair{map_scan.endPoint(near), map_scan.endPoint(far), near, far});
+  }
+  return corners;
+}
+
+std::optional<InvisibleHuman> InvisibleHumanDetector::locate(const CornerPair& corner, const Scan& map_scan,
+                                                             const sim::DistanceField& field) const {
+  const Vec2 v1v2 = corner.v2 - corner.v1;
+  const double length = v1v2.norm();
+  if (!(length > 0.0) || !std::isfinite(length)) return std::nullopt;
+  const Vec2 u = v1v2 / length;
+  // The hidden side (see the top of this file).
+  const bool hidden_left = corner.ray > corner.far_ray;
+  const Vec2 normal = hidden_left ? Vec2(-u.y(), u.x()) : Vec2(u.y(), -u.x());
+  const double d = config_.human_radius + config_.epsilon;
+  const Vec2 robot = map_scan.sensor_pose.position();
+
+  // Walk P from V1 towards V2: H is P moved d onto the hidden side, accepted
+  // once it is hidden and its whole disc is clear of the map.
+  for (int k = 0;; ++k) {
+    const double along = config_.walk_start + k * config_.alpha;
+    if (along > length) return std::nullopt;  // past V2
+    const Vec2 p = corner.v1 + along * u;
+    if ((p - robot).norm() > map_scan.range_max) return std::nullopt;  // past the scan range
+    const Vec2 h = p + d * normal;
+    const bool visible = !hiddenInScan(map_scan, h);
+    const bool overlaps_map = field.clearance(h) < config_.human_radius;
+    if (visible || overlaps_map) continue;
+    InvisibleHuman human;
+    human.position = h;
+    human.yaw = std::atan2(robot.y() - h.y(), robot.x() - h.x());
+    human.radius = config_.human_radius;
+    return human;
+  }
+}
+
+void InvisibleHumanDetector::detect(const Scan& map_scan, const sim::DistanceField& field,
+                                    PerceptionResult& result) const {
+  result.corners = findCorners(map_scan);
+  result.invisible_humans.clear();
+  for (int i = 0; i < static_cast<int>(result.corners.size()); ++i) {
+    if (auto human = locate(result.corners[i], map_scan, field)) {
+      human->corner = i;
+      result.invisible_humans.push_back(*human);
+    }
+  }
+}
+
+}  // namespace lookout::perception

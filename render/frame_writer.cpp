@@ -1,0 +1,49 @@
+// Numbered PNG frames (see frame_writer.hpp).
+
+#include "render/frame_writer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <system_error>
+
+#include "render/png_io.hpp"
+#include "sim/input_error.hpp"
+
+namespace lookout::render {
+
+namespace fs = std::filesystem;
+
+FrameWriter::FrameWriter(const std::string& dir) : dir_(dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw sim::InputError(dir, 0, "--frames", "the folder cannot be created: " + error.message());
+  }
+  // Stale frames of a longer earlier run would otherwise trail this one.
+  static const std::regex frame_name(R"(frame_\d{5,}\.png)");
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), frame_name)) {
+      fs::remove(entry.path(), error);
+    }
+  }
+  const fs::path probe = fs::path(dir) / ".lookout_write_test";
+  if (!std::ofstream(probe).good()) throw sim::InputError(dir, 0, "--frames", "the folder is not writable");
+  fs::remove(probe, error);
+}
+
+std::string FrameWriter::frameName(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", index);
+  return name;
+}
+
+std::string FrameWriter::write(const Image& frame) {
+  const std::string path = (fs::path(dir_) / frameName(count_)).string();
+  writePng(path, frame);
+  ++count_;
+  return path;
+}
+
+}  // namespace lookout::render

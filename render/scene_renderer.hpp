@@ -1,0 +1,60 @@
+#pragma once
+// Draws one recorded step of an episode into an image: map, walls, the
+// robot's trail and plans, humans real and invisible, the map-scan contour,
+// the passage, and the text overlay. Owns its GL context; what does not
+// change in an episode (the map texture, the wall triangles, and with a fit
+// camera the whole background) is prepared once in the constructor.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/gl_context.hpp"
+#include "render/image.hpp"
+#include "render/scene_style.hpp"
+#include "scenarios/episode_observer.hpp"
+
+namespace lookout::render {
+
+class Font;
+class MapLayer;
+
+// The world box the fit camera shows: the map, the walls, start and goal.
+WorldBox sceneBox(const scenarios::EpisodeInfo& info);
+
+class SceneRenderer {
+ public:
+  // Takes the image size, frame camera and antialiasing from info.render.
+  // Throws sim::InputError on a camera name other than "fit" or "follow" or
+  // a size that is not positive; std::runtime_error when OSMesa or the font
+  // fails.
+  explicit SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyle& style = SceneStyle{},
+                         Antialiasing antialiasing = Antialiasing::Auto);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // trail: the robot's positions so far, oldest first. The image stays valid
+  // until the next call.
+  const Image& render(const scenarios::StepRecord& record, const std::vector<sim::Vec2>& trail);
+
+  // The camera used for this record's frame.
+  Camera cameraFor(const scenarios::StepRecord& record) const;
+  const GlContext& context() const { return *context_; }
+
+ private:
+  void drawBackground(const Camera& camera);
+
+  scenarios::EpisodeInfo info_;  // grid pointer not used after construction
+  SceneStyle style_;
+  bool follow_ = false;
+  Camera fit_camera_;
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<MapLayer> map_;
+  std::unique_ptr<Font> font_;
+  std::vector<std::vector<sim::Vec2>> wall_triangles_;
+  Image image_;
+};
+
+}  // namespace lookout::render

@@ -1,0 +1,14 @@
+#pragma once
+// The read-back half of supersampling: average each k x k block of a buffer
+// drawn at k times the size into one pixel (a box filter), flipping GL's
+// bottom-up rows into the image's top-down order on the way.
+
+#include "render/image.hpp"
+
+namespace lookout::render {
+
+// src: (width x height) RGBA bytes, bottom row first; width and height are
+// multiples of k. out must already be (width / k) x (height / k).
+void boxDownsampleFlip(const unsigned char* src, int width, int height, int k, Image& out);
+
+}  // namespace lookout::render

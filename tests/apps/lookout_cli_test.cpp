@@ -1,0 +1,131 @@
+// The `lookout` command line as a user meets it: exit codes, files written,
+// messages that name the file and line.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result lookout(const std::string& arguments) {
+  const std::string command = std::string(LOOKOUT_BINARY_DIR) + "/lookout " + arguments + " 2>&1";
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+class TempFolder {
+ public:
+  TempFolder() : path_(fs::temp_directory_path() / ("lookout_cli_" + std::to_string(::getpid()) + "_" +
+                                                    std::to_string(counter_++))) {
+    fs::create_directories(path_);
+  }
+  ~TempFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  fs::path path_;
+};
+
+TEST(LookoutCli, HelpListsTheCommands) {
+  const Result r = lookout("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* command : {"run", "validate", "detect"}) {
+    EXPECT_NE(r.output.find(command), std::string::npos) << command;
+  }
+}
+
+TEST(LookoutCli, RunWritesSummaryAndLogWithEveryField) {
+  TempFolder out;
+  const Result r = lookout("run scenarios/library/door.yaml --quiet --out " + out.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, "");  // --quiet prints nothing
+  std::ifstream summary_file(out.path() / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  for (const char* key :
+       {"reached_goal", "time_to_goal_s", "path_length_m", "min_human_distance_m", "min_human_clearance_m",
+        "humans", "collisions_human", "collisions_static", "mean_speed", "max_speed",
+        "time_fraction_clearance_under_0_45m", "time_fraction_clearance_under_1_2m", "steps", "sim_time_s",
+        "wall_time_s", "planner_failures", "planner_ms_median", "planner_ms_p99"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_TRUE(summary["reached_goal"].get<bool>());
+  EXPECT_EQ(summary["humans"][0]["name"], "crossing");
+
+  std::ifstream log(out.path() / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("time,x,y,yaw,v,w,", 0), 0u) << header;
+  EXPECT_NE(header.find("h0_x,h0_y,h0_vx,h0_vy,h0_active"), std::string::npos) << header;
+  int rows = 0;
+  for (std::string line; std::getline(log, line);) ++rows;
+  EXPECT_EQ(rows, summary["steps"].get<int>());
+  EXPECT_FALSE(fs::exists(out.path() / "log.csv.part"));
+}
+
+TEST(LookoutCli, RunPrintsOneLineSummary) {
+  TempFolder out;
+  const Result r = lookout("run scenarios/library/door.yaml --out " + out.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("door [simple, seed 1]: reached the goal"), std::string::npos) << r.output;
+}
+
+TEST(LookoutCli, MalformedScenarioExitsTwoWithFileAndLine) {
+  TempFolder dir;
+  const fs::path bad = dir.path() / "bad.yaml";
+  std::ofstream(bad) << "map:\n  resolution: 0.05\n  walls:\n    - box: {center: [0, 0], size: [1, 1]}\n"
+                        "robot:\n  start: [3, 3, 0]\n  goal: [4, 4]\n  speed: 2\n";
+  for (const char* command : {"validate ", "run "}) {
+    const Result r = lookout(std::string(command) + bad.string() + " --out " + (dir.path() / "out").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    // "speed" is on line 8 under robot:
+    EXPECT_NE(r.output.find(bad.string() + ":8: robot.speed: unknown key"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "summary.json"));
+}
+
+TEST(LookoutCli, ValidateAcceptsTheBuiltInScenarios) {
+  for (const char* name : {"door", "corridor"}) {
+    const Result r = lookout(std::string("validate scenarios/library/") + name + ".yaml");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(": ok"), std::string::npos) << r.output;
+  }
+}
+
+TEST(LookoutCli, UnknownPlannerIsBadInput) {
+  TempFolder out;
+  const Result r = lookout("run scenarios/library/door.yaml --planner teleport --out " + out.path().string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("simple"), std::string::npos) << r.output;  // lists the known profiles
+}
+
+TEST(LookoutCli, UnknownOptionIsBadInput) {
+  const Result r = lookout("run scenarios/library/door.yaml --sed 3");
+  EXPECT_EQ(r.code, 2) << r.output;
+}
+
+}  // namespace

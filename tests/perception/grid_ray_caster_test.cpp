@@ -1,0 +1,162 @@
+// The grid caster: exact ranges in a room worked out on paper, no leak through
+// one-pixel diagonal walls, jumps that change nothing, and agreement with
+// Box2D's own ray cast on a shared floor plan.
+
+#include "perception/grid_ray_caster.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/distance_field.hpp"
+#include "sim/geometry.hpp"
+#include "sim/rng.hpp"
+#include "sim/ros_map.hpp"
+#include "sim/world.hpp"
+#include "test_worlds.hpp"
+
+namespace lookout::perception {
+namespace {
+
+using sim::Vec2;
+using test_worlds::kCell;
+
+Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+TEST(GridRayCasterTest, RangesInARoomEqualTheDistanceToTheWallFace) {
+  // 6 x 4 m room with a one-cell border: the free interior is
+  // [0.1, 5.9] x [0.1, 3.9]. From (2.0, 1.5):
+  //   +x: 5.9 - 2.0 = 3.9      -x: 2.0 - 0.1 = 1.9
+  //   +y: 3.9 - 1.5 = 2.4      -y: 1.5 - 0.1 = 1.4
+  //   45 deg: the top face first, 2.4 / sin 45 = 3.394113 (the right face is 3.9 * sqrt 2 away)
+  //   30 deg: the right face first, 3.9 / cos 30 = 4.503332 (the top face: 2.4 / sin 30 = 4.8)
+  const GridRayCaster caster(test_worlds::walledGrid(6.0, 4.0));
+  const Vec2 from(2.0, 1.5);
+  struct Case {
+    double angle_deg;
+    double range;
+  };
+  for (const Case c : {Case{0, 3.9}, Case{180, 1.9}, Case{90, 2.4}, Case{-90, 1.4},
+                       Case{45, 2.4 / std::sin(sim::kPi / 4)}, Case{30, 3.9 / std::cos(sim::kPi / 6)}}) {
+    const Vec2 d = unit(c.angle_deg * sim::kPi / 180.0);
+    EXPECT_NEAR(caster.cast(from, d, 10.0), c.range, 1e-9) << c.angle_deg << " deg";
+    EXPECT_NEAR(caster.castCellByCell(from, d, 10.0), c.range, 1e-9) << c.angle_deg << " deg";
+  }
+  // Capped at the range: the +x wall is 3.9 m away.
+  EXPECT_EQ(caster.cast(from, unit(0.0), 2.0), 2.0);
+}
+
+TEST(GridRayCasterTest, StartInAWallOrOutsideTheGridReadsZero) {
+  const GridRayCaster caster(test_worlds::walledGrid(6.0, 4.0));
+  EXPECT_EQ(caster.cast(Vec2(0.05, 2.0), unit(0.0), 10.0), 0.0);  // in the left border cell
+  EXPECT_EQ(caster.cast(Vec2(-1.0, 2.0), unit(0.0), 10.0), 0.0);  // outside the grid
+}
+
+TEST(GridRayCasterTest, CellsOutsideTheGridBlock) {
+  // A grid with no walls at all, 2 m wide: from x = 0.5 a ray along +x leaves
+  // the grid at x = 2.0, 1.5 m away.
+  const GridRayCaster caster(sim::OccupancyGrid(20, 20, kCell, Vec2::Zero()));
+  EXPECT_NEAR(caster.cast(Vec2(0.5, 1.0), unit(0.0), 10.0), 1.5, 1e-9);
+}
+
+TEST(GridRayCasterTest, RayThroughALatticeCornerBetweenTwoDiagonalCellsIsStopped) {
+  // 1 m cells; cells (0, 0) and (1, 1) blocked, (1, 0) and (0, 1) free: a
+  // one-pixel diagonal wall. From (1.5, 0.5) towards (-1, 1) the ray passes
+  // exactly through the corner point (1, 1) that all four cells share, after
+  // 0.5 * sqrt 2 = 0.707107 m, and must stop there instead of slipping into (0, 1).
+  sim::OccupancyGrid grid(4, 4, 1.0, Vec2::Zero());
+  grid.set(0, 0, sim::Cell::Occupied);
+  grid.set(1, 1, sim::Cell::Occupied);
+  const GridRayCaster caster(grid);
+  const Vec2 d = Vec2(-1.0, 1.0).normalized();
+  EXPECT_NEAR(caster.cast(Vec2(1.5, 0.5), d, 10.0), 0.5 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(caster.castCellByCell(Vec2(1.5, 0.5), d, 10.0), 0.5 * std::sqrt(2.0), 1e-12);
+}
+
+TEST(GridRayCasterTest, OnePixelDiagonalWallNeverLeaks) {
+  // A staircase of single cells (i, i) across a 60 x 60 grid splits it in two.
+  // In cell (i, i) the difference y - x (cell units) is within (-1, 1), so a
+  // ray from below the wall that ends with y - x >= 1 went through it.
+  sim::OccupancyGrid grid(60, 60, kCell, Vec2::Zero());
+  for (int i = 0; i < 60; ++i) grid.set(i, i, sim::Cell::Occupied);
+  const GridRayCaster caster(grid);
+  sim::Rng rng(3);
+  for (int k = 0; k < 20000; ++k) {
+    const double x = rng.uniform(0.5, 5.5);
+    const double y = rng.uniform(0.0, x - 0.2);  // below the staircase
+    const Vec2 from(x, y);
+    if (grid.blockedAt(from)) continue;
+    const Vec2 d = unit(rng.uniform(-sim::kPi, sim::kPi));
+    const Vec2 end = from + caster.cast(from, d, 20.0) * d;
+    ASSERT_LT((end.y() - end.x()) / kCell, 1.0) << "leak from (" << x << ", " << y << ")";
+  }
+}
+
+TEST(GridRayCasterTest, FreeSpanIsTheChebyshevDistanceToTheNearestBlockedCell) {
+  // 21 x 21 free grid, one blocked cell at (10, 10); outside the grid counts
+  // as blocked. Cell (10, 13): 3 to the blocked cell, 8 to the top edge -> 3.
+  // Cell (12, 11): max(2, 1) = 2. Cell (0, 7): 1 to the outside. Cell (10, 10): 0.
+  sim::OccupancyGrid grid(21, 21, kCell, Vec2::Zero());
+  grid.set(10, 10, sim::Cell::Occupied);
+  const GridRayCaster caster(grid);
+  EXPECT_EQ(caster.freeSpan(10, 13), 3);
+  EXPECT_EQ(caster.freeSpan(12, 11), 2);
+  EXPECT_EQ(caster.freeSpan(0, 7), 1);
+  EXPECT_EQ(caster.freeSpan(10, 10), 0);
+  EXPECT_EQ(caster.freeSpan(4, 4), 5);  // 6 to (10, 10), 5 to the outside past cell 0
+}
+
+TEST(GridRayCasterTest, JumpsGiveExactlyTheCellByCellRangesOnTheSharedMaps) {
+  const auto maps = test_worlds::sharedMapPaths();
+  if (maps.empty()) GTEST_SKIP() << "no shared maps in " << LOOKOUT_SHARED_DIR;
+  for (const auto& path : maps) {
+    const sim::OccupancyGrid grid = sim::loadRosMap(path);
+    const GridRayCaster caster(grid);
+    sim::Rng rng(11);
+    int cast_rays = 0;
+    while (cast_rays < 3000) {
+      const Vec2 from(rng.uniform(0.0, grid.widthMeters()), rng.uniform(0.0, grid.heightMeters()));
+      if (grid.blockedAt(from)) continue;
+      const Vec2 d = unit(rng.uniform(-sim::kPi, sim::kPi));
+      ASSERT_NEAR(caster.cast(from, d, 7.0), caster.castCellByCell(from, d, 7.0), 1e-9) << path;
+      ++cast_rays;
+    }
+  }
+}
+
+TEST(GridRayCasterTest, AgreesWithBox2DRayCastToWithinOneCell) {
+  // Box2D's world holds the same blocked cells as merged boxes; it has no
+  // cells outside the grid, so where Box2D sees nothing the grid caster must
+  // read the full range or stop at the grid's edge.
+  const auto maps = test_worlds::sharedMapPaths();
+  if (maps.empty()) GTEST_SKIP() << "no shared maps in " << LOOKOUT_SHARED_DIR;
+  const sim::OccupancyGrid grid = sim::loadRosMap(maps.back());
+  const sim::DistanceField field(grid);
+  const sim::World world(sim::WorldConfig{}, grid, {});
+  const GridRayCaster caster(grid);
+  const double range = 7.0;
+  const double cell = grid.resolution();
+  sim::Rng rng(5);
+  int hits = 0;
+  for (int origins = 0; origins < 100;) {
+    const Vec2 from(rng.uniform(0.0, grid.widthMeters()), rng.uniform(0.0, grid.heightMeters()));
+    if (field.clearance(from) < 2.0 * cell) continue;
+    ++origins;
+    for (int k = 0; k < 90; ++k) {
+      const Vec2 d = unit(k * 4.0 * sim::kPi / 180.0 + 0.01);
+      const double mine = caster.cast(from, d, range);
+      const auto fraction = world.rayCastStatic(from, from + range * d);
+      if (fraction) {
+        ++hits;
+        ASSERT_NEAR(mine, *fraction * range, cell) << "from (" << from.x() << ", " << from.y() << ")";
+      } else if (mine < range) {
+        const sim::CellIndex beyond = grid.cellOf(from + (mine + 1e-6) * d);
+        ASSERT_FALSE(grid.inBounds(beyond.x(), beyond.y())) << "grid hit that Box2D misses";
+      }
+    }
+  }
+  EXPECT_GT(hits, 4000);  // most of the 9000 rays meet a wall within 7 m
+}
+
+}  // namespace
+}  // namespace lookout::perception

@@ -1,0 +1,67 @@
+// The inflated grid's traversability threshold and wall cost, on a 10 x 10
+// grid of 0.1 m cells (1 m square) with one obstacle cell at (5, 5), the square
+// [0.5, 0.6] x [0.5, 0.6].
+
+#include "planner/inflated_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/planner/planner_test_maps.hpp"
+
+namespace lookout::planner {
+namespace {
+
+sim::OccupancyGrid oneObstacle() {
+  sim::OccupancyGrid grid = testing::freeGrid(10, 10, 0.1);
+  grid.set(5, 5, sim::Cell::Occupied);
+  return grid;
+}
+
+TEST(InflatedGridTest, ThresholdIsTheRadiusWithTheDiagonalMargin) {
+  // Radius 0.1: safe clearance sqrt(0.1^2 + 0.1^2 / 2) = 0.12247 m.
+  const sim::DistanceField field(oneObstacle());
+  const InflatedGrid grid(field, {0.1, 1.0, 2.0});
+  EXPECT_NEAR(grid.safeClearance(), std::sqrt(0.015), 1e-12);
+  EXPECT_FALSE(grid.traversable(5, 5));  // the obstacle
+  EXPECT_FALSE(grid.traversable(5, 6));  // centre (0.55, 0.65): 0.05 m off
+  EXPECT_FALSE(grid.traversable(6, 6));  // centre (0.65, 0.65): 0.0707 m off
+  EXPECT_TRUE(grid.traversable(5, 7));   // centre (0.55, 0.75): 0.15 m
+  EXPECT_TRUE(grid.traversable(7, 6));   // centre (0.75, 0.65): hypot(0.15, 0.05) = 0.158 m
+  // The edge counts as a wall: column 0's centres are 0.05 m from it, column 1's 0.15 m.
+  EXPECT_FALSE(grid.traversable(0, 2));
+  EXPECT_TRUE(grid.traversable(1, 2));
+  EXPECT_FALSE(grid.traversable(-1, 2));
+  EXPECT_FALSE(grid.traversable(2, 10));
+}
+
+TEST(InflatedGridTest, CostFactorRisesLinearlyTowardsTheWalls) {
+  // Cell (5, 7): clearance 0.15 (the obstacle; the edges are 0.25 m and more
+  // away). Factor 1 + 2 * (1.0 - 0.15) / 1.0 = 2.7.
+  const sim::DistanceField field(oneObstacle());
+  const InflatedGrid grid(field, {0.1, 1.0, 2.0});
+  EXPECT_NEAR(grid.costFactor(grid.index(5, 7)), 2.7, 1e-6);
+  EXPECT_DOUBLE_EQ(grid.costFactorFor(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(grid.costFactorFor(3.0), 1.0);
+  EXPECT_DOUBLE_EQ(grid.costFactorFor(0.0), 3.0);
+  // Weight 0: no wall cost at all.
+  const InflatedGrid flat(field, {0.1, 1.0, 0.0});
+  EXPECT_DOUBLE_EQ(flat.costFactor(flat.index(5, 7)), 1.0);
+}
+
+TEST(InflatedGridTest, SegmentCostAndSafety) {
+  // Along y = 0.25 from x = 0.2 to 0.4 (no obstacle nearer than the bottom
+  // edge, 0.25 m): factor 1 + 2 * 0.75 = 2.5 over 0.2 m = 0.5.
+  const sim::DistanceField field(oneObstacle());
+  const InflatedGrid grid(field, {0.1, 1.0, 2.0});
+  EXPECT_NEAR(grid.segmentCost({0.2, 0.25}, {0.4, 0.25}), 0.5, 1e-12);
+  // Past the obstacle at 0.2 m: safe. Through it: not.
+  EXPECT_TRUE(grid.segmentIsSafe({0.2, 0.8}, {0.8, 0.8}));
+  EXPECT_FALSE(grid.segmentIsSafe({0.2, 0.55}, {0.8, 0.55}));
+  // Grazing it: at y = 0.7 the centre line passes 0.1 m from the square, under 0.1225.
+  EXPECT_FALSE(grid.segmentIsSafe({0.2, 0.7}, {0.8, 0.7}));
+}
+
+}  // namespace
+}  // namespace lookout::planner

@@ -1,0 +1,270 @@
+// The simple follower: pure pursuit values worked by hand, the limits, turn in
+// place, the goal ramp, the human-ahead slow-down and stop, and a closed loop
+// along an L-shaped path.
+
+#include "planner/simple_follower.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/polyline.hpp"
+
+namespace lookout::planner {
+namespace {
+
+// Defaults: lookahead 0.8, max_forward 0.7, max_turn 1.2, turn in place beyond
+// 60 degrees, goal_decel 0.25, slow 2.0 / stop 0.8 m surface to surface,
+// corridor half-width robot radius 0.34 + margin 0.1 (+ the human's 0.3).
+
+LocalPlannerInput inputAt(const Pose2& pose, const std::vector<Vec2>* path) {
+  LocalPlannerInput input;
+  input.robot.pose = pose;
+  input.robot.radius = 0.34;
+  input.global_path = path;
+  if (path != nullptr && !path->empty())
+    input.goal = Pose2{path->back().x(), path->back().y(), 0.0};
+  return input;
+}
+
+PlannedHuman humanAt(double x, double y) {
+  PlannedHuman human;
+  human.id = 1;
+  human.position = Vec2(x, y);
+  human.radius = 0.3;
+  return human;
+}
+
+const std::vector<Vec2>& straightPath() {  // (0, 0) to (10, 0), every 0.1 m
+  static const std::vector<Vec2> path = resamplePolyline({{0.0, 0.0}, {10.0, 0.0}}, 0.1);
+  return path;
+}
+
+TEST(SimpleFollowerTest, OnTheLineItDrivesStraightAtFullSpeed) {
+  // Carrot (0.8, 0) dead ahead; the goal ramp sqrt(2 * 0.25 * 10) = 2.24 does not bind.
+  SimpleFollower follower;
+  const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &straightPath()));
+  EXPECT_TRUE(out.ok);
+  EXPECT_EQ(out.mode, "normal");
+  EXPECT_DOUBLE_EQ(out.command.v, 0.7);
+  EXPECT_DOUBLE_EQ(out.command.w, 0.0);
+  // The plan: the command held for 2 s, every 0.1 s: 21 poses, 1.4 m ahead at the end.
+  ASSERT_EQ(out.trajectory.size(), 21u);
+  EXPECT_NEAR(out.trajectory.back().t, 2.0, 1e-12);
+  EXPECT_NEAR(out.trajectory.back().pose.x, 1.4, 1e-12);
+  EXPECT_NEAR(out.trajectory.back().pose.y, 0.0, 1e-12);
+}
+
+TEST(SimpleFollowerTest, OffsetPathGivesThePurePursuitArc) {
+  // Path along y = 0.4, robot at the origin facing +x: projection (0, 0.4),
+  // carrot (0.8, 0.4). Heading error atan2(0.4, 0.8), distance L = sqrt(0.8),
+  // curvature 2 sin(alpha) / L = 2 * (0.4 / L) / L = 0.8 / 0.8 = 1.0 1/m,
+  // so w = 0.7 * 1.0 = 0.7 rad/s.
+  const std::vector<Vec2> path = resamplePolyline({{0.0, 0.4}, {10.0, 0.4}}, 0.1);
+  SimpleFollower follower;
+  const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &path));
+  EXPECT_NEAR(out.command.v, 0.7, 1e-12);
+  EXPECT_NEAR(out.command.w, 0.7, 1e-12);
+}
+
+TEST(SimpleFollowerTest, TightArcIsSlowedToTheTurnLimit) {
+  // Path (0, 0) -> (0.3, 0.3), shorter than the lookahead: the carrot is its
+  // end, 45 degrees off, L = 0.3 sqrt2 = 0.4243. Curvature 2 sin45 / L = 3.333.
+  // The goal ramp allows sqrt(2 * 0.25 * 0.4243) = 0.46 m/s, which would turn at
+  // 1.54 rad/s > 1.2: v = 1.2 / 3.333 = 0.36 m/s, w = 1.2 rad/s.
+  const std::vector<Vec2> path{{0.0, 0.0}, {0.3, 0.3}};
+  SimpleFollower follower;
+  const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &path));
+  EXPECT_NEAR(out.command.v, 0.36, 1e-12);
+  EXPECT_NEAR(out.command.w, 1.2, 1e-12);
+}
+
+TEST(SimpleFollowerTest, NinetyDegreesOffTurnsInPlace) {
+  // Facing -y with the carrot at (0.8, 0): 90 degrees to the left. Turn in
+  // place at 2.0 * pi/2 = 3.14 rad/s, clipped to 1.2.
+  SimpleFollower follower;
+  const LocalPlannerOutput left =
+      follower.plan(inputAt({0.0, 0.0, -sim::kPi / 2}, &straightPath()));
+  EXPECT_EQ(left.command.v, 0.0);
+  EXPECT_DOUBLE_EQ(left.command.w, 1.2);
+  // Facing +y: 90 degrees to the right.
+  const LocalPlannerOutput right =
+      follower.plan(inputAt({0.0, 0.0, sim::kPi / 2}, &straightPath()));
+  EXPECT_EQ(right.command.v, 0.0);
+  EXPECT_DOUBLE_EQ(right.command.w, -1.2);
+  // 50 degrees off is under the 60-degree threshold: it drives on an arc.
+  const LocalPlannerOutput arc =
+      follower.plan(inputAt({0.0, 0.0, -50.0 * sim::kPi / 180.0}, &straightPath()));
+  EXPECT_GT(arc.command.v, 0.0);
+  EXPECT_GT(arc.command.w, 0.0);
+}
+
+TEST(SimpleFollowerTest, SlowsDownTowardsTheGoalAndStopsThere) {
+  // 0.5 m before the end: v = sqrt(2 * 0.25 * 0.5) = 0.5 m/s.
+  SimpleFollower follower;
+  const LocalPlannerOutput near = follower.plan(inputAt({9.5, 0.0, 0.0}, &straightPath()));
+  EXPECT_NEAR(near.command.v, 0.5, 1e-12);
+  // Within the 0.1 m tolerance: a stop, and that is a success.
+  const LocalPlannerOutput there = follower.plan(inputAt({9.95, 0.0, 0.0}, &straightPath()));
+  EXPECT_TRUE(there.ok);
+  EXPECT_EQ(there.command.v, 0.0);
+  EXPECT_EQ(there.command.w, 0.0);
+  ASSERT_EQ(there.trajectory.size(), 21u);
+  EXPECT_NEAR(there.trajectory.back().pose.x, 9.95, 1e-12);
+}
+
+TEST(SimpleFollowerTest, HumanAheadSlowsThenStopsTheRobot) {
+  // Gap surface to surface = centre distance - 0.34 - 0.3.
+  // Gap 1.0 m (human at x = 1.64): v = 0.7 * (1.0 - 0.8) / (2.0 - 0.8) = 0.1167.
+  // Gap 0.5 m (x = 1.14): under the stop distance, v = 0.
+  SimpleFollower follower;
+  LocalPlannerInput input = inputAt({0.0, 0.0, 0.0}, &straightPath());
+  const double free_v = follower.plan(input).command.v;
+
+  input.humans = {humanAt(1.64, 0.0)};
+  const LocalPlannerOutput slowed = follower.plan(input);
+  EXPECT_NEAR(slowed.command.v, 0.7 / 6.0, 1e-12);
+  EXPECT_LT(slowed.command.v, free_v);
+
+  input.humans = {humanAt(1.14, 0.0)};
+  const LocalPlannerOutput stopped = follower.plan(input);
+  EXPECT_EQ(stopped.command.v, 0.0);
+  EXPECT_EQ(stopped.command.w, 0.0);
+  EXPECT_TRUE(stopped.ok);
+
+  // Two humans ahead: the nearer decides.
+  input.humans = {humanAt(1.64, 0.0), humanAt(1.14, 0.0)};
+  EXPECT_EQ(follower.plan(input).command.v, 0.0);
+}
+
+TEST(SimpleFollowerTest, HumanBesideOrBehindDoesNotSlowTheRobot) {
+  // The corridor's half-width for a 0.3 m human is 0.34 + 0.1 + 0.3 = 0.74 m.
+  SimpleFollower follower;
+  LocalPlannerInput input = inputAt({0.0, 0.0, 0.0}, &straightPath());
+
+  input.humans = {humanAt(1.5, 0.9)};  // 0.9 m to the side: outside
+  EXPECT_DOUBLE_EQ(follower.plan(input).command.v, 0.7);
+  input.humans = {humanAt(-1.0, 0.0)};  // behind
+  EXPECT_DOUBLE_EQ(follower.plan(input).command.v, 0.7);
+
+  // 0.7 m to the side is inside: gap = sqrt(1.5^2 + 0.7^2) - 0.64 = 1.0153 m,
+  // v = 0.7 * (1.0153 - 0.8) / 1.2 = 0.1256 m/s.
+  input.humans = {humanAt(1.5, 0.7)};
+  EXPECT_NEAR(follower.plan(input).command.v, 0.7 * (std::hypot(1.5, 0.7) - 0.64 - 0.8) / 1.2,
+              1e-12);
+}
+
+TEST(SimpleFollowerTest, CommandsStayWithinTheLimitsEverywhere) {
+  // A sweep of poses round an L-shaped path, with and without a human near it.
+  const std::vector<Vec2> path = resamplePolyline({{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}}, 0.1);
+  SimpleFollower follower;
+  int checked = 0;
+  for (double x = -1.0; x <= 5.0; x += 0.5) {
+    for (double y = -1.0; y <= 5.0; y += 0.5) {
+      for (int k = -8; k < 8; ++k) {
+        LocalPlannerInput input = inputAt({x, y, k * sim::kPi / 8}, &path);
+        if ((x + y) > 3.0) input.humans = {humanAt(x + 1.2, y)};
+        const LocalPlannerOutput out = follower.plan(input);
+        ASSERT_TRUE(std::isfinite(out.command.v) && std::isfinite(out.command.w));
+        EXPECT_GE(out.command.v, 0.0);
+        EXPECT_LE(out.command.v, 0.7);
+        EXPECT_LE(std::abs(out.command.w), 1.2);
+        EXPECT_EQ(out.trajectory.size(), 21u);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 13 * 13 * 16);
+}
+
+TEST(SimpleFollowerTest, MissingPathOrBadPoseGivesAStopNotANaN) {
+  SimpleFollower follower;
+  const LocalPlannerOutput no_path = follower.plan(inputAt({1.0, 2.0, 0.0}, nullptr));
+  EXPECT_FALSE(no_path.ok);
+  EXPECT_EQ(no_path.command.v, 0.0);
+  EXPECT_EQ(no_path.command.w, 0.0);
+  ASSERT_EQ(no_path.trajectory.size(), 21u);  // standing at (1, 2) throughout
+  EXPECT_EQ(no_path.trajectory.back().pose.x, 1.0);
+
+  const std::vector<Vec2> empty;
+  EXPECT_FALSE(follower.plan(inputAt({0.0, 0.0, 0.0}, &empty)).ok);
+
+  const std::vector<Vec2> bad{{0.0, 0.0}, {std::nan(""), 1.0}};
+  const LocalPlannerOutput bad_path = follower.plan(inputAt({0.0, 0.0, 0.0}, &bad));
+  EXPECT_FALSE(bad_path.ok);
+  EXPECT_EQ(bad_path.command.v, 0.0);
+
+  const LocalPlannerOutput bad_pose =
+      follower.plan(inputAt({std::nan(""), 0.0, 0.0}, &straightPath()));
+  EXPECT_FALSE(bad_pose.ok);
+  EXPECT_EQ(bad_pose.command.v, 0.0);
+  EXPECT_EQ(bad_pose.command.w, 0.0);
+  EXPECT_TRUE(bad_pose.trajectory.empty());
+}
+
+// Drives the follower's commands kinematically (x += v cos(yaw) dt, ...) at
+// 10 Hz, integrated in 10 sub-steps, and returns the number of control steps
+// it took to come to rest at the goal (or max_steps).
+struct LoopResult {
+  int steps = 0;
+  Pose2 final_pose;
+  double max_path_distance = 0.0;
+  bool first_was_turn_in_place = false;
+};
+
+LoopResult driveClosedLoop(const std::vector<Vec2>& path, Pose2 pose, int max_steps) {
+  SimpleFollower follower;
+  LoopResult result;
+  const double dt = 0.1;
+  for (result.steps = 0; result.steps < max_steps; ++result.steps) {
+    const LocalPlannerOutput out = follower.plan(inputAt(pose, &path));
+    EXPECT_TRUE(out.ok);
+    EXPECT_LE(out.command.v, 0.7);
+    EXPECT_LE(std::abs(out.command.w), 1.2);
+    if (result.steps == 0)
+      result.first_was_turn_in_place = out.command.v == 0.0 && out.command.w != 0.0;
+    if (out.command.v == 0.0 && out.command.w == 0.0) break;  // arrived
+    for (int k = 0; k < 10; ++k) {
+      pose.x += out.command.v * std::cos(pose.yaw) * dt / 10;
+      pose.y += out.command.v * std::sin(pose.yaw) * dt / 10;
+      pose.yaw += out.command.w * dt / 10;
+    }
+    result.max_path_distance =
+        std::max(result.max_path_distance, projectOntoPath(path, pose.position()).distance);
+  }
+  result.final_pose = pose;
+  return result;
+}
+
+TEST(SimpleFollowerTest, ClosedLoopReachesTheEndOfAnLShapedPath) {
+  // (0, 0) -> (4, 0) -> (4, 4): 8 m, 11.4 s at 0.7 m/s; allow 30 s. At the
+  // corner pure pursuit cuts inside: a chord between two path points 0.8 m
+  // apart along the path round a right angle passes at most 0.8 / (2 sqrt2) =
+  // 0.28 m from the corner; 0.4 m leaves room for the arc's bulge.
+  const std::vector<Vec2> path = resamplePolyline({{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}}, 0.1);
+  const Vec2 goal(4.0, 4.0);
+
+  const LoopResult ahead = driveClosedLoop(path, {0.0, 0.0, 0.0}, 300);
+  EXPECT_LT(ahead.steps, 300);
+  EXPECT_LE((ahead.final_pose.position() - goal).norm(), 0.3);
+  EXPECT_LE(ahead.max_path_distance, 0.4);
+  EXPECT_FALSE(ahead.first_was_turn_in_place);
+
+  // Starting backwards: it turns in place first, then follows the same way.
+  const LoopResult backwards = driveClosedLoop(path, {0.0, 0.0, sim::kPi}, 300);
+  EXPECT_TRUE(backwards.first_was_turn_in_place);
+  EXPECT_LT(backwards.steps, 300);
+  EXPECT_LE((backwards.final_pose.position() - goal).norm(), 0.3);
+}
+
+TEST(SimpleFollowerTest, BadConfigurationIsRejected) {
+  SimpleFollowerConfig zero_lookahead;
+  zero_lookahead.lookahead = 0.0;
+  EXPECT_THROW(SimpleFollower{zero_lookahead}, std::invalid_argument);
+  SimpleFollowerConfig inverted;
+  inverted.slow_distance = 0.5;  // below stop_distance 0.8
+  EXPECT_THROW(SimpleFollower{inverted}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lookout::planner

@@ -1,0 +1,218 @@
+// Pixels of tiny rendered scenes, at positions worked out by hand.
+//
+// The scene: a 10 x 10 m free grid (0.5 m cells, origin (0, 0)) in a
+// 100 x 100 px image, fit camera with a 10 px margin: 80 px for 10 m, so
+// 8 px/m, and the map centre (5, 5) at the image centre (50, 50):
+//   pixel x = 50 + (x - 5) * 8,   pixel y = 50 - (y - 5) * 8.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "render/scene_renderer.hpp"
+#include "sim/input_error.hpp"
+
+namespace lookout::render {
+namespace {
+
+using sim::Vec2;
+
+constexpr int kTolerance = 3;  // per channel, for rounding in blending and averaging
+
+struct TinyScene {
+  sim::OccupancyGrid grid{20, 20, 0.5, sim::Vec2(0.0, 0.0)};
+  scenarios::EpisodeInfo info;
+  SceneStyle style;
+  scenarios::StepRecord record;
+
+  TinyScene() {
+    info.grid = &grid;
+    info.robot_radius = 1.0;  // 8 px, big enough to sample inside
+    info.goal = sim::Pose2{8.0, 2.0, 0.0};  // marker at (74, 74), away from what is checked
+    info.render.width = 100;
+    info.render.height = 100;
+    info.render.samples = 4;
+    style.fit_margin_px = 10.0;
+    style.overlay = false;
+    record.robot = sim::Pose2{2.5, 2.5, 0.0};  // -> pixel (30, 70)
+  }
+};
+
+void expectColor(const Image& image, int x, int y, const Color& expected, const char* what) {
+  const Rgba8 got = image.at(x, y);
+  EXPECT_LE(channelDistance(got, toRgba8(expected)), kTolerance)
+      << what << " at (" << x << ", " << y << "): got " << int(got.r) << "," << int(got.g) << "," << int(got.b);
+}
+
+TEST(SceneRendererTest, RobotAtItsProjectedCentreAndBackgroundElsewhere) {
+  TinyScene scene;
+  SceneRenderer renderer(scene.info, scene.style);
+  const Image& image = renderer.render(scene.record, {});
+  ASSERT_EQ(image.width, 100);
+  ASSERT_EQ(image.height, 100);
+  // Robot (2.5, 2.5): x = 50 + (2.5 - 5) * 8 = 30, y = 50 - (2.5 - 5) * 8 = 70.
+  // Its heading starts 0.35 r = 2.8 px to the right, so (30, 70) and
+  // (28, 71) are pure footprint.
+  expectColor(image, 30, 70, scene.style.robot, "robot centre");
+  expectColor(image, 28, 71, scene.style.robot, "robot body");
+  // Free map at (8.75, 6.25): pixel (50 + 30, 50 - 10) = (80, 40).
+  expectColor(image, 80, 40, scene.style.map.free, "free cell");
+  // Outside the map: the 10 px margin, e.g. (3, 50) and (50, 96).
+  expectColor(image, 3, 50, scene.style.background, "margin");
+  expectColor(image, 50, 96, scene.style.background, "margin");
+}
+
+TEST(SceneRendererTest, OccupiedCellShowsWhereItProjects) {
+  TinyScene scene;
+  // Cell (15, 15) covers x, y in [7.5, 8.0]; its centre (7.75, 7.75) projects
+  // to (50 + 2.75 * 8, 50 - 2.75 * 8) = (72, 28); the cell spans px 70..74.
+  scene.grid.set(15, 15, sim::Cell::Occupied);
+  scene.grid.set(2, 17, sim::Cell::Unknown);  // centre (1.25, 8.75) -> (20, 20)
+  SceneRenderer renderer(scene.info, scene.style);
+  const Image& image = renderer.render(scene.record, {});
+  expectColor(image, 72, 28, scene.style.map.occupied, "occupied cell");
+  expectColor(image, 20, 20, scene.style.map.unknown, "unknown cell");
+  // The free neighbour cell (16, 15), centre (8.25, 7.75) -> (76, 28).
+  expectColor(image, 76, 28, scene.style.map.free, "free neighbour");
+}
+
+TEST(SceneRendererTest, HumansAreColouredByVisibility) {
+  TinyScene scene;
+  scenarios::HumanRecord seen, hidden;
+  seen.position = {5.0, 7.5};    // -> (50, 30)
+  seen.radius = 1.0;
+  seen.active = seen.visible = true;
+  seen.yaw = -sim::kPi / 2;      // its heading tick points down, away from the centre
+  hidden.position = {7.5, 5.0};  // -> (70, 50)
+  hidden.radius = 1.0;
+  hidden.active = true;
+  hidden.yaw = -sim::kPi / 2;
+  scene.record.humans = {seen, hidden};
+  SceneRenderer renderer(scene.info, scene.style);
+  const Image& image = renderer.render(scene.record, {});
+  expectColor(image, 50, 30, scene.style.human_visible, "visible human");
+  expectColor(image, 70, 50, scene.style.human_hidden, "hidden human");
+}
+
+TEST(SceneRendererTest, InvisibleHumanIsARedRingWithABlueArrowToTheRobot) {
+  TinyScene scene;
+  perception::InvisibleHuman h;
+  h.position = {5.0, 5.0};  // -> (50, 50)
+  h.radius = 1.0;           // ring of 8 px radius, 2 px wide
+  h.yaw = 0.0;              // arrow to the right: 0.7 m = 5.6 px, to (55.6, 50)
+  scene.record.perception.invisible_humans = {h};
+  SceneRenderer renderer(scene.info, scene.style);
+  const Image& image = renderer.render(scene.record, {});
+  // The ring's left side at x = 50 - 8 = 42 covers px 41 and 42 on row y = 50.
+  expectColor(image, 41, 50, scene.style.invisible_human, "ring");
+  // The top of the ring, (50, 42) -> px row 41.
+  expectColor(image, 50, 41, scene.style.invisible_human, "ring top");
+  // Inside the ring, away from the arrow: the map shows through.
+  expectColor(image, 46, 53, scene.style.map.free, "inside the ring");
+  // The arrow's head (tip at 55.6, head 6 px long) covers (53, 50).
+  expectColor(image, 53, 50, scene.style.invisible_arrow, "arrow head");
+}
+
+// A scan from (5, 5) with three rays; returns the colour at the midpoint of
+// the segment between the first two end points.
+Rgba8 scanColorAt(double angle_min, double increment, std::vector<double> ranges, double range_max,
+                  Vec2 expect_mid_world) {
+  TinyScene scene;
+  scene.style.scan_line_px = 4.0;  // wide, so that the midpoint pixel is fully covered
+  scene.record.robot = sim::Pose2{5.0, 5.0, 0.0};
+  scene.info.robot_radius = 0.2;
+  perception::Scan& scan = scene.record.perception.map_scan;
+  scan.sensor_pose = scene.record.robot;
+  scan.angle_min = angle_min;
+  scan.angle_increment = increment;
+  scan.range_max = range_max;
+  scan.ranges = std::move(ranges);
+  SceneRenderer renderer(scene.info, scene.style);
+  const Image& image = renderer.render(scene.record, {});
+  const Vec2 px(50 + (expect_mid_world.x() - 5) * 8, 50 - (expect_mid_world.y() - 5) * 8);
+  return image.at(static_cast<int>(px.x()), static_cast<int>(px.y()));
+}
+
+TEST(SceneRendererTest, MapScanIsColouredAsInFigure1a) {
+  SceneStyle style;
+  // Front: rays at -0.05 and +0.05 rad, 3 m: end points (7.996, 4.850) and
+  // (7.996, 5.150), 0.3 m apart (< 0.5: no gap); midpoint (7.996, 5) ->
+  // pixel (74, 50). Red.
+  EXPECT_LE(channelDistance(scanColorAt(-0.05, 0.1, {3, 3, 3}, 7.0, {7.996, 5.0}), toRgba8(style.scan_front)),
+            kTolerance);
+  // Behind: the same rays turned by pi, midpoint (2.004, 5) -> pixel (26, 50). Blue.
+  EXPECT_LE(channelDistance(scanColorAt(sim::kPi - 0.05, 0.1, {3, 3, 3}, 7.0, {2.004, 5.0}),
+                            toRgba8(style.scan_back)),
+            kTolerance);
+  // At full range (range_max = 3): black.
+  EXPECT_LE(channelDistance(scanColorAt(-0.05, 0.1, {3, 3, 3}, 3.0, {7.996, 5.0}), toRgba8(style.scan_max_range)),
+            kTolerance);
+  // A gap: ranges 1 and 3 along nearly the same direction, end points 2 m
+  // apart; midpoint about (7.0, 5.05) -> pixel (66, 49). Yellow.
+  const double a0 = -0.05, a1 = 0.05;
+  const Vec2 mid = 0.5 * (Vec2(5 + std::cos(a0), 5 + std::sin(a0)) + Vec2(5 + 3 * std::cos(a1), 5 + 3 * std::sin(a1)));
+  EXPECT_LE(channelDistance(scanColorAt(a0, 0.1, {1, 3, 3}, 7.0, mid), toRgba8(style.scan_gap)), kTolerance);
+}
+
+TEST(SceneRendererTest, RendersWithoutADisplay) {
+  // OSMesa needs no X server: take DISPLAY away and still get the robot.
+  unsetenv("DISPLAY");
+  unsetenv("WAYLAND_DISPLAY");
+  TinyScene scene;
+  SceneRenderer renderer(scene.info, scene.style);
+  const Image& image = renderer.render(scene.record, {});
+  expectColor(image, 30, 70, scene.style.robot, "robot centre without DISPLAY");
+}
+
+TEST(SceneRendererTest, EveryAntialiasingModeDrawsTheSameScene) {
+  for (Antialiasing mode : {Antialiasing::Smooth, Antialiasing::Multisample, Antialiasing::Supersample}) {
+    TinyScene scene;
+    SceneRenderer renderer(scene.info, scene.style, mode);
+    EXPECT_EQ(renderer.context().antialiasing(), mode);
+    const Image& image = renderer.render(scene.record, {});
+    expectColor(image, 30, 70, scene.style.robot, antialiasingName(mode));
+    expectColor(image, 80, 40, scene.style.map.free, antialiasingName(mode));
+  }
+}
+
+TEST(SceneRendererTest, FollowCameraKeepsTheRobotAtTheCentre) {
+  TinyScene scene;
+  scene.info.render.camera = "follow";
+  scene.info.render.follow_extent = 5.0;  // 100 px / 5 m = 20 px/m
+  SceneRenderer renderer(scene.info, scene.style);
+  for (double x : {2.5, 6.0}) {
+    scene.record.robot = sim::Pose2{x, 5.0, sim::kPi};  // heading left, off the centre
+    const Image& image = renderer.render(scene.record, {});
+    expectColor(image, 50, 50, scene.style.robot, "followed robot");
+    // 1.5 m right of the robot is 30 px right: the robot's rim is at 20 px.
+    expectColor(image, 80, 50, scene.style.map.free, "beside the robot");
+  }
+}
+
+TEST(SceneRendererTest, OverlayWritesTextInTheTopLeftCorner) {
+  TinyScene scene;
+  scene.info.render.width = scene.info.render.height = 300;
+  SceneRenderer plain(scene.info, scene.style);
+  const Image without = plain.render(scene.record, {});
+  scene.style.overlay = true;
+  SceneRenderer text(scene.info, scene.style);
+  const Image& with = text.render(scene.record, {});
+  int changed_top_left = 0, changed_elsewhere = 0;
+  for (int y = 0; y < 300; ++y) {
+    for (int x = 0; x < 300; ++x) {
+      if (channelDistance(without.at(x, y), with.at(x, y)) > 40) (x < 150 && y < 100 ? changed_top_left : changed_elsewhere)++;
+    }
+  }
+  EXPECT_GT(changed_top_left, 200);  // several lines of glyphs
+  EXPECT_EQ(changed_elsewhere, 0);
+}
+
+TEST(SceneRendererTest, RejectsAnUnknownCamera) {
+  TinyScene scene;
+  scene.info.render.camera = "orbit";
+  EXPECT_THROW(SceneRenderer(scene.info, scene.style), sim::InputError);
+}
+
+}  // namespace
+}  // namespace lookout::render

@@ -1,0 +1,131 @@
+// Episodes end to end: the built-in scenarios run to the goal with the
+// `simple` planner, the end rules fire, and a run replays bit for bit.
+
+#include "scenarios/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "scenario_file_fixture.hpp"
+#include "scenarios/csv_log.hpp"
+#include "scenarios/scenario_loader.hpp"
+#include "sim/input_error.hpp"
+
+namespace lookout::scenarios {
+namespace {
+
+using testing::TempDir;
+
+std::string library(const std::string& name) {
+  return std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml";
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs a scenario and returns its summary; the log goes to `log_path` when given.
+Summary runScenario(const Scenario& scenario, const std::string& log_path = "",
+                    const EpisodeOptions& options = {}) {
+  Episode episode(scenario, options);
+  std::unique_ptr<CsvLog> log;
+  if (!log_path.empty()) {
+    log = std::make_unique<CsvLog>(log_path);
+    episode.addObserver(log.get());
+  }
+  return episode.run();
+}
+
+TEST(Episode, DoorIsCrossedWithSimplePlannerWithoutCollision) {
+  const Summary s = runScenario(loadScenario(library("door")));
+  EXPECT_TRUE(s.reached_goal);
+  EXPECT_EQ(s.end_reason, EndReason::Goal);
+  EXPECT_EQ(s.contacts.robot_wall, 0);
+  EXPECT_EQ(s.contacts.robot_human, 0);
+  // The straight line from (1.5, 3) to (10.5, 3) is 9 m; the goal tolerance is 0.3 m,
+  // so the path is at least 8.7 m, and a detour of more than 2 m would be a bad path.
+  EXPECT_GT(s.path_length_m, 8.7);
+  EXPECT_LT(s.path_length_m, 11.0);
+  // 8.7 m at 0.7 m/s is 12.4 s: no faster is possible.
+  EXPECT_GT(s.time_to_goal_s, 12.4);
+  EXPECT_LE(s.max_speed, 0.7 + 1e-6);
+  EXPECT_TRUE(std::isfinite(s.min_human_distance_m));
+  EXPECT_NEAR(s.min_human_clearance_m, s.min_human_distance_m - 0.34 - 0.3, 1e-9);
+}
+
+TEST(Episode, CorridorIsPassedWithSimplePlannerWithoutCollision) {
+  const Summary s = runScenario(loadScenario(library("corridor")));
+  EXPECT_TRUE(s.reached_goal);
+  EXPECT_EQ(s.contacts.robot_wall, 0);
+  EXPECT_EQ(s.contacts.robot_human, 0);
+  // The human steps out 1 to 3 m ahead of the robot: the distance drops well below
+  // the 4 m at which it stood in the side corridor, but they never touch (0.64 m).
+  EXPECT_LT(s.min_human_distance_m, 3.0);
+  EXPECT_GT(s.min_human_distance_m, 0.64);
+}
+
+TEST(Episode, TimeLimitEndsTheRun) {
+  Scenario scenario = loadScenario(library("door"));
+  scenario.simulation.time_limit = 2.0;
+  const Summary s = runScenario(scenario);
+  EXPECT_FALSE(s.reached_goal);
+  EXPECT_EQ(s.end_reason, EndReason::TimeLimit);
+  EXPECT_NEAR(s.sim_time_s, 2.0, 1e-9);
+  // records at t = 0, 0.1, ..., 2.0
+  EXPECT_EQ(s.steps, 21);
+}
+
+TEST(Episode, HumanCollisionRuleEndsTheRun) {
+  // A human walks straight at the robot standing in a box room (robot stopped by a
+  // goal it already stands on would end the run at once, so the goal is far away
+  // and the robot's speed is tiny).
+  TempDir dir;
+  Scenario scenario = loadScenario(dir.write("bump.yaml", testing::validScenario()));
+  scenario.humans[0].start = {3.2, 1.5};
+  scenario.humans[0].route = {{{0.5, 1.5}, 0.0}};
+  scenario.humans[0].social.robot_strength = 0.0;  // it does not avoid the robot
+  scenario.planner.params.simple.max_forward = 0.01;
+  scenario.simulation.end_on_collision = CollisionRule::Human;
+  const Summary s = runScenario(scenario);
+  EXPECT_EQ(s.end_reason, EndReason::Collision);
+  EXPECT_GE(s.contacts.robot_human, 1);
+  // They meet when 2.4 m - 0.64 m = 1.76 m is covered at about 1.3 m/s: near 1.4 s.
+  EXPECT_GT(s.sim_time_s, 1.0);
+  EXPECT_LT(s.sim_time_s, 2.5);
+}
+
+TEST(Episode, SameScenarioAndSeedGiveTheSameLog) {
+  TempDir dir;
+  const Scenario scenario = loadScenario(library("corridor"));
+  runScenario(scenario, (dir.path() / "a.csv").string());
+  runScenario(scenario, (dir.path() / "b.csv").string());
+  const std::string a = readFile((dir.path() / "a.csv").string());
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, readFile((dir.path() / "b.csv").string()));
+}
+
+TEST(Episode, PlannerOverrideAndSeedAreUsed) {
+  EpisodeOptions options;
+  options.seed = 42;
+  options.planner = "simple";
+  Scenario scenario = loadScenario(library("door"));
+  scenario.simulation.time_limit = 0.5;
+  const Summary s = runScenario(scenario, "", options);
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_EQ(s.planner, "simple");
+}
+
+TEST(Episode, UnknownPlannerOverrideIsBadInput) {
+  EpisodeOptions options;
+  options.planner = "teleport";
+  EXPECT_THROW(Episode(loadScenario(library("door")), options), sim::InputError);
+}
+
+}  // namespace
+}  // namespace lookout::scenarios
