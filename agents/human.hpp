@@ -42,7 +42,7 @@ struct SocialForceParams {
   double wall_range = 0.08;      // m, B for walls, same source: short, so that two humans
                                  // still pass each other in a 2 m corridor
   double anisotropy = 0.5;       // lambda: weight of forces from behind
-  double step_time = 0.0;        // s, Delta t of Helbing and Molnar's elliptical potential, here
+  double step_time = 1.0;        // s, Delta t of Helbing and Molnar's elliptical potential, here
                                  // on the relative velocity (Johansson et al. 2007); 0 = circular
   double evasion = 0.5;          // sideways share of a disc's repulsion, to pass it on the right:
                                  // breaks the head-on standstill of the pure model (not in HM95)

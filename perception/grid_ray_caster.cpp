@@ -5,6 +5,10 @@
 // is at least k - 1 from any point of the current cell; so the ray can advance
 // k - 1 cells from where it entered the current cell without touching a
 // blocked cell.
+//
+// Speed: one byte per cell (the span, 0 meaning blocked) is the only memory
+// read per step; a border of blocked cells removes bounds checks; the cell
+// step picks its axis with selects rather than branches.
 
 #include "perception/grid_ray_caster.hpp"
 
@@ -28,22 +32,20 @@ GridRayCaster::GridRayCaster(const sim::OccupancyGrid& grid)
       height_(grid.height()),
       resolution_(grid.resolution()),
       origin_(grid.origin()) {
-  const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  std::vector<int> d(n, 0);
-  // Start from the distance to the cells outside the grid (they count as
-  // blocked), then two raster passes of the 3 x 3 chessboard mask, which give
-  // the exact Chebyshev distance (Rosenfeld and Pfaltz).
+  const int w = width_ + 2;
+  const int h = height_ + 2;
+  std::vector<int> d(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+  auto at = [&](int cx, int cy) -> int& { return d[paddedIndex(cx, cy)]; };
+  // Free cells start at "far", blocked cells and the border at 0; two raster
+  // passes of the 3 x 3 chessboard mask then give the exact Chebyshev
+  // distance (Rosenfeld and Pfaltz).
+  const int far = std::max(width_, height_) + 1;
   for (int cy = 0; cy < height_; ++cy) {
-    for (int cx = 0; cx < width_; ++cx) {
-      d[index(cx, cy)] = grid.blocked(cx, cy)
-                             ? 0
-                             : std::min({cx + 1, cy + 1, width_ - cx, height_ - cy});
-    }
+    for (int cx = 0; cx < width_; ++cx) at(cx, cy) = grid.blocked(cx, cy) ? 0 : far;
   }
   auto relax = [&](int cx, int cy, int nx, int ny) {
-    if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) return;
-    int& here = d[index(cx, cy)];
-    here = std::min(here, d[index(nx, ny)] + 1);
+    int& here = at(cx, cy);
+    here = std::min(here, at(nx, ny) + 1);
   };
   for (int cy = 0; cy < height_; ++cy) {
     for (int cx = 0; cx < width_; ++cx) {
@@ -61,8 +63,8 @@ GridRayCaster::GridRayCaster(const sim::OccupancyGrid& grid)
       relax(cx, cy, cx - 1, cy + 1);
     }
   }
-  span_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) span_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
+  span_.resize(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) span_[i] = static_cast<std::uint8_t>(std::min(d[i], 255));
 }
 
 double GridRayCaster::cast(const Vec2& from, const Vec2& direction, double max_range) const {
@@ -78,7 +80,7 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
   const double dx = direction.x();
   const double dy = direction.y();
   if (!(max_range > 0.0) || !std::isfinite(max_range) || !std::isfinite(dx) || !std::isfinite(dy) ||
-      (dx == 0.0 && dy == 0.0)) {
+      (dx == 0.0 && dy == 0.0) || span_.empty()) {
     return 0.0;
   }
   const double inv_res = 1.0 / resolution_;
@@ -86,14 +88,15 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
   const double uy = (from.y() - origin_.y()) * inv_res;
   if (!std::isfinite(ux) || !std::isfinite(uy)) return 0.0;
   const double t_end = max_range * inv_res;
-  const int step_x = dx > 0.0 ? 1 : -1;
-  const int step_y = dy > 0.0 ? 1 : -1;
+  const std::ptrdiff_t row = width_ + 2;
+  const std::ptrdiff_t step_x = dx > 0.0 ? 1 : -1;
+  const std::ptrdiff_t step_y = dy > 0.0 ? row : -row;
   const double delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInfinity;  // t per cell along x
   const double delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInfinity;
+  const std::uint8_t* span = span_.data();
 
-  double t = 0.0;  // where the ray entered the current cell
-  int cx = 0;
-  int cy = 0;
+  double t = 0.0;           // where the ray entered the current cell
+  std::ptrdiff_t cell = 0;  // index of the current cell in span_
   double next_x = kInfinity;  // t at the next x boundary
   double next_y = kInfinity;  // t at the next y boundary
   // (Re)starts the traversal at parameter t0; false when that point is outside
@@ -102,25 +105,24 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
     const double px = ux + t0 * dx;
     const double py = uy + t0 * dy;
     if (!(px >= 0.0 && py >= 0.0 && px <= width_ && py <= height_)) return false;
-    double fx = std::floor(px);
-    double fy = std::floor(py);
-    if (dx < 0.0 && fx == px) fx -= 1.0;
-    if (dy < 0.0 && fy == py) fy -= 1.0;
-    cx = static_cast<int>(fx);
-    cy = static_cast<int>(fy);
-    next_x = dx > 0.0 ? t0 + (fx + 1.0 - px) * delta_x : dx < 0.0 ? t0 + (px - fx) * delta_x : kInfinity;
-    next_y = dy > 0.0 ? t0 + (fy + 1.0 - py) * delta_y : dy < 0.0 ? t0 + (py - fy) * delta_y : kInfinity;
+    int cx = static_cast<int>(px);  // floor, px being >= 0
+    int cy = static_cast<int>(py);
+    if (dx < 0.0 && cx == px) --cx;
+    if (dy < 0.0 && cy == py) --cy;
+    cell = static_cast<std::ptrdiff_t>(paddedIndex(cx, cy));
+    next_x = dx > 0.0 ? t0 + (cx + 1.0 - px) * delta_x : dx < 0.0 ? t0 + (px - cx) * delta_x : kInfinity;
+    next_y = dy > 0.0 ? t0 + (cy + 1.0 - py) * delta_y : dy < 0.0 ? t0 + (py - cy) * delta_y : kInfinity;
     return true;
   };
   if (!start(0.0)) return 0.0;
 
   for (;;) {
     // The current cell: stop on a blocked one, jump across open space.
-    if (blocked(cx, cy)) return t * resolution_;
+    const int here = span[cell];
+    if (here == 0) return t * resolution_;
     if constexpr (kJump) {
-      const int span = span_[index(cx, cy)];
-      if (span >= kMinJumpSpan) {
-        t += span - 1;
+      if (here >= kMinJumpSpan) {
+        t += here - 1;
         if (t >= t_end) return max_range;
         if (!start(t)) return t * resolution_;
         continue;
@@ -128,22 +130,18 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
     }
     // Step into the next cell; through a lattice corner, the two side cells
     // are touched too.
-    if (next_x < next_y) {
-      t = next_x;
+    if (next_x != next_y) {
+      const bool along_x = next_x < next_y;
+      t = along_x ? next_x : next_y;
       if (t >= t_end) return max_range;
-      cx += step_x;
-      next_x += delta_x;
-    } else if (next_y < next_x) {
-      t = next_y;
-      if (t >= t_end) return max_range;
-      cy += step_y;
-      next_y += delta_y;
+      cell += along_x ? step_x : step_y;
+      next_x += along_x ? delta_x : 0.0;
+      next_y += along_x ? 0.0 : delta_y;
     } else {
       t = next_x;
       if (t >= t_end) return max_range;
-      if (blocked(cx + step_x, cy) || blocked(cx, cy + step_y)) return t * resolution_;
-      cx += step_x;
-      cy += step_y;
+      if (span[cell + step_x] == 0 || span[cell + step_y] == 0) return t * resolution_;
+      cell += step_x + step_y;
       next_x += delta_x;
       next_y += delta_y;
     }

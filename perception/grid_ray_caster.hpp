@@ -41,25 +41,28 @@ class GridRayCaster {
   int height() const { return height_; }
   double resolution() const { return resolution_; }
   const Vec2& origin() const { return origin_; }
-  bool blocked(int cx, int cy) const {
-    return cx < 0 || cy < 0 || cx >= width_ || cy >= height_ || span_[index(cx, cy)] == 0;
-  }
+  bool blocked(int cx, int cy) const { return freeSpan(cx, cy) == 0; }
   // Chebyshev distance in cells from (cx, cy) to the nearest blocked cell,
-  // capped at 255; 0 on blocked cells. Exposed for tests.
-  int freeSpan(int cx, int cy) const { return blocked(cx, cy) ? 0 : span_[index(cx, cy)]; }
+  // capped at 255; 0 on blocked cells and outside the grid. Exposed for tests.
+  int freeSpan(int cx, int cy) const {
+    if (cx < -1 || cy < -1 || cx > width_ || cy > height_) return 0;
+    return span_[paddedIndex(cx, cy)];
+  }
 
  private:
   template <bool kJump>
   double traverse(const Vec2& from, const Vec2& direction, double max_range) const;
-  std::size_t index(int cx, int cy) const {
-    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx);
+  // The spans are stored with a one-cell border of blocked cells around the
+  // grid, so that the traversal can step off the grid without bounds checks.
+  std::size_t paddedIndex(int cx, int cy) const {
+    return static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(cx + 1);
   }
 
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 1.0;
   Vec2 origin_ = Vec2::Zero();
-  std::vector<std::uint8_t> span_;
+  std::vector<std::uint8_t> span_;  // (width + 2) x (height + 2), border 0
 };
 
 }  // namespace lookout::perception

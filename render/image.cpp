@@ -47,8 +47,15 @@ void fillRect(Image& image, int x0, int y0, int x1, int y1, const Color& c) {
   y0 = std::max(y0, 0);
   x1 = std::min(x1, image.width);
   y1 = std::min(y1, image.height);
+  // Integer blending: one rectangle can be a good part of the frame.
+  const Rgba8 src = toRgba8(c);
+  const int alpha = static_cast<int>(std::lround(std::clamp(c.a, 0.0f, 1.0f) * 256.0f));
+  const int channels[4] = {src.r, src.g, src.b, 255};
   for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) blendPixel(image, x, y, c);
+    std::uint8_t* p = x1 > x0 ? image.pixel(x0, y) : nullptr;
+    for (int x = x0; x < x1; ++x, p += 4) {
+      for (int k = 0; k < 4; ++k) p[k] = static_cast<std::uint8_t>(p[k] + (((channels[k] - p[k]) * alpha) >> 8));
+    }
   }
 }
 

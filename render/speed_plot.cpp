@@ -50,7 +50,7 @@ Image speedPlot(const std::vector<scenarios::StepRecord>& steps, const scenarios
     hi = std::max({hi, s.twist.v, s.twist.w});
   }
   const double pad = std::max(0.05, 0.08 * (hi - lo));
-  frame.y_lo = lo < 0.0 ? lo - pad : 0.0;
+  frame.y_lo = lo - pad;  // below zero too, so that a zero speed stays off the axis
   frame.y_hi = hi + pad;
   const Ticks xt = niceTicks(frame.x_lo, frame.x_hi, 8);
   const Ticks yt = niceTicks(frame.y_lo, frame.y_hi, 6);
@@ -76,9 +76,27 @@ Image speedPlot(const std::vector<scenarios::StepRecord>& steps, const scenarios
   painter.polyline(angular, 2.0, style.angular);
   painter.polyline(linear, 2.0, style.linear);
 
-  // Legend, top right inside the data area.
-  const Vec2 legend_min(frame.max_px.x() - 12.0 * fp - 10.0, frame.min_px.y() + 8.0);
-  const Vec2 legend_max(frame.max_px.x() - 8.0, legend_min.y() + 3.0 * fp);
+  // Legend in the inside corner that hides the fewest data points.
+  const Vec2 legend_size(12.0 * fp + 2.0, 3.0 * fp);
+  Vec2 legend_min = frame.min_px;
+  int best = -1;
+  for (const Vec2& corner : {Vec2(frame.max_px.x() - 8.0 - legend_size.x(), frame.min_px.y() + 8.0),
+                             Vec2(frame.max_px.x() - 8.0 - legend_size.x(), frame.max_px.y() - 8.0 - legend_size.y()),
+                             Vec2(frame.min_px.x() + 8.0, frame.min_px.y() + 8.0),
+                             Vec2(frame.min_px.x() + 8.0, frame.max_px.y() - 8.0 - legend_size.y())}) {
+    int hidden = 0;
+    for (const auto* line : {&linear, &angular}) {
+      for (const Vec2& p : *line) {
+        const Vec2 d = p - corner;
+        hidden += d.x() > -4 && d.y() > -4 && d.x() < legend_size.x() + 4 && d.y() < legend_size.y() + 4;
+      }
+    }
+    if (best < 0 || hidden < best) {
+      best = hidden;
+      legend_min = corner;
+    }
+  }
+  const Vec2 legend_max = legend_min + legend_size;
   painter.rect(legend_min, legend_max, Color{1, 1, 1, 0.9f});
   painter.polyline({legend_min, {legend_max.x(), legend_min.y()}, legend_max, {legend_min.x(), legend_max.y()}}, 1.0,
                    style.grid.withAlpha(1.0f), true);

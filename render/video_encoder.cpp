@@ -103,7 +103,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   const std::string command =
       shellQuote(config.ffmpeg) + " -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgba -s " +
       std::to_string(width) + "x" + std::to_string(height) + " -r " + formatFps(fps) +
-      " -i - -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 -c:v libx264 -preset " + shellQuote(config.preset) +
+      " -i - -vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") + " -c:v libx264 -preset " +
+      shellQuote(config.preset) +
       " -crf " + std::to_string(config.crf) + " -pix_fmt yuv420p -movflags +faststart -f mp4 " +
       shellQuote(temp_path_) + " 2> " + shellQuote(log_path_);
   pipe_ = popen(command.c_str(), "w");

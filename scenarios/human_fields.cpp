@@ -54,6 +54,8 @@ void readReaction(const YAML::Node& node, const std::string& file, const std::st
   f.positive("wall_range", s.wall_range);
   f.number("anisotropy", s.anisotropy, 0.0, 1.0);
   f.number("max_speed_factor", s.max_speed_factor, 1.0, 3.0);
+  f.nonNegative("step_time", s.step_time);
+  f.nonNegative("evasion", s.evasion);
   f.finish();
 }
 

@@ -1,0 +1,68 @@
+// Golden hashes: each built-in scenario's log.csv, run with its own planner
+// and seed, hashes to a recorded value. Any change of behaviour anywhere
+// (physics, humans, perception, planning, the log format) changes the hash.
+// When a change is intended, run the test, check the new behaviour, and
+// record the hash it prints.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+
+#include "scenario_file_fixture.hpp"
+#include "scenarios/csv_log.hpp"
+#include "scenarios/episode.hpp"
+#include "scenarios/scenario_loader.hpp"
+
+namespace lookout::scenarios {
+namespace {
+
+// FNV-1a, 64 bits.
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+TEST(Fnv1a, KnownVectors) {
+  // Published FNV-1a 64 test vectors: "" and "a".
+  EXPECT_EQ(fnv1a(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(fnv1a("a"), 0xaf63dc4c8601ec8cull);
+}
+
+std::string logOf(const std::string& name) {
+  testing::TempDir dir;
+  const std::string path = (dir.path() / "log.csv").string();
+  Episode episode(loadScenario(std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml"));
+  CsvLog log(path);
+  episode.addObserver(&log);
+  episode.run();
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Golden {
+  const char* scenario;
+  std::uint64_t hash;
+};
+
+class GoldenLog : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(GoldenLog, MatchesRecordedHash) {
+  const std::string log = logOf(GetParam().scenario);
+  ASSERT_GT(log.size(), 0u);
+  EXPECT_EQ(fnv1a(log), GetParam().hash) << "new hash: 0x" << std::hex << fnv1a(log) << "ull";
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
+                         ::testing::Values(Golden{"door", 0x0ull}, Golden{"corridor", 0x0ull}),
+                         [](const auto& info) { return std::string(info.param.scenario); });
+
+}  // namespace
+}  // namespace lookout::scenarios
