@@ -5,12 +5,16 @@
 //   ExportVideo:            draw, read back and pipe to ffmpeg (H.264), until
 //                           the MP4 is finished (target >= 60 fps)
 //   ExportFrames:           draw, read back and write PNG frames
-// One core: run under `taskset -c 0` (ffmpeg, a child, then shares that core).
-// items_per_second is frames per second.
+// One core: main() sets LP_NUM_THREADS=0 (unless already set), so llvmpipe
+// rasterizes in the calling thread and the CPU time column is the whole
+// drawing cost on one core; the export benchmarks report wall time, ffmpeg
+// encoding in its own process alongside. items_per_second is frames per
+// second (from CPU time for DrawAndReadBack, wall time for the exports).
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "render/frame_writer.hpp"
@@ -128,7 +132,7 @@ void ExportVideo(benchmark::State& state) {
   std::filesystem::remove(path);
   state.SetItemsProcessed(state.iterations() * frames);
 }
-BENCHMARK(ExportVideo)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(ExportVideo)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 void ExportFrames(benchmark::State& state) {
   DoorScene scene;
@@ -141,9 +145,16 @@ void ExportFrames(benchmark::State& state) {
   std::filesystem::remove_all(dir);
   state.SetItemsProcessed(state.iterations() * 50);
 }
-BENCHMARK(ExportFrames)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(ExportFrames)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 }  // namespace lookout::render
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  setenv("LP_NUM_THREADS", "0", 0);  // before any context: draw in this thread
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,10 +1,11 @@
 // Amanatides and Woo's traversal in cell units (the ray's parameter t counts
 // cells travelled), with the free-span jump. Why a jump is safe: when the
 // nearest blocked cell is k cells away in Chebyshev distance, every cell within
-// k - 1 of the current one is free, and those cells form a square whose edge
-// is at least k - 1 from any point of the current cell; so the ray can advance
-// k - 1 cells from where it entered the current cell without touching a
-// blocked cell.
+// k - 1 of the current one is free: a square of free cells reaching k - 1
+// cells past each side of the current cell. The ray touches only those cells
+// until it crosses that square's edge, which it does k - 1 cells past the
+// current cell's next x boundary or next y boundary, whichever comes first; so
+// it jumps there, and the traversal restarts in the cell it enters.
 //
 // Speed: one byte per cell (the span, 0 meaning blocked) is the only memory
 // read per step; a border of blocked cells removes bounds checks; the cell
@@ -99,6 +100,7 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
   std::ptrdiff_t cell = 0;  // index of the current cell in span_
   double next_x = kInfinity;  // t at the next x boundary
   double next_y = kInfinity;  // t at the next y boundary
+  bool on_corner = false;     // the (re)start point is a lattice corner
   // (Re)starts the traversal at parameter t0; false when that point is outside
   // the grid. A point on a cell boundary belongs to the cell the ray moves into.
   auto start = [&](double t0) {
@@ -107,6 +109,7 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
     if (!(px >= 0.0 && py >= 0.0 && px <= width_ && py <= height_)) return false;
     int cx = static_cast<int>(px);  // floor, px being >= 0
     int cy = static_cast<int>(py);
+    on_corner = cx == px && cy == py && dx != 0.0 && dy != 0.0;
     if (dx < 0.0 && cx == px) --cx;
     if (dy < 0.0 && cy == py) --cy;
     cell = static_cast<std::ptrdiff_t>(paddedIndex(cx, cy));
@@ -122,9 +125,14 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
     if (here == 0) return t * resolution_;
     if constexpr (kJump) {
       if (here >= kMinJumpSpan) {
-        t += here - 1;
+        // To where the ray leaves the free square around this cell.
+        const double reach = here - 1;
+        t = std::min(next_x + reach * delta_x, next_y + reach * delta_y);
         if (t >= t_end) return max_range;
         if (!start(t)) return t * resolution_;
+        // Leaving the square through its corner touches the two cells beside
+        // the corner as well as the one ahead.
+        if (on_corner && (span[cell - step_x] == 0 || span[cell - step_y] == 0)) return t * resolution_;
         continue;
       }
     }

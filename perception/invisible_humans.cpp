@@ -51,29 +51,40 @@ bool hiddenInScan(const Scan& scan, const Vec2& p) {
 std::vector<CornerPair> InvisibleHumanDetector::findCorners(const Scan& map_scan) const {
   std::vector<CornerPair> corners;
   const int n = static_cast<int>(map_scan.ranges.size());
-  const double c = std::cos(map_scan.sensor_pose.yaw);
-  const double s = std::sin(map_scan.sensor_pose.yaw);
+  const std::vector<double>& r = map_scan.ranges;
+  // Neighbouring rays are one increment apart, so the distance between their
+  // end points is, by the law of cosines, sqrt(r1^2 + r2^2 - 2 r1 r2 cos inc):
+  // no trigonometry per ray. The code's per-axis test needs the end points in
+  // the sensor frame; their ray directions are rotated on from ray to ray.
+  const double cos_inc = std::cos(map_scan.angle_increment);
+  const double sin_inc = std::sin(map_scan.angle_increment);
+  double c = n > 0 ? std::cos(map_scan.angle(0)) : 1.0;  // direction of ray i, sensor frame
+  double s = n > 0 ? std::sin(map_scan.angle(0)) : 0.0;
   for (int i = 0; i + 1 < n; ++i) {
+    const double c_next = c * cos_inc - s * sin_inc;
+    const double s_next = s * cos_inc + c * sin_inc;
+    const double ci = c;
+    const double si = s;
+    c = c_next;
+    s = s_next;
     // Both rays in the front half.
     if (std::abs(map_scan.angle(i)) >= config_.front_half_angle ||
         std::abs(map_scan.angle(i + 1)) >= config_.front_half_angle) {
       continue;
     }
     // A gap between their end points.
-    const Vec2 a = map_scan.endPoint(i);
-    const Vec2 b = map_scan.endPoint(i + 1);
-    const Vec2 gap = b - a;
-    bool is_gap = gap.norm() > config_.gap_threshold;
+    const double gap = std::sqrt(std::max(0.0, r[i] * r[i] + r[i + 1] * r[i + 1] - 2.0 * r[i] * r[i + 1] * cos_inc));
+    bool is_gap = gap > config_.gap_threshold;
     if (config_.code_gap_test) {
-      const double gx = c * gap.x() + s * gap.y();  // in the sensor frame
-      const double gy = -s * gap.x() + c * gap.y();
-      is_gap = gap.norm() > 0.15 && (std::abs(gx) >= config_.gap_threshold || std::abs(gy) >= config_.gap_threshold);
+      const double gx = r[i + 1] * c_next - r[i] * ci;
+      const double gy = r[i + 1] * s_next - r[i] * si;
+      is_gap = gap > 0.15 && (std::abs(gx) >= config_.gap_threshold || std::abs(gy) >= config_.gap_threshold);
     }
     if (!is_gap) continue;
     // V1 is the nearer end, and must lie within the detection radius.
-    const int near = map_scan.ranges[i] <= map_scan.ranges[i + 1] ? i : i + 1;
+    const int near = r[i] <= r[i + 1] ? i : i + 1;
     const int far = near == i ? i + 1 : i;
-    if (map_scan.ranges[near] > config_.detection_radius) continue;
+    if (r[near] > config_.detection_radius) continue;
     corners.push_back(CornerPair{map_scan.endPoint(near), map_scan.endPoint(far), near, far});
   }
   return corners;

@@ -53,11 +53,18 @@ struct LocalPlannerInput {
   perception::Passage passage;  // the passage detected this step (kind None when none)
 };
 
+// How much one cost term of an optimizing planner contributed to its plan.
+struct TermCost {
+  std::string name;
+  double cost = 0.0;
+};
+
 struct LocalPlannerOutput {
   Twist command;
   TimedTrajectory trajectory;
   bool ok = true;          // false: the planner failed and the command is a fallback
   std::string mode = "normal";
+  std::vector<TermCost> costs;  // optimizing planners: each term's cost at the plan; else empty
 };
 
 class LocalPlanner {

@@ -5,9 +5,16 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "planner/teb_planner.hpp"
+#include "planner/teb_profile.hpp"
+
 namespace lookout::planner {
 
-std::vector<std::string> plannerProfileNames() { return {"simple"}; }
+std::vector<std::string> plannerProfileNames() {
+  std::vector<std::string> names{"simple"};
+  for (const std::string& name : tebProfileNames()) names.push_back(name);
+  return names;
+}
 
 bool isPlannerProfile(const std::string& name) {
   const std::vector<std::string> names = plannerProfileNames();
@@ -16,6 +23,9 @@ bool isPlannerProfile(const std::string& name) {
 
 std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params) {
   if (params.profile == "simple") return std::make_unique<SimpleFollower>(params.simple);
+  for (const std::string& name : tebProfileNames()) {
+    if (params.profile == name) return std::make_unique<TebPlanner>(params.teb, tebProfile(name));
+  }
 
   std::string known;
   for (const std::string& name : plannerProfileNames()) known += (known.empty() ? "" : ", ") + name;

@@ -1,7 +1,6 @@
 #pragma once
 // The one explicit registry of planner profiles, the names `--planner` takes.
-// Adding a profile (issue 4: smb, cohan, cohan-invisible) touches this file and
-// profiles.cpp only.
+// Adding a profile touches this file and profiles.cpp only.
 
 #include <memory>
 #include <string>
@@ -10,15 +9,19 @@
 #include "planner/global_planner.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/simple_follower.hpp"
+#include "planner/teb_config.hpp"
 
 namespace lookout::planner {
 
 // Everything a scenario says about planning: which local planner, the
-// parameters of each, and those of the global path.
+// parameters of each, and those of the global path. `teb` serves the three
+// optimizing profiles (smb, cohan, cohan-invisible), which share its weights
+// and differ only in the terms they switch on (planner/teb_profile.hpp).
 struct PlannerParams {
   std::string profile = "simple";
   SimpleFollowerConfig simple;
   GlobalPlannerConfig global;
+  TebConfig teb;
 };
 
 // The known profile names, in the order `lookout --help` lists them.

@@ -35,7 +35,9 @@ Painter::Painter(const GlContext& context)
     : scale_(context.pixelScale()), smooth_edges_(context.antialiasing() == Antialiasing::Smooth) {}
 
 int Painter::circleSegments(double radius) {
-  return std::clamp(static_cast<int>(std::ceil(2.0 * sim::kPi * radius / 2.0)), 12, 256);
+  // About 5 px per segment: round to a fraction of a pixel, and few enough
+  // joints that smoothed lines (which overlap at each joint) look even.
+  return std::clamp(static_cast<int>(std::ceil(2.0 * sim::kPi * radius / 5.0)), 16, 256);
 }
 
 void Painter::line(const Vec2& a, const Vec2& b, double width, const Color& c) const {

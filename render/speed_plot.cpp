@@ -76,47 +76,29 @@ Image speedPlot(const std::vector<scenarios::StepRecord>& steps, const scenarios
   painter.polyline(angular, 2.0, style.angular);
   painter.polyline(linear, 2.0, style.linear);
 
-  // Legend in the inside corner that hides the fewest data points.
-  const Vec2 legend_size(12.0 * fp + 2.0, 3.0 * fp);
-  Vec2 legend_min = frame.min_px;
-  int best = -1;
-  for (const Vec2& corner : {Vec2(frame.max_px.x() - 8.0 - legend_size.x(), frame.min_px.y() + 8.0),
-                             Vec2(frame.max_px.x() - 8.0 - legend_size.x(), frame.max_px.y() - 8.0 - legend_size.y()),
-                             Vec2(frame.min_px.x() + 8.0, frame.min_px.y() + 8.0),
-                             Vec2(frame.min_px.x() + 8.0, frame.max_px.y() - 8.0 - legend_size.y())}) {
-    int hidden = 0;
-    for (const auto* line : {&linear, &angular}) {
-      for (const Vec2& p : *line) {
-        const Vec2 d = p - corner;
-        hidden += d.x() > -4 && d.y() > -4 && d.x() < legend_size.x() + 4 && d.y() < legend_size.y() + 4;
-      }
-    }
-    if (best < 0 || hidden < best) {
-      best = hidden;
-      legend_min = corner;
-    }
-  }
-  const Vec2 legend_max = legend_min + legend_size;
-  painter.rect(legend_min, legend_max, Color{1, 1, 1, 0.9f});
-  painter.polyline({legend_min, {legend_max.x(), legend_min.y()}, legend_max, {legend_min.x(), legend_max.y()}}, 1.0,
-                   style.grid.withAlpha(1.0f), true);
-  const double row1 = legend_min.y() + 1.0 * fp, row2 = legend_min.y() + 2.2 * fp;
-  painter.line({legend_min.x() + 8.0, row1}, {legend_min.x() + 8.0 + 2.0 * fp, row1}, 2.0, style.linear);
-  painter.line({legend_min.x() + 8.0, row2}, {legend_min.x() + 8.0 + 2.0 * fp, row2}, 2.0, style.angular);
+  // Legend in the top row, right-aligned above the data (it hides no data).
+  Font font(style.font_path);
+  const std::string linear_label = "linear v [m/s]", angular_label = "angular \u03c9 [rad/s]";
+  const double top_row = 0.6 * frame.min_px.y() - 0.8 * fp;  // baseline of the title and legend
+  const double sample = 2.0 * fp, gap = 6.0;
+  const double angular_text = frame.max_px.x() - font.measure(angular_label, style.font_px).width;
+  const double angular_line = angular_text - gap - sample;
+  const double linear_text = angular_line - 1.5 * fp - font.measure(linear_label, style.font_px).width;
+  const double linear_line = linear_text - gap - sample;
+  const double line_y = top_row - 0.35 * fp;
+  painter.line({linear_line, line_y}, {linear_line + sample, line_y}, 2.0, style.linear);
+  painter.line({angular_line, line_y}, {angular_line + sample, line_y}, 2.0, style.angular);
   drawAxes(painter, frame, xt, yt, style.axes);
 
   Image image;
   gl.readBack(image);
-  Font font(style.font_path);
   const std::string title = "speed: " + (info.scenario_name.empty() ? std::string("run") : info.scenario_name) +
                             (info.planner.empty() ? "" : " (" + info.planner + ")");
   drawAxisText(image, font, frame, xt, yt, AxisLabels{"", "time [s]", "speed [m/s, rad/s]"}, style.font_px,
                style.axes);
-  font.draw(image, 0.5 * (frame.min_px.x() + frame.max_px.x()), 0.6 * frame.min_px.y() - 0.8 * fp, title,
-            static_cast<int>(std::lround(1.2 * fp)), style.axes, TextAlign::Center);
-  const double text_x = legend_min.x() + 14.0 + 2.0 * fp;
-  font.draw(image, text_x, row1 + 0.35 * fp, "linear v [m/s]", style.font_px, style.axes);
-  font.draw(image, text_x, row2 + 0.35 * fp, "angular \u03c9 [rad/s]", style.font_px, style.axes);
+  font.draw(image, frame.min_px.x(), top_row, title, static_cast<int>(std::lround(1.2 * fp)), style.axes);
+  font.draw(image, linear_text, top_row, linear_label, style.font_px, style.axes);
+  font.draw(image, angular_text, top_row, angular_label, style.font_px, style.axes);
 
   // Mode labels above the data area: the first mode at the left, then each change.
   const int label_px = std::max(9, style.font_px - 2);

@@ -8,7 +8,8 @@
 namespace lookout::render {
 
 // src: (width x height) RGBA bytes, bottom row first; width and height are
-// multiples of k. out must already be (width / k) x (height / k).
-void boxDownsampleFlip(const unsigned char* src, int width, int height, int k, Image& out);
+// multiples of k. Writes image rows out_y0 .. out_y0 + height / k - 1 of out
+// (already width / k wide): a whole buffer with out_y0 = 0, or one band of it.
+void boxDownsampleFlip(const unsigned char* src, int width, int height, int k, Image& out, int out_y0 = 0);
 
 }  // namespace lookout::render

@@ -71,10 +71,10 @@ struct Episode::State {
   double last_replan = -1e9;
   int record_index = 0;
 
-  State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map)
+  State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map, sim::DistanceField static_field)
       : scenario(s),
         map(std::move(static_map)),
-        field(map.grid),
+        field(std::move(static_field)),
         rng(o.seed.value_or(s.simulation.seed)),
         clock(s.simulation.time_step, s.simulation.control_rate),
         world(sim::WorldConfig{s.simulation.time_step}, map.map_file_grid, map.wall_polygons),
@@ -204,12 +204,13 @@ struct Episode::State {
 
 Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   StaticMap map = buildStaticMap(scenario);
-  {
-    const sim::DistanceField field(map.grid);
-    validatePlacement(scenario, field);
-  }
+  sim::DistanceField field(map.grid);
+  validatePlacement(scenario, field);
   Scenario effective = scenario;
   if (options.planner) effective.planner.params.profile = *options.planner;
+  // The planners plan within the robot's own limits.
+  effective.planner.params.simple.max_forward = effective.robot.limits.max_forward;
+  effective.planner.params.simple.max_turn = effective.robot.limits.max_turn;
   std::unique_ptr<planner::LocalPlanner> local;
   try {
     local = planner::makeLocalPlanner(effective.planner.params);
@@ -217,7 +218,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
     throw sim::InputError(scenario.path, 0, "planner.profile", e.what());
   }
 
-  state_ = std::make_unique<State>(effective, options, std::move(map));
+  state_ = std::make_unique<State>(effective, options, std::move(map), std::move(field));
   State& s = *state_;
   s.local_planner = std::move(local);
   s.robot = s.world.addRobot(effective.robot.start, effective.robot.radius);

@@ -73,6 +73,22 @@ TEST(GridRayCasterTest, RayThroughALatticeCornerBetweenTwoDiagonalCellsIsStopped
   EXPECT_NEAR(caster.castCellByCell(Vec2(1.5, 0.5), d, 10.0), 0.5 * std::sqrt(2.0), 1e-12);
 }
 
+TEST(GridRayCasterTest, JumpThroughTheCornerOfItsFreeSquareIsStopped) {
+  // 1 m cells, 20 x 20; cells (9, 8) and (8, 9) blocked, (9, 9) free. From
+  // (5.5, 5.5) the nearest blocked cell is 4 away (Chebyshev), so cells
+  // [2, 8] x [2, 8] are free and the ray along (1, 1) may jump to that
+  // square's corner (9, 9), 3.5 * sqrt 2 = 4.949747 m away: exactly between
+  // the two blocked cells, which it touches there.
+  sim::OccupancyGrid grid(20, 20, 1.0, Vec2::Zero());
+  grid.set(9, 8, sim::Cell::Occupied);
+  grid.set(8, 9, sim::Cell::Occupied);
+  const GridRayCaster caster(grid);
+  EXPECT_EQ(caster.freeSpan(5, 5), 4);
+  const Vec2 d = Vec2(1.0, 1.0).normalized();
+  EXPECT_NEAR(caster.cast(Vec2(5.5, 5.5), d, 20.0), 3.5 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(caster.castCellByCell(Vec2(5.5, 5.5), d, 20.0), 3.5 * std::sqrt(2.0), 1e-9);
+}
+
 TEST(GridRayCasterTest, OnePixelDiagonalWallNeverLeaks) {
   // A staircase of single cells (i, i) across a 60 x 60 grid splits it in two.
   // In cell (i, i) the difference y - x (cell units) is within (-1, 1), so a
@@ -130,32 +146,34 @@ TEST(GridRayCasterTest, AgreesWithBox2DRayCastToWithinOneCell) {
   // read the full range or stop at the grid's edge.
   const auto maps = test_worlds::sharedMapPaths();
   if (maps.empty()) GTEST_SKIP() << "no shared maps in " << LOOKOUT_SHARED_DIR;
-  const sim::OccupancyGrid grid = sim::loadRosMap(maps.back());
-  const sim::DistanceField field(grid);
-  const sim::World world(sim::WorldConfig{}, grid, {});
-  const GridRayCaster caster(grid);
-  const double range = 7.0;
-  const double cell = grid.resolution();
-  sim::Rng rng(5);
-  int hits = 0;
-  for (int origins = 0; origins < 100;) {
-    const Vec2 from(rng.uniform(0.0, grid.widthMeters()), rng.uniform(0.0, grid.heightMeters()));
-    if (field.clearance(from) < 2.0 * cell) continue;
-    ++origins;
-    for (int k = 0; k < 90; ++k) {
-      const Vec2 d = unit(k * 4.0 * sim::kPi / 180.0 + 0.01);
-      const double mine = caster.cast(from, d, range);
-      const auto fraction = world.rayCastStatic(from, from + range * d);
-      if (fraction) {
-        ++hits;
-        ASSERT_NEAR(mine, *fraction * range, cell) << "from (" << from.x() << ", " << from.y() << ")";
-      } else if (mine < range) {
-        const sim::CellIndex beyond = grid.cellOf(from + (mine + 1e-6) * d);
-        ASSERT_FALSE(grid.inBounds(beyond.x(), beyond.y())) << "grid hit that Box2D misses";
+  for (const auto& path : maps) {
+    const sim::OccupancyGrid grid = sim::loadRosMap(path);
+    const sim::DistanceField field(grid);
+    const sim::World world(sim::WorldConfig{}, grid, {});
+    const GridRayCaster caster(grid);
+    const double range = 7.0;
+    const double cell = grid.resolution();
+    sim::Rng rng(5);
+    int hits = 0;
+    for (int origins = 0; origins < 50;) {
+      const Vec2 from(rng.uniform(0.0, grid.widthMeters()), rng.uniform(0.0, grid.heightMeters()));
+      if (field.clearance(from) < 2.0 * cell) continue;
+      ++origins;
+      for (int k = 0; k < 90; ++k) {
+        const Vec2 d = unit(k * 4.0 * sim::kPi / 180.0 + 0.01);
+        const double mine = caster.cast(from, d, range);
+        const auto fraction = world.rayCastStatic(from, from + range * d);
+        if (fraction) {
+          ++hits;
+          ASSERT_NEAR(mine, *fraction * range, cell) << path << " from (" << from.x() << ", " << from.y() << ")";
+        } else if (mine < range) {
+          const sim::CellIndex beyond = grid.cellOf(from + (mine + 1e-6) * d);
+          ASSERT_FALSE(grid.inBounds(beyond.x(), beyond.y())) << path << ": a grid hit that Box2D misses";
+        }
       }
     }
+    EXPECT_GT(hits, 2000) << path;  // most of the 4500 rays meet a wall within 7 m
   }
-  EXPECT_GT(hits, 4000);  // most of the 9000 rays meet a wall within 7 m
 }
 
 }  // namespace

@@ -127,6 +127,38 @@ TEST(InvisibleHumansTest, OpenRoomGivesNothing) {
   }
 }
 
+TEST(InvisibleHumansTest, GapsAreEuclideanByDefaultAndPerAxisInTheCodesTest) {
+  // A hand-made scan from the origin facing +x, 3 m everywhere except ray 721
+  // (45.25 deg) at 3.566 m. Ray 720 (45 deg) ends at (2.121320, 2.121320), ray
+  // 721 at (3.566 cos 45.25, 3.566 sin 45.25) = (2.510517, 2.532521): 0.389196
+  // and 0.411201 apart along x and y, 0.566180 in all. The paper's Euclidean test sees a gap on each side of ray
+  // 721 (V1 on rays 720 and 722, both 3 m away); the code's per-axis test
+  // (|dx| or |dy| at least 0.5) sees none.
+  Scan scan;
+  scan.angle_min = -135.0 * sim::kPi / 180.0;
+  scan.angle_increment = 0.25 * sim::kPi / 180.0;
+  scan.range_max = 7.0;
+  scan.ranges.assign(1081, 3.0);
+  scan.ranges[721] = 3.566;
+  const auto corners = InvisibleHumanDetector().findCorners(scan);
+  ASSERT_EQ(corners.size(), 2u);
+  EXPECT_EQ(corners[0].ray, 720);
+  EXPECT_EQ(corners[0].far_ray, 721);
+  EXPECT_NEAR(corners[0].v1.x(), 2.121320, 1e-6);
+  EXPECT_NEAR(corners[0].v2.x(), 2.510517, 1e-6);
+  EXPECT_NEAR(corners[0].v2.y(), 2.532521, 1e-6);
+  EXPECT_EQ(corners[1].ray, 722);
+  EXPECT_EQ(corners[1].far_ray, 721);
+  InvisibleHumanConfig code;
+  code.code_gap_test = true;
+  EXPECT_TRUE(InvisibleHumanDetector(code).findCorners(scan).empty());
+  // Past the detection radius: with every range 5.5 m and ray 721 at 6.5 m,
+  // the nearer ends are 5.5 m away, beyond 5 m: no corner.
+  scan.ranges.assign(1081, 5.5);
+  scan.ranges[721] = 6.5;
+  EXPECT_TRUE(InvisibleHumanDetector().findCorners(scan).empty());
+}
+
 TEST(InvisibleHumansTest, RejectsConfigsItCannotUse) {
   InvisibleHumanConfig config;
   config.alpha = 0.0;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "render/plot_observer.hpp"
 #include "render/plots.hpp"
 #include "render/png_io.hpp"
 #include "render_fixture.hpp"
@@ -100,6 +101,27 @@ TEST_F(PlotsTest, SpeedShowsTheLinearSpeedAndTheModeChanges) {
   EXPECT_LT(image.at(437, 76).r, 200);
   // No mode change at 4 s (x = 258.9): white there.
   EXPECT_GT(image.at(258, 76).r, 250);
+}
+
+TEST_F(PlotsTest, PlotObserverKeepsWhatPlotsNeedAndWritesThem) {
+  PlotObserver observer;
+  observer.begin(info);
+  EXPECT_THROW(observer.write(testing::freshDir("plot_observer_empty")), std::logic_error);
+  for (auto record : steps) {
+    record.perception.map_scan.ranges.assign(1081, 3.0);  // heavy parts the plots do not need
+    record.plan.resize(20);
+    observer.step(record);
+  }
+  ASSERT_EQ(observer.steps().size(), 200u);
+  const auto& kept = observer.steps()[80];  // t = 8 s: x = 1 + 9.5 * 80 / 199 = 4.819
+  EXPECT_DOUBLE_EQ(kept.time, 8.0);
+  EXPECT_NEAR(kept.robot.x, 4.819, 1e-3);
+  EXPECT_EQ(kept.mode, "pass-through");
+  EXPECT_EQ(kept.humans.size(), 1u);
+  EXPECT_TRUE(kept.perception.map_scan.ranges.empty());
+  EXPECT_TRUE(kept.plan.empty());
+  const PlotFiles files = observer.write(testing::freshDir("plot_observer"));
+  EXPECT_EQ(readPng(files.path_png).rgba, pathPlot(steps, info).rgba);  // the same plot as from full records
 }
 
 TEST_F(PlotsTest, NoStepsIsAnError) {

@@ -90,7 +90,7 @@ TEST(Episode, HumanCollisionRuleEndsTheRun) {
   scenario.humans[0].start = {3.2, 1.5};
   scenario.humans[0].route = {{{0.5, 1.5}, 0.0}};
   scenario.humans[0].social.robot_strength = 0.0;  // it does not avoid the robot
-  scenario.planner.params.simple.max_forward = 0.01;
+  scenario.robot.limits.max_forward = 0.01;
   scenario.simulation.end_on_collision = CollisionRule::Human;
   const Summary s = runScenario(scenario);
   EXPECT_EQ(s.end_reason, EndReason::Collision);

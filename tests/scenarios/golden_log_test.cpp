@@ -52,6 +52,8 @@ struct Golden {
   std::uint64_t hash;
 };
 
+void PrintTo(const Golden& golden, std::ostream* out) { *out << golden.scenario; }
+
 class GoldenLog : public ::testing::TestWithParam<Golden> {};
 
 TEST_P(GoldenLog, MatchesRecordedHash) {

@@ -1,0 +1,28 @@
+// Glue between `lookout run` and the renderer (see render_observer.hpp).
+
+#include "apps/render_observer.hpp"
+
+namespace lookout::apps {
+
+namespace {
+
+render::RenderOutputs outputsFor(const std::string& video, const std::string& frames) {
+  render::RenderOutputs outputs;
+  outputs.video_path = video;
+  outputs.frames_dir = frames;
+  return outputs;
+}
+
+}  // namespace
+
+RunRendering::RunRendering(const std::string& video, const std::string& frames)
+    : outputs_(outputsFor(video, frames)), frames_(outputs_) {}
+
+void RunRendering::attach(scenarios::Episode& episode) {
+  if (outputs_.any()) episode.addObserver(&frames_);
+  episode.addObserver(&plots_);
+}
+
+render::PlotFiles RunRendering::writePlots(const std::string& out_dir) const { return plots_.write(out_dir); }
+
+}  // namespace lookout::apps

@@ -1,0 +1,48 @@
+#pragma once
+// The timed elastic band: robot poses (x, y, yaw) and the time intervals
+// between them, from the robot's pose to a local goal on the global path. The
+// first pose is the robot's and stays fixed in the solve; the last pose's
+// position is the local goal's and stays fixed, its heading is free.
+//
+// Each cycle the last solution is moved to the new start (warm start), then
+// poses are inserted or removed so that every interval stays near dt_ref
+// (hysteresis: inserted above dt_ref + h, removed below dt_ref - h).
+
+#include <vector>
+
+#include "planner/local_planner.hpp"
+#include "planner/teb_config.hpp"
+
+namespace lookout::planner {
+
+struct Band {
+  std::vector<Pose2> poses;  // poses[0] the robot, poses.back() the local goal
+  std::vector<double> dts;   // dts[k]: s from poses[k] to poses[k + 1]
+  std::vector<double> times; // times[k]: s from poses[0] to poses[k] (refreshTimes())
+
+  int size() const { return static_cast<int>(poses.size()); }
+  double duration() const;
+  void refreshTimes();
+  // The poses with their times, headings wrapped.
+  TimedTrajectory trajectory() const;
+  bool finite() const;
+};
+
+// A fresh band: poses every max_forward * dt_ref metres along `path` (world
+// points from the robot towards the local goal), headed along it, the first
+// pose the robot's. Intervals from the distance and turn at the speed limits.
+Band initialBand(const Pose2& start, const std::vector<Vec2>& path, const Vec2& goal,
+                 const BandConfig& config, double max_forward, double max_turn);
+
+// Moves `band` to begin at `start` and end at `goal`: poses the robot has
+// passed are dropped (the nearest of the first few becomes the start) and
+// the first interval shortened in proportion. False when the band cannot be
+// reused (too short, or the goal moved more than reinit_distance): build a
+// fresh one.
+bool warmStartBand(Band& band, const Pose2& start, const Vec2& goal, const BandConfig& config);
+
+// Inserts and removes poses until every interval is within dt_ref +- dt_hysteresis
+// or the pose count is at its bound.
+void resizeBand(Band& band, const BandConfig& config);
+
+}  // namespace lookout::planner

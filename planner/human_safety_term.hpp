@@ -1,0 +1,22 @@
+#pragma once
+// CoHAN's safety distance: each pose against each visible human's predicted
+// position at the pose's time t_k; d = |p_k - h(t_k)| - r_robot - r_human,
+// weight * (min_distance - d)^2 below min_distance. Depends on t_k through the
+// human's motion.
+
+#include "planner/cost_term.hpp"
+#include "planner/teb_config.hpp"
+
+namespace lookout::planner {
+
+class HumanSafetyTerm : public CostTerm {
+ public:
+  explicit HumanSafetyTerm(const HumanSafetyTermConfig& config) : config_(config) {}
+  const char* name() const override { return "human_safety"; }
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
+
+ private:
+  HumanSafetyTermConfig config_;
+};
+
+}  // namespace lookout::planner

@@ -1,0 +1,42 @@
+// The paper's equation (6).
+
+#include "planner/invisible_human_term.hpp"
+
+#include <algorithm>
+
+namespace lookout::planner {
+
+double InvisibleHumanTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                    BandGradient& grad) const {
+  if (!scene.invisible_humans_active) return 0.0;
+  const InvisibleHumanTermConfig& c = config_;
+  double cost = 0.0;
+  for (const InvisibleHuman& human : scene.invisible_humans) {
+    for (int k = 1; k < band.size(); ++k) {
+      const Vec2 offset = band.poses[k].position() - human.position;
+      const double centre = offset.norm();
+      const double raw = centre - scene.robot_radius - human.radius;
+      const double d = std::max(raw, c.min_distance);
+      // The speed the human may still have at the pose's time.
+      const double t = band.times[k];
+      const bool reacting = t <= c.reaction_time;
+      const double speed = reacting ? c.human_speed : std::max(c.human_speed - c.deceleration * t, 0.0);
+      const double value = speed / d;
+      const double over = excessAbove(value, c.threshold);
+      if (over == 0.0) continue;
+      cost += c.weight * over * over;
+      const double dc_dvalue = 2.0 * c.weight * over;
+      // d value / d d = -value / d (unless clamped); d d / d p = offset / centre.
+      if (raw > c.min_distance && centre > 1e-12) {
+        const double dc_dcentre = dc_dvalue * (-value / d);
+        grad.x[k] += dc_dcentre * offset.x() / centre;
+        grad.y[k] += dc_dcentre * offset.y() / centre;
+      }
+      // d value / d t = -a / d while the human is still decelerating.
+      if (!reacting && speed > 0.0) grad.t[k] += dc_dvalue * (-c.deceleration / d);
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

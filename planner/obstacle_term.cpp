@@ -1,0 +1,31 @@
+// Static clearance from the distance field.
+
+#include "planner/obstacle_term.hpp"
+
+namespace lookout::planner {
+
+double ObstacleTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
+  if (scene.field == nullptr) return 0.0;
+  double cost = 0.0;
+  for (int k = 1; k < band.size(); ++k) {
+    const Vec2 p = band.poses[k].position();
+    const sim::DistanceField::SquareHit hit = scene.field->nearestSquare(p);
+    if (!hit.found) continue;  // outside the grid, or no obstacle at all
+    const double d = hit.distance - scene.robot_radius;
+    const double near = excessAbove(config_.min_distance - d, 0.0);
+    const double inflated = excessAbove(config_.inflation_distance - d, 0.0);
+    if (near == 0.0 && inflated == 0.0) continue;
+    cost += config_.weight * near * near + config_.inflation_weight * inflated * inflated;
+    // d cost / d clearance, times the clearance's gradient (away from the nearest point).
+    const double dc_dd = -2.0 * (config_.weight * near + config_.inflation_weight * inflated);
+    const Vec2 away = p - hit.closest;
+    const double norm = away.norm();
+    if (norm > 1e-12) {
+      grad.x[k] += dc_dd * away.x() / norm;
+      grad.y[k] += dc_dd * away.y() / norm;
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

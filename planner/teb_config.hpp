@@ -1,0 +1,166 @@
+#pragma once
+// The parameters of the timed-elastic-band planner (profiles smb, cohan,
+// cohan-invisible): the robot's limits, the band, the optimizer, the modes and
+// one block per cost term. Plain data with defaults; the scenario loader fills
+// it from the `planner: teb:` block. Which terms a profile uses is not here
+// but in TebProfile (teb_profile.hpp), so that the three profiles share every
+// weight and differ only in the terms they switch on.
+//
+// Costs are soft penalties. A term "penalised above x with weight w" costs
+// w * max(value - x, 0)^2 per pose (the squared error g2o gives TEB's edges).
+
+#include <string>
+
+#include "sim/diff_drive.hpp"
+#include "sim/geometry.hpp"
+
+namespace lookout::planner {
+
+// The band: poses and time intervals from the robot to a local goal.
+struct BandConfig {
+  double lookahead = 3.0;         // m along the global path to the local goal (TEB's max_global_plan_lookahead_dist)
+  double dt_ref = 0.3;            // s, the reference time interval between poses
+  double dt_hysteresis = 0.1;     // s: a pose is inserted above dt_ref + this, removed below dt_ref - this
+  int min_poses = 3;
+  int max_poses = 60;
+  double dt_min = 0.02;           // s, lower bound of every interval in the solve
+  double reinit_distance = 0.6;   // m: a local goal this far from the last band's end starts a fresh band
+  double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
+};
+
+struct OptimizerConfig {
+  // NLopt gradient algorithm: "lbfgs" (default, measured best: bench/planner_teb_bench.cpp),
+  // "tnewton", "var2", "mma", "ccsaq", "slsqp".
+  std::string algorithm = "lbfgs";
+  int lbfgs_storage = 10;         // L-BFGS vector storage (NLopt's set_vector_storage)
+  int max_evaluations = 120;      // per control cycle
+  double ftol_rel = 1e-6;
+  double xtol_rel = 1e-6;
+  // ms of wall time per cycle; 0 = no limit (the default: a time limit makes
+  // runs depend on the machine, and Lookout replays bit for bit).
+  double max_time_ms = 0.0;
+};
+
+// Pass Through and Approaching Goal (paper section III).
+struct ModeConfig {
+  // Paper: at most 0.3 m/s while passing through; reference code: 0.2.
+  double pass_through_speed = 0.3;  // m/s
+  double hold_time = 3.0;           // s after the last passage detection
+  double approaching_goal_distance = 1.0;  // m: nearer, the invisible-human cost is off
+};
+
+// What to do when a solve fails or gives a non-finite band.
+struct FallbackConfig {
+  double max_age = 1.0;  // s: the last good trajectory, shifted, is used this long after it was planned
+  // A solution whose first check_poses poses (after the robot's) overlap the
+  // static map is rejected, as TEB's feasibility check does.
+  int check_poses = 5;
+};
+
+struct TimeTermConfig {
+  double weight = 1.0;  // per second of the band's total time (sum of dt)
+};
+
+struct VelocityTermConfig {
+  double weight = 100.0;  // linear and angular alike
+  double margin = 0.01;   // m/s (rad/s): the penalty starts this far below the limit
+};
+
+struct AccelerationTermConfig {
+  double weight = 50.0;
+  double margin = 0.01;  // m/s^2 (rad/s^2) below the limit
+};
+
+// Non-holonomic kinematics: consecutive poses on a common arc, driving forwards.
+struct KinematicsTermConfig {
+  double weight = 1000.0;             // the arc condition (TEB's weight_kinematics_nh)
+  double forward_drive_weight = 1.0;  // against driving backwards (TEB's weight_kinematics_forward_drive)
+};
+
+// Clearance from the static map (the distance field), robot surface to wall.
+struct ObstacleTermConfig {
+  double min_distance = 0.1;        // m
+  double weight = 100.0;
+  double inflation_distance = 0.4;  // m: a weaker penalty up to here
+  double inflation_weight = 1.0;
+};
+
+struct PathTermConfig {
+  double weight = 0.5;  // per pose, squared metres from the global path
+};
+
+// Visible humans as plain obstacles at their current position (smb).
+struct HumanObstacleTermConfig {
+  double min_distance = 0.1;  // m, robot surface to human disc
+  double weight = 100.0;
+  double inflation_distance = 0.4;
+  double inflation_weight = 1.0;
+};
+
+// CoHAN: distance to each visible human's predicted pose at the pose's time.
+struct HumanSafetyTermConfig {
+  double min_distance = 0.6;  // m, robot surface to human disc
+  double weight = 50.0;
+};
+
+// CoHAN: time to collision with each visible human, penalised below the threshold.
+struct TimeToCollisionTermConfig {
+  double threshold = 5.0;  // s
+  double margin = 0.0;     // m added to the sum of the radii
+  double weight = 2.0;
+};
+
+// CoHAN: (max((v_r - v_h) . d_rh / |d_rh|, 0) + |v_r| + 1) / |d_rh|, penalised above the threshold.
+struct DirectionalTermConfig {
+  double threshold = 1.0;  // 1/s
+  double weight = 2.0;
+  double min_distance = 0.1;  // m, |d_rh| clamped from below
+};
+
+// CoHAN: stay in a human's field of view when close.
+struct VisibilityTermConfig {
+  double fov = 180.0 * sim::kPi / 180.0;  // rad, the human's whole field of view
+  double range = 2.5;                     // m, centre to centre: farther, no cost
+  double weight = 1.0;
+  double min_speed = 0.1;                 // m/s: a slower human's facing is unknown: no cost
+};
+
+// The paper's equation (6): V / d within the reaction time, max(V - a dt_n, 0) / d after.
+struct InvisibleHumanTermConfig {
+  double human_speed = 1.5;     // V, m/s. Code: 1.5; paper: 1.3
+  double deceleration = 0.68;   // a, m/s^2. Code: 0.68; paper: at most 2.94 (0.3 g)
+  double reaction_time = 0.5;   // s
+  double threshold = 0.8;       // penalised above (code)
+  double weight = 2.0;          // (code)
+  double min_distance = 0.05;   // m, d clamped from below
+};
+
+struct TebConfig {
+  // The robot's limits (the lead copies the scenario's robot limits in).
+  sim::DiffDriveLimits limits;
+  double control_period = 0.1;  // s, for the safe stop's deceleration
+
+  BandConfig band;
+  OptimizerConfig optimizer;
+  ModeConfig modes;
+  FallbackConfig fallback;
+
+  TimeTermConfig time;
+  VelocityTermConfig velocity;
+  AccelerationTermConfig acceleration;
+  KinematicsTermConfig kinematics;
+  ObstacleTermConfig obstacle;
+  PathTermConfig path;
+  HumanObstacleTermConfig human_obstacle;
+  HumanSafetyTermConfig human_safety;
+  TimeToCollisionTermConfig time_to_collision;
+  DirectionalTermConfig directional;
+  VisibilityTermConfig visibility;
+  InvisibleHumanTermConfig invisible_human;
+};
+
+// Throws std::invalid_argument naming the field and the rule for a value the
+// planner cannot use (non-finite, a non-positive limit, min_poses < 3, ...).
+void validateTebConfig(const TebConfig& config);
+
+}  // namespace lookout::planner

@@ -1,0 +1,150 @@
+// One control cycle of the band planner.
+
+#include "planner/teb_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/local_goal.hpp"
+#include "planner/segment_velocity.hpp"
+
+namespace lookout::planner {
+
+namespace {
+
+bool finitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+
+bool usablePath(const std::vector<Vec2>* path) {
+  return path != nullptr && !path->empty() &&
+         std::all_of(path->begin(), path->end(), [](const Vec2& p) { return p.allFinite(); });
+}
+
+TebConfig validated(const TebConfig& config) {
+  validateTebConfig(config);
+  return config;
+}
+
+}  // namespace
+
+TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile)
+    : TebPlanner(config, profile, makeCostTerms(config, profile)) {}
+
+TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, CostTerms terms)
+    : config_(validated(config)),
+      profile_(profile),
+      optimizer_(config.optimizer, std::move(terms)),
+      modes_(config.modes) {}
+
+LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
+  const Pose2& pose = input.robot.pose;
+  const Twist twist{std::isfinite(input.robot.twist.v) ? input.robot.twist.v : 0.0,
+                    std::isfinite(input.robot.twist.w) ? input.robot.twist.w : 0.0};
+  const double radius = std::isfinite(input.robot.radius) ? input.robot.radius : 0.34;
+  const Vec2 goal = input.goal.position().allFinite()
+                        ? input.goal.position()
+                        : (usablePath(input.global_path) ? input.global_path->back() : pose.position());
+  const double to_goal = (goal - pose.position()).norm();
+
+  // The mode, from the passage detector and the distance to the goal.
+  PlannerMode mode = PlannerMode::Normal;
+  if (profile_.modes) mode = modes_.update(input.time, input.passage.kind, to_goal);
+
+  if (!finitePose(pose) || !usablePath(input.global_path)) return fallback(input, twist, mode);
+  if (to_goal <= config_.band.goal_tolerance) {
+    // Arrived: stop and forget the band.
+    band_ = {};
+    LocalPlannerOutput out = safeStop(pose, Twist{}, config_.limits, config_.control_period);
+    out.mode = plannerModeName(mode);
+    return out;
+  }
+
+  // The scene: limits in force, the robot, the map, the humans.
+  const sim::DiffDriveLimits& limits = config_.limits;
+  PlanningScene scene;
+  scene.robot_radius = radius;
+  scene.start_twist = twist;
+  scene.max_forward = limits.max_forward;
+  scene.max_backward = limits.max_backward;
+  if (mode == PlannerMode::PassThrough) {
+    scene.max_forward = std::min(scene.max_forward, config_.modes.pass_through_speed);
+    scene.max_backward = std::min(scene.max_backward, config_.modes.pass_through_speed);
+  }
+  scene.max_turn = limits.max_turn;
+  scene.max_linear_accel = limits.max_linear_accel;
+  scene.max_angular_accel = limits.max_angular_accel;
+  scene.field = input.field;
+  for (const PlannedHuman& human : input.humans) {
+    if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
+      scene.humans.emplace_back(human);
+    }
+  }
+  for (const InvisibleHuman& human : input.invisible_humans) {
+    if (human.position.allFinite() && std::isfinite(human.radius)) scene.invisible_humans.push_back(human);
+  }
+  scene.invisible_humans_active = mode == PlannerMode::Normal;
+
+  // The band: the local goal, the last solution moved to the new start (or a fresh one), resized.
+  const LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);
+  scene.local_path = local.path;
+  scene.end_at_rest = local.is_path_end;
+  if (!warmStartBand(band_, pose, local.goal, config_.band)) {
+    band_ = initialBand(pose, local.path, local.goal, config_.band, scene.max_forward, scene.max_turn);
+  }
+  resizeBand(band_, config_.band);
+
+  // The solve, then the checks.
+  last_result_ = optimizer_.optimize(scene, config_.band.dt_min, band_);
+  if (!last_result_.ok || !band_.finite() || !feasible(input.field, radius)) {
+    band_ = {};
+    return fallback(input, twist, mode);
+  }
+
+  // The command: the first interval's twist, within the limits in force.
+  const SegmentVelocity first = segmentVelocity(band_, 0);
+  LocalPlannerOutput out;
+  out.command.v = std::clamp(first.v, -scene.max_backward, scene.max_forward);
+  out.command.w = std::clamp(first.w, -scene.max_turn, scene.max_turn);
+  out.trajectory = band_.trajectory();
+  out.ok = true;
+  out.mode = plannerModeName(mode);
+  out.costs = last_result_.costs;
+
+  StoredPlan stored;
+  stored.time = input.time;
+  stored.trajectory = out.trajectory;
+  for (int k = 0; k + 1 < band_.size(); ++k) {
+    const SegmentVelocity s = segmentVelocity(band_, k);
+    stored.twists.push_back({std::clamp(s.v, -scene.max_backward, scene.max_forward),
+                             std::clamp(s.w, -scene.max_turn, scene.max_turn)});
+  }
+  last_good_ = std::move(stored);
+  return out;
+}
+
+bool TebPlanner::feasible(const sim::DistanceField* field, double radius) const {
+  if (field == nullptr) return true;
+  const int last = std::min(band_.size() - 1, config_.fallback.check_poses);
+  for (int k = 1; k <= last; ++k) {
+    if (field->clearance(band_.poses[k].position()) + 1e-3 < radius) return false;
+  }
+  return true;
+}
+
+LocalPlannerOutput TebPlanner::fallback(const LocalPlannerInput& input, const Twist& twist,
+                                        PlannerMode mode) {
+  LocalPlannerOutput out;
+  std::optional<LocalPlannerOutput> shifted;
+  if (last_good_ && input.time - last_good_->time <= config_.fallback.max_age) {
+    shifted = shiftedPlan(*last_good_, input.time - last_good_->time);
+  }
+  if (shifted) {
+    out = *shifted;
+  } else {
+    out = safeStop(input.robot.pose, twist, config_.limits, config_.control_period);
+  }
+  out.ok = false;
+  out.mode = plannerModeName(mode);
+  return out;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,53 @@
+#pragma once
+// The timed-elastic-band local planner behind the smb, cohan and
+// cohan-invisible profiles (a CoHAN-style planner, paper section III). Each
+// control cycle: the mode (Pass Through, Approaching Goal) from the passage
+// detector, a local goal on the global path, the last band moved to the new
+// start and resized, a bounded NLopt solve, a feasibility check, and the
+// command from the band's first interval. A failed, non-finite or infeasible
+// solve sends the last good plan shifted in time, or a stop within the
+// acceleration limits, with ok = false.
+
+#include <optional>
+#include <string>
+
+#include "planner/band.hpp"
+#include "planner/local_planner.hpp"
+#include "planner/planner_modes.hpp"
+#include "planner/teb_config.hpp"
+#include "planner/teb_fallback.hpp"
+#include "planner/teb_optimizer.hpp"
+#include "planner/teb_profile.hpp"
+
+namespace lookout::planner {
+
+class TebPlanner : public LocalPlanner {
+ public:
+  // Throws std::invalid_argument for a config validateTebConfig rejects.
+  TebPlanner(const TebConfig& config, const TebProfile& profile);
+  // With a term list of one's own (tests).
+  TebPlanner(const TebConfig& config, const TebProfile& profile, CostTerms terms);
+
+  LocalPlannerOutput plan(const LocalPlannerInput& input) override;
+  std::string name() const override { return profile_.name; }
+
+  const TebConfig& config() const { return config_; }
+  const TebProfile& profile() const { return profile_; }
+  // The last cycle's solve and band (for tests and benchmarks).
+  const OptimizerResult& lastResult() const { return last_result_; }
+  const Band& band() const { return band_; }
+
+ private:
+  LocalPlannerOutput fallback(const LocalPlannerInput& input, const Twist& twist, PlannerMode mode);
+  bool feasible(const sim::DistanceField* field, double radius) const;
+
+  TebConfig config_;
+  TebProfile profile_;
+  TebOptimizer optimizer_;
+  ModeSwitcher modes_;
+  Band band_;
+  OptimizerResult last_result_;
+  std::optional<StoredPlan> last_good_;
+};
+
+}  // namespace lookout::planner

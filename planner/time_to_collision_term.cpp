@@ -1,0 +1,42 @@
+// Time to collision with the visible humans, by AutoDiff.
+
+#include "planner/time_to_collision_term.hpp"
+
+#include "planner/robot_motion_ad.hpp"
+
+namespace lookout::planner {
+
+double TimeToCollisionTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                     BandGradient& grad) const {
+  if (band.size() < 2) return 0.0;
+  double cost = 0.0;
+  for (const HumanMotion& human : scene.humans) {
+    const double R = scene.robot_radius + human.radius() + config_.margin;
+    for (int k = 1; k < band.size(); ++k) {
+      const RobotMotionAd m = robotMotionAt(band, k);
+      const Vec2 vh = human.velocity(m.t.value());
+      // C from the robot to the human, V the robot's velocity relative to the human.
+      const AdVec2 C = humanPositionAd(human, m.t) - m.position;
+      const AdVec2 V(m.velocity.x() - vh.x(), m.velocity.y() - vh.y());
+      const Ad cc = C.dot(C);
+      const Ad cv = C.dot(V);
+      const Ad vv = V.dot(V);
+      Ad error;
+      if (cc.value() <= R * R) {
+        error = Ad(config_.threshold);  // touching now: the largest cost, left to the safety term to undo
+      } else {
+        if (vv.value() < 1e-9 || cv.value() <= 0.0) continue;  // not closing in
+        const Ad disc = cv * cv - vv * (cc - R * R);
+        if (disc.value() <= 0.0) continue;  // the course misses
+        const Ad tau = (cv - sqrt(disc)) / vv;
+        if (tau.value() >= config_.threshold) continue;
+        error = (config_.threshold - tau) * (disc / (vv * R * R));  // disc / (vv R^2) = 1 - b^2 / R^2
+      }
+      cost += config_.weight * error.value() * error.value();
+      addAdGradient(m, error.derivatives(), 2.0 * config_.weight * error.value(), grad);
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

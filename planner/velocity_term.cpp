@@ -1,0 +1,31 @@
+// Velocity limits on each interval.
+
+#include "planner/velocity_term.hpp"
+
+#include <cmath>
+
+#include "planner/segment_velocity.hpp"
+
+namespace lookout::planner {
+
+double VelocityTerm::evaluate(const PlanningScene& scene, const Band& band,
+                              BandGradient& grad) const {
+  const double w = config_.weight;
+  const double forward = scene.max_forward - config_.margin;
+  const double backward = scene.max_backward - config_.margin;
+  const double turn = scene.max_turn - config_.margin;
+  double cost = 0.0;
+  for (int k = 0; k + 1 < band.size(); ++k) {
+    const SegmentVelocity s = segmentVelocity(band, k);
+    const double over_forward = excessAbove(s.v, forward);
+    const double over_backward = excessAbove(-s.v, backward);
+    const double over_turn = excessAbove(std::abs(s.w), turn);
+    cost += w * (over_forward * over_forward + over_backward * over_backward + over_turn * over_turn);
+    const double dc_dv = 2.0 * w * (over_forward - over_backward);
+    const double dc_dw = 2.0 * w * over_turn * (s.w < 0.0 ? -1.0 : 1.0);
+    if (dc_dv != 0.0 || dc_dw != 0.0) addSegmentGradient(grad, k, s, dc_dv, dc_dw);
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,21 @@
+#pragma once
+// Velocity limits, linear (forwards and backwards) and angular, on every
+// interval: weight * (excess over limit - margin)^2 for each. The limits are the
+// scene's, so Pass Through's lower speed applies here.
+
+#include "planner/cost_term.hpp"
+#include "planner/teb_config.hpp"
+
+namespace lookout::planner {
+
+class VelocityTerm : public CostTerm {
+ public:
+  explicit VelocityTerm(const VelocityTermConfig& config) : config_(config) {}
+  const char* name() const override { return "velocity"; }
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
+
+ private:
+  VelocityTermConfig config_;
+};
+
+}  // namespace lookout::planner

@@ -1,0 +1,35 @@
+// CoHAN's visibility cost, by AutoDiff.
+
+#include "planner/visibility_term.hpp"
+
+#include <cmath>
+
+#include "planner/robot_motion_ad.hpp"
+
+namespace lookout::planner {
+
+double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                BandGradient& grad) const {
+  if (band.size() < 2) return 0.0;
+  const double cos_half_fov = std::cos(0.5 * config_.fov);
+  double cost = 0.0;
+  for (const HumanMotion& human : scene.humans) {
+    const std::optional<Vec2> facing = human.facing(config_.min_speed);
+    if (!facing) continue;
+    for (int k = 1; k < band.size(); ++k) {
+      const RobotMotionAd m = robotMotionAt(band, k);
+      const AdVec2 d = m.position - humanPositionAd(human, m.t);  // human to robot
+      const double n_value = std::sqrt(d.x().value() * d.x().value() + d.y().value() * d.y().value());
+      if (n_value >= config_.range || n_value < 1e-9) continue;
+      const Ad n = sqrt(d.dot(d));
+      const Ad cos_psi = (facing->x() * d.x() + facing->y() * d.y()) / n;
+      if (cos_psi.value() >= cos_half_fov) continue;  // in view
+      const Ad value = (cos_half_fov - cos_psi) * (config_.range - n) / config_.range;
+      cost += config_.weight * value.value() * value.value();
+      addAdGradient(m, value.derivatives(), 2.0 * config_.weight * value.value(), grad);
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner
