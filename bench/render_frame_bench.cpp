@@ -1,7 +1,10 @@
 // Rendering speed of a typical 800 x 800 frame: the door scene with a full
 // 1081-ray map scan, two humans, two invisible humans and their passage, a
 // 20-pose plan, a 300-point trail and the text overlay.
-//   DrawAndReadBack/<mode>: draw plus read-back into an Image (target >= 200 fps)
+//   DrawAndReadBack/<mode>: draw plus read-back into an Image (target >= 200 fps),
+//                           fit camera; <mode> 3 supersample (the default), 1
+//                           smooth, 2 multisample
+//   DrawAndReadBackFollow:  the same with the follow camera (map redrawn each frame)
 //   ExportVideo:            draw, read back and pipe to ffmpeg (H.264), until
 //                           the MP4 is finished (target >= 60 fps)
 //   ExportFrames:           draw, read back and write PNG frames
@@ -114,6 +117,19 @@ BENCHMARK(DrawAndReadBack)
     ->Arg(static_cast<int>(Antialiasing::Smooth))
     ->Arg(static_cast<int>(Antialiasing::Multisample))
     ->Unit(benchmark::kMillisecond);
+
+// The follow camera moves every frame, so the map is drawn every frame too.
+void DrawAndReadBackFollow(benchmark::State& state) {
+  DoorScene scene;
+  scene.info.render.camera = "follow";
+  SceneRenderer renderer(scene.info);
+  for (auto _ : state) {
+    const Image& image = renderer.render(scene.record, scene.trail);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(DrawAndReadBackFollow)->Unit(benchmark::kMillisecond);
 
 // Whole export: a 300-frame video, encoder start and finish included.
 void ExportVideo(benchmark::State& state) {

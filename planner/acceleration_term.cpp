@@ -37,16 +37,17 @@ double AccelerationTerm::evaluate(const PlanningScene& scene, const Band& band,
   double cost = 0.0;
   double g = 0.0;
 
-  // From the measured twist into the first interval: a = (v_0 - v_start) / dt_0.
+  // From the measured twist into the first interval: a = 2 (v_0 - v_start) / dt_0
+  // (v_0 is the interval's mean speed: v_start + a dt_0 / 2 under a constant a).
   {
     const double dt = band.dts[0];
-    const double a = (s[0].v - scene.start_twist.v) / dt;
+    const double a = 2.0 * (s[0].v - scene.start_twist.v) / dt;
     cost += penalty(a, linear, w, g);
-    dc_dv[0] += g / dt;
+    dc_dv[0] += 2.0 * g / dt;
     grad.dt[0] -= g * a / dt;
-    const double alpha = (s[0].w - scene.start_twist.w) / dt;
+    const double alpha = 2.0 * (s[0].w - scene.start_twist.w) / dt;
     cost += penalty(alpha, angular, w, g);
-    dc_dw[0] += g / dt;
+    dc_dw[0] += 2.0 * g / dt;
     grad.dt[0] -= g * alpha / dt;
   }
   // Between intervals: a = (v_{k+1} - v_k) / T, T = (dt_k + dt_{k+1}) / 2.
@@ -65,17 +66,17 @@ double AccelerationTerm::evaluate(const PlanningScene& scene, const Band& band,
     grad.dt[k] -= g * 0.5 * alpha / T;
     grad.dt[k + 1] -= g * 0.5 * alpha / T;
   }
-  // Into rest at the goal: a = (0 - v_last) / dt_last.
+  // Into rest at the goal: a = 2 (0 - v_last) / dt_last, likewise.
   if (scene.end_at_rest) {
     const int k = intervals - 1;
     const double dt = band.dts[k];
-    const double a = -s[k].v / dt;
+    const double a = -2.0 * s[k].v / dt;
     cost += penalty(a, linear, w, g);
-    dc_dv[k] -= g / dt;
+    dc_dv[k] -= 2.0 * g / dt;
     grad.dt[k] -= g * a / dt;
-    const double alpha = -s[k].w / dt;
+    const double alpha = -2.0 * s[k].w / dt;
     cost += penalty(alpha, angular, w, g);
-    dc_dw[k] -= g / dt;
+    dc_dw[k] -= 2.0 * g / dt;
     grad.dt[k] -= g * alpha / dt;
   }
 

@@ -1,8 +1,10 @@
 #pragma once
 // Acceleration limits, linear and angular: between consecutive intervals
-// (v_{k+1} - v_k) / ((dt_k + dt_{k+1}) / 2), from the robot's measured twist to
-// the first interval (v_0 - v_start) / dt_0, and, when the band ends at the
-// goal, from the last interval to rest. weight * (|a| - (limit - margin))^2 above.
+// (v_{k+1} - v_k) / ((dt_k + dt_{k+1}) / 2) (interval speeds are means, a
+// half interval either side); from the robot's measured twist into the first
+// interval 2 (v_0 - v_start) / dt_0 (the mean of a ramp from v_start is
+// v_start + a dt_0 / 2), and, when the band ends at the goal, into rest,
+// -2 v_last / dt_last. weight * (|a| - (limit - margin))^2 above.
 
 #include "planner/cost_term.hpp"
 #include "planner/teb_config.hpp"

@@ -16,12 +16,12 @@ double headingBetween(const Vec2& a, const Vec2& b, double fallback) {
   return d.squaredNorm() > 1e-12 ? std::atan2(d.y(), d.x()) : fallback;
 }
 
-// The interval the limits allow for moving from a to b.
-double estimateDt(const Pose2& a, const Pose2& b, double max_forward, double max_turn,
-                  double dt_min) {
-  const double distance = (b.position() - a.position()).norm();
-  const double turn = std::abs(sim::wrapAngle(b.yaw - a.yaw));
-  return std::max({distance / max_forward, turn / max_turn, dt_min});
+// The speed a trapezoidal profile allows s metres into a way of `length`.
+double profileSpeed(double s, double length, const BandMotion& m) {
+  double v = std::min(m.max_forward, std::sqrt(std::max(m.start_speed, 0.0) * std::max(m.start_speed, 0.0) +
+                                               2.0 * m.max_accel * s));
+  if (m.end_at_rest) v = std::min(v, std::sqrt(2.0 * m.max_accel * std::max(length - s, 0.0)));
+  return v;
 }
 
 Pose2 midpoint(const Pose2& a, const Pose2& b) {
@@ -62,9 +62,9 @@ bool Band::finite() const {
 }
 
 Band initialBand(const Pose2& start, const std::vector<Vec2>& path, const Vec2& goal,
-                 const BandConfig& config, double max_forward, double max_turn) {
+                 const BandConfig& config, const BandMotion& motion) {
   // Positions: the start, then points every `step` metres along the path, then the goal.
-  const double step = std::max(max_forward * config.dt_ref, 0.05);
+  const double step = std::max(motion.max_forward * config.dt_ref, 0.05);
   std::vector<Vec2> points{start.position()};
   if (path.size() >= 2) {
     const double length = polylineLength(path);
@@ -95,9 +95,18 @@ Band initialBand(const Pose2& start, const std::vector<Vec2>& path, const Vec2& 
     // Unwrapped next to its neighbour, so that differences stay small.
     band.poses.push_back({points[i].x(), points[i].y(), previous + sim::wrapAngle(yaw - previous)});
   }
+  // Timing: the mean of the profile's speeds at both ends of each step, and the turn limit.
+  std::vector<double> along{0.0};
+  for (std::size_t k = 1; k < band.poses.size(); ++k) {
+    along.push_back(along.back() + (band.poses[k].position() - band.poses[k - 1].position()).norm());
+  }
   for (std::size_t k = 0; k + 1 < band.poses.size(); ++k) {
-    band.dts.push_back(estimateDt(band.poses[k], band.poses[k + 1], max_forward, max_turn,
-                                  config.dt_min));
+    const double mean_speed = 0.5 * (profileSpeed(along[k], along.back(), motion) +
+                                     profileSpeed(along[k + 1], along.back(), motion));
+    const double distance = along[k + 1] - along[k];
+    const double turn = std::abs(sim::wrapAngle(band.poses[k + 1].yaw - band.poses[k].yaw));
+    const double by_distance = distance > 0.0 ? distance / std::max(mean_speed, 0.05) : 0.0;
+    band.dts.push_back(std::max({by_distance, turn / motion.max_turn, config.dt_min}));
   }
   band.refreshTimes();
   return band;

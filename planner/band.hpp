@@ -28,11 +28,22 @@ struct Band {
   bool finite() const;
 };
 
+// What a fresh band's timing is worked out from.
+struct BandMotion {
+  double max_forward = 0.7;  // m/s
+  double max_turn = 1.2;     // rad/s
+  double max_accel = 0.3;    // m/s^2
+  double start_speed = 0.0;  // m/s, the robot's now
+  bool end_at_rest = false;  // the band ends at the goal
+};
+
 // A fresh band: poses every max_forward * dt_ref metres along `path` (world
 // points from the robot towards the local goal), headed along it, the first
-// pose the robot's. Intervals from the distance and turn at the speed limits.
+// pose the robot's. Intervals from a trapezoidal speed profile along the way
+// (accelerating from start_speed, braking to rest if end_at_rest) and the
+// turn rate limit, so that a cold start begins near a feasible band.
 Band initialBand(const Pose2& start, const std::vector<Vec2>& path, const Vec2& goal,
-                 const BandConfig& config, double max_forward, double max_turn);
+                 const BandConfig& config, const BandMotion& motion);
 
 // Moves `band` to begin at `start` and end at `goal`: poses the robot has
 // passed are dropped (the nearest of the first few becomes the start) and

@@ -45,6 +45,7 @@ void validateTebConfig(const TebConfig& c) {
   nonNegative(c.band.goal_tolerance, "band.goal_tolerance");
 
   require(c.optimizer.lbfgs_storage >= 1, "optimizer.lbfgs_storage", "must be >= 1");
+  require(c.optimizer.outer_iterations >= 1, "optimizer.outer_iterations", "must be >= 1");
   require(c.optimizer.max_evaluations >= 1, "optimizer.max_evaluations", "must be >= 1");
   nonNegative(c.optimizer.ftol_rel, "optimizer.ftol_rel");
   nonNegative(c.optimizer.xtol_rel, "optimizer.xtol_rel");

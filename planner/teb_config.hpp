@@ -33,7 +33,10 @@ struct OptimizerConfig {
   // "tnewton", "var2", "mma", "ccsaq", "slsqp".
   std::string algorithm = "lbfgs";
   int lbfgs_storage = 10;         // L-BFGS vector storage (NLopt's set_vector_storage)
-  int max_evaluations = 120;      // per control cycle
+  // Outer iterations per cycle, each a resize of the band then a solve of at
+  // most max_evaluations cost evaluations (TEB's no_outer_iterations).
+  int outer_iterations = 2;
+  int max_evaluations = 60;
   double ftol_rel = 1e-6;
   double xtol_rel = 1e-6;
   // ms of wall time per cycle; 0 = no limit (the default: a time limit makes

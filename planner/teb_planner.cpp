@@ -88,13 +88,20 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   scene.local_path = local.path;
   scene.end_at_rest = local.is_path_end;
   if (!warmStartBand(band_, pose, local.goal, config_.band)) {
-    band_ = initialBand(pose, local.path, local.goal, config_.band, scene.max_forward, scene.max_turn);
+    const BandMotion motion{scene.max_forward, scene.max_turn, scene.max_linear_accel, twist.v,
+                            scene.end_at_rest};
+    band_ = initialBand(pose, local.path, local.goal, config_.band, motion);
   }
-  resizeBand(band_, config_.band);
 
-  // The solve, then the checks.
-  last_result_ = optimizer_.optimize(scene, config_.band.dt_min, band_);
-  if (!last_result_.ok || !band_.finite() || !feasible(input.field, radius)) {
+  // The solve (resized before each outer iteration), then the checks.
+  bool solved = true;
+  const int outer = config_.optimizer.outer_iterations;
+  for (int i = 0; i < outer && solved; ++i) {
+    resizeBand(band_, config_.band);
+    last_result_ = optimizer_.optimize(scene, config_.band.dt_min, band_);
+    solved = last_result_.ok;
+  }
+  if (!solved || !band_.finite() || !feasible(input.field, radius)) {
     band_ = {};
     return fallback(input, twist, mode);
   }

@@ -40,6 +40,11 @@ Camera Camera::follow(const sim::Vec2& center, double extent, int width, int hei
   return Camera(center, sim::Vec2(0.5 * width, 0.5 * height), std::min(width, height) / extent, width, height);
 }
 
+Camera Camera::at(const sim::Vec2& center, const sim::Vec2& center_px, double scale, int width, int height) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) throw std::invalid_argument("camera: scale must be positive");
+  return Camera(center, center_px, scale, width, height);
+}
+
 sim::Vec2 Camera::toPixel(const sim::Vec2& world) const {
   return {center_px_.x() + (world.x() - center_.x()) * scale_, center_px_.y() - (world.y() - center_.y()) * scale_};
 }

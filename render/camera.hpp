@@ -30,9 +30,13 @@ class Camera {
   // Centred on `center`, `extent` metres across the narrower image side.
   static Camera follow(const sim::Vec2& center, double extent, int width, int height);
 
+  // World point `center` shown at pixel center_px, scale px per metre.
+  static Camera at(const sim::Vec2& center, const sim::Vec2& center_px, double scale, int width, int height);
+
   sim::Vec2 toPixel(const sim::Vec2& world) const;
   sim::Vec2 toWorld(const sim::Vec2& pixel) const;
   double pixelsPerMeter() const { return scale_; }
+  const sim::Vec2& center() const { return center_; }
   int width() const { return width_; }
   int height() const { return height_; }
   // The world rectangle the image shows.

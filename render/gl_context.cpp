@@ -76,8 +76,10 @@ struct GlContext::Impl {
   Antialiasing mode = Antialiasing::Smooth;
   Framebuffer draw;        // where primitives go
   Framebuffer resolve;     // single-sample copy of an MSAA buffer
-  Framebuffer background;  // saved by saveBackground()
+  Framebuffer background;  // saved by saveBackground() or drawn after beginBackground()
+  int background_width = 0, background_height = 0;  // drawing px
   bool has_background = false;
+  int max_size = 0;
   std::vector<unsigned char> readback;  // drawing-buffer rows (a band of them), bottom row first
 
   void makeCurrent() {
@@ -86,12 +88,14 @@ struct GlContext::Impl {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
   }
-  void setupFrame() {
-    glBindFramebuffer(GL_FRAMEBUFFER, draw.fbo);
-    glViewport(0, 0, draw_width, draw_height);
+  void setupFrame() { setupBuffer(draw, draw_width, draw_height); }
+  void setupBuffer(const Framebuffer& fb, int buffer_width, int buffer_height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
+    glViewport(0, 0, buffer_width, buffer_height);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glOrtho(0.0, width, height, 0.0, -1.0, 1.0);
+    glOrtho(0.0, static_cast<double>(buffer_width) / scale, static_cast<double>(buffer_height) / scale, 0.0, -1.0,
+            1.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_BLEND);
@@ -133,6 +137,7 @@ GlContext::GlContext(const GlContextConfig& config) : impl_(std::make_unique<Imp
   GLint max_samples = 0, max_size = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  s.max_size = max_size;
   const int wanted = std::max(1, config.samples);
   const int factor = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(wanted)) - 1e-9));
   const bool fits = std::max(s.width, s.height) * factor <= max_size;
@@ -205,23 +210,63 @@ void GlContext::beginFrame(const Color& clear) {
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
+int GlContext::maxBufferSize() const { return impl_->max_size; }
+
 void GlContext::saveBackground() {
   Impl& s = *impl_;
   s.makeCurrent();
-  if (!s.background.fbo) {
-    s.background = makeFramebuffer(s.draw_width, s.draw_height,
-                                   s.mode == Antialiasing::Multisample ? s.samples : 1);
+  if (!s.background.fbo || s.background_width != s.draw_width || s.background_height != s.draw_height) {
+    deleteFramebuffer(s.background);
+    s.background = makeFramebuffer(s.draw_width, s.draw_height, s.mode == Antialiasing::Multisample ? s.samples : 1);
+    s.background_width = s.draw_width;
+    s.background_height = s.draw_height;
   }
   blit(s.draw, s.background, s.draw_width, s.draw_height);
   s.has_background = true;
   glBindFramebuffer(GL_FRAMEBUFFER, s.draw.fbo);
 }
 
-void GlContext::beginFrameFromBackground() {
+void GlContext::beginBackground(int width, int height, const Color& clear) {
   Impl& s = *impl_;
-  if (!s.has_background) throw std::logic_error("beginFrameFromBackground before saveBackground");
+  if (s.mode == Antialiasing::Multisample) {
+    throw std::logic_error("a background of its own size needs single-sample buffers (not Multisample)");
+  }
+  if (width <= 0 || height <= 0 || width * s.scale > s.max_size || height * s.scale > s.max_size) {
+    throw std::invalid_argument("background of " + std::to_string(width) + "x" + std::to_string(height) +
+                                " px exceeds the GL buffer limit");
+  }
   s.makeCurrent();
-  blit(s.background, s.draw, s.draw_width, s.draw_height);
+  deleteFramebuffer(s.background);
+  s.background_width = width * s.scale;
+  s.background_height = height * s.scale;
+  s.background = makeFramebuffer(s.background_width, s.background_height, 1);
+  s.has_background = true;
+  s.setupBuffer(s.background, s.background_width, s.background_height);
+  glClearColor(clear.r, clear.g, clear.b, clear.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void GlContext::beginFrameFromBackground(int x, int y, const Color& clear) {
+  Impl& s = *impl_;
+  if (!s.has_background) throw std::logic_error("beginFrameFromBackground before a background was made");
+  s.makeCurrent();
+  const int bw = s.background_width, bh = s.background_height, dw = s.draw_width, dh = s.draw_height;
+  // The part of the frame the background covers, in frame pixels (y down).
+  const int x0 = std::max(0, x), y0 = std::max(0, y);
+  const int x1 = std::min(dw, x + bw), y1 = std::min(dh, y + bh);
+  const bool covers = x0 == 0 && y0 == 0 && x1 == dw && y1 == dh;
+  if (!covers) {
+    glBindFramebuffer(GL_FRAMEBUFFER, s.draw.fbo);
+    glClearColor(clear.r, clear.g, clear.b, clear.a);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  if (x1 > x0 && y1 > y0) {
+    // GL rows count from the bottom of each buffer.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.background.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.draw.fbo);
+    glBlitFramebuffer(x0 - x, bh - (y1 - y), x1 - x, bh - (y0 - y), x0, dh - y1, x1, dh - y0, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
   s.setupFrame();
 }
 

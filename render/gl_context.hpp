@@ -59,11 +59,21 @@ class GlContext {
   // `clear`, and sets a projection in output pixels: x right, y down, (0, 0)
   // the image's top-left corner.
   void beginFrame(const Color& clear);
-  // As beginFrame, but starts from the buffer kept by saveBackground().
-  void beginFrameFromBackground();
-  // Keeps a copy of what has been drawn so far, to start later frames from.
+  // Backgrounds: what stays the same from frame to frame, drawn once.
+  // Either draw a frame's background and keep it with saveBackground()
+  // (same size as the frame), or draw a larger one directly after
+  // beginBackground() (for a camera that moves without zooming).
   void saveBackground();
+  // Binds a background buffer of width x height output pixels, cleared, with
+  // a projection in its own output pixels (x right, y down).
+  void beginBackground(int width, int height, const Color& clear);
   bool hasBackground() const;
+  // Starts a frame from the background with its top-left corner at (x, y)
+  // drawing-buffer pixels (pixelScale() per output pixel, y down); the part
+  // of the frame it does not cover is cleared to `clear`.
+  void beginFrameFromBackground(int x = 0, int y = 0, const Color& clear = Color{});
+  // Largest buffer side the GL allows, in drawing-buffer pixels.
+  int maxBufferSize() const;
   // Finishes drawing and writes the image (resized as needed) into out.
   void readBack(Image& out);
 

@@ -4,6 +4,7 @@
 #include "render/scene_renderer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/map_layer.hpp"
 #include "render/overlay.hpp"
@@ -54,6 +55,9 @@ SceneRenderer::SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyl
     throw sim::InputError("", 0, "render.width", "image size must be positive");
   }
   follow_ = settings.camera == "follow";
+  if (follow_ && !(settings.follow_extent > 0.0 && std::isfinite(settings.follow_extent))) {
+    throw sim::InputError("", 0, "render.follow_extent", "must be a positive number of metres");
+  }
   if (!follow_) fit_camera_ = Camera::fit(sceneBox(info), settings.width, settings.height, style.fit_margin_px);
 
   font_ = std::make_unique<Font>(style.font_path);  // before GL, so a missing font fails fast
@@ -64,11 +68,51 @@ SceneRenderer::SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyl
   for (const auto& wall : info.walls) wall_triangles_.push_back(triangulate(wall));
   info_.grid = nullptr;
 
-  // A fit camera never moves: draw the background once and start every frame from it.
-  if (!follow_) {
+  // A fit camera never moves: draw the background once and start every frame
+  // from it. A following camera never zooms: draw the whole scene once at its
+  // scale, and copy the part in view into each frame.
+  if (style.cache_background && !follow_) {
     drawBackground(fit_camera_);
     context_->saveBackground();
+    cached_ = true;
+  } else if (style.cache_background && context_->antialiasing() != Antialiasing::Multisample) {
+    makeWorldBackground(sceneBox(info));
   }
+}
+
+void SceneRenderer::makeWorldBackground(const WorldBox& box) {
+  const auto& settings = info_.render;
+  const double scale = std::min(settings.width, settings.height) / settings.follow_extent;
+  const int k = static_cast<int>(context_->pixelScale());
+  const int width = static_cast<int>(std::ceil(box.width() * scale)) + 2;
+  const int height = static_cast<int>(std::ceil(box.height() * scale)) + 2;
+  const double megabytes = 4.0 * width * k * height * k / (1024.0 * 1024.0);
+  if (megabytes > style_.max_background_mb || std::max(width, height) * k > context_->maxBufferSize()) return;
+  world_camera_ = Camera::at(box.center(), sim::Vec2(0.5 * width, 0.5 * height), scale, width, height);
+  context_->beginBackground(width, height, style_.background);
+  if (map_) map_->draw(world_camera_);
+  const Painter painter(*context_);
+  drawWalls(LayerContext{painter, world_camera_, style_}, wall_triangles_, info_.walls);
+  cached_ = true;
+}
+
+Camera SceneRenderer::followCamera(const sim::Vec2& robot, int* x, int* y) const {
+  const auto& settings = info_.render;
+  const double w = settings.width, h = settings.height;
+  const double scale = std::min(w, h) / settings.follow_extent;
+  if (!cached_) return Camera::at(robot, sim::Vec2(0.5 * w, 0.5 * h), scale, settings.width, settings.height);
+  // Frame pixel minus background pixel of any world point, in output px:
+  //   x: w/2 - bw/2 + (bc.x - c.x) * scale,   y: h/2 - bh/2 + (c.y - bc.y) * scale;
+  // rounded to whole drawing pixels, and the centre c moved to match.
+  const double k = context_->pixelScale();
+  const sim::Vec2 bc = world_camera_.center();
+  const double half_dx = 0.5 * (w - world_camera_.width()), half_dy = 0.5 * (h - world_camera_.height());
+  const double dx = std::round(k * (half_dx + (bc.x() - robot.x()) * scale));
+  const double dy = std::round(k * (half_dy + (robot.y() - bc.y()) * scale));
+  *x = static_cast<int>(dx);
+  *y = static_cast<int>(dy);
+  const sim::Vec2 center(bc.x() - (dx / k - half_dx) / scale, bc.y() + (dy / k - half_dy) / scale);
+  return Camera::at(center, sim::Vec2(0.5 * w, 0.5 * h), scale, settings.width, settings.height);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -78,7 +122,8 @@ SceneRenderer::~SceneRenderer() {
 
 Camera SceneRenderer::cameraFor(const scenarios::StepRecord& record) const {
   if (!follow_) return fit_camera_;
-  return Camera::follow(record.robot.position(), info_.render.follow_extent, info_.render.width, info_.render.height);
+  int x = 0, y = 0;
+  return followCamera(record.robot.position(), &x, &y);
 }
 
 void SceneRenderer::drawBackground(const Camera& camera) {
@@ -90,9 +135,10 @@ void SceneRenderer::drawBackground(const Camera& camera) {
 }
 
 const Image& SceneRenderer::render(const scenarios::StepRecord& record, const std::vector<sim::Vec2>& trail) {
-  const Camera camera = cameraFor(record);
-  if (follow_) drawBackground(camera);
-  else context_->beginFrameFromBackground();
+  int x = 0, y = 0;
+  const Camera camera = follow_ ? followCamera(record.robot.position(), &x, &y) : fit_camera_;
+  if (cached_) context_->beginFrameFromBackground(x, y, style_.background);
+  else drawBackground(camera);
 
   const Painter painter(*context_);
   const LayerContext c{painter, camera, style_};

@@ -42,14 +42,22 @@ class SceneRenderer {
   // The camera used for this record's frame.
   Camera cameraFor(const scenarios::StepRecord& record) const;
   const GlContext& context() const { return *context_; }
+  // True when map and walls are drawn once per episode, not per frame.
+  bool cachesBackground() const { return cached_; }
 
  private:
   void drawBackground(const Camera& camera);
+  void makeWorldBackground(const WorldBox& box);
+  // A following camera snapped so that the world background lands on whole
+  // drawing-buffer pixels; (x, y) is where its top-left corner lands.
+  Camera followCamera(const sim::Vec2& robot, int* x, int* y) const;
 
   scenarios::EpisodeInfo info_;  // grid pointer not used after construction
   SceneStyle style_;
   bool follow_ = false;
+  bool cached_ = false;
   Camera fit_camera_;
+  Camera world_camera_;  // follow camera with a cached background: the background's own
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<MapLayer> map_;
   std::unique_ptr<Font> font_;

@@ -16,6 +16,11 @@ struct SceneStyle {
   MapColors map;
   Color wall{0.22f, 0.22f, 0.26f, 1.0f};
   double fit_margin_px = 12.0;  // free border when the camera fits the map
+  // Draw map and walls once per episode and copy them into each frame (a
+  // following camera then moves in steps of a drawing-buffer pixel). Off:
+  // redraw them every frame (slower; for comparisons).
+  bool cache_background = true;
+  double max_background_mb = 64.0;  // larger follow-camera backgrounds are redrawn every frame
 
   // Robot: footprint disc, rim and heading.
   Color robot{0.55f, 0.30f, 0.80f, 1.0f};

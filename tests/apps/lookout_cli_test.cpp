@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -99,8 +100,9 @@ TEST(LookoutCli, MalformedScenarioExitsTwoWithFileAndLine) {
   const fs::path bad = dir.path() / "bad.yaml";
   std::ofstream(bad) << "map:\n  resolution: 0.05\n  walls:\n    - box: {center: [0, 0], size: [1, 1]}\n"
                         "robot:\n  start: [3, 3, 0]\n  goal: [4, 4]\n  speed: 2\n";
-  for (const char* command : {"validate ", "run "}) {
-    const Result r = lookout(std::string(command) + bad.string() + " --out " + (dir.path() / "out").string());
+  for (const std::string& command : {"validate " + bad.string(),
+                                     "run " + bad.string() + " --out " + (dir.path() / "out").string()}) {
+    const Result r = lookout(command);
     EXPECT_EQ(r.code, 2) << r.output;
     // "speed" is on line 8 under robot:
     EXPECT_NE(r.output.find(bad.string() + ":8: robot.speed: unknown key"), std::string::npos) << r.output;
@@ -126,6 +128,69 @@ TEST(LookoutCli, UnknownPlannerIsBadInput) {
 TEST(LookoutCli, UnknownOptionIsBadInput) {
   const Result r = lookout("run scenarios/library/door.yaml --sed 3");
   EXPECT_EQ(r.code, 2) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+std::string sharedMap(const std::string& name) { return std::string(LOOKOUT_SHARED_DIR) + "/maps/" + name + ".yaml"; }
+
+TEST(LookoutDetect, JsonLineHasTheContractFields) {
+  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
+  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --pose 3,3,0 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["pose"], nlohmann::json::array({3.0, 3.0, 0.0}));
+  ASSERT_TRUE(j["corners"].is_array());
+  for (const auto& corner : j["corners"]) EXPECT_EQ(corner.size(), 4u);
+  ASSERT_TRUE(j["invisible_humans"].is_array());
+  for (const auto& human : j["invisible_humans"]) {
+    EXPECT_TRUE(human.contains("x") && human.contains("y") && human.contains("yaw"));
+  }
+  const std::string type = j["passage"]["type"];
+  EXPECT_TRUE(type == "none" || type == "door" || type == "pillar" || type == "wall") << type;
+  EXPECT_FALSE(j.contains("scan"));
+}
+
+TEST(LookoutDetect, ScanFlagAddsTheMapScanRanges) {
+  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
+  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --pose 3,3,0 --json --scan");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  // The paper's custom laser: 1081 rays over 270 degrees (0.25 degree apart), 7 m.
+  ASSERT_TRUE(j.contains("scan"));
+  EXPECT_EQ(j["scan"]["ranges"].size(), 1081u);
+  EXPECT_NEAR(j["scan"]["angle_increment"].get<double>(), 0.25 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(j["scan"]["range_max"].get<double>(), 7.0);
+}
+
+TEST(LookoutDetect, BadPosesAreReportedAndTheRestGoOn) {
+  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
+  TempFolder dir;
+  const fs::path poses = dir.path() / "poses.csv";
+  // a free pose, one off the map, one inside the border wall, a free one again
+  std::ofstream(poses) << "3,3,0\n-5,-5,0\n0.02,0.02,0\n3,3,1.57\n";
+  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --poses " + poses.string() + " --json");
+  EXPECT_EQ(r.code, 2) << r.output;
+  std::istringstream lines(r.output);
+  std::vector<nlohmann::json> objects;
+  for (std::string line; std::getline(lines, line);) objects.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(objects.size(), 4u) << r.output;
+  EXPECT_FALSE(objects[0].contains("error"));
+  EXPECT_TRUE(objects[1].contains("error"));
+  EXPECT_TRUE(objects[2].contains("error"));
+  EXPECT_FALSE(objects[3].contains("error"));
+}
+
+TEST(LookoutDetect, MalformedCsvLineNamesFileAndLine) {
+  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
+  TempFolder dir;
+  const fs::path poses = dir.path() / "poses.csv";
+  std::ofstream(poses) << "3,3,0\n3,abc,0\n";
+  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --poses " + poses.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(poses.string() + ":2:"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include "render/scene_renderer.hpp"
+#include "render_fixture.hpp"
 #include "sim/input_error.hpp"
 
 namespace lookout::render {
@@ -187,6 +188,47 @@ TEST(SceneRendererTest, FollowCameraKeepsTheRobotAtTheCentre) {
     expectColor(image, 50, 50, scene.style.robot, "followed robot");
     // 1.5 m right of the robot is 30 px right: the robot's rim is at 20 px.
     expectColor(image, 80, 50, scene.style.map.free, "beside the robot");
+  }
+}
+
+TEST(SceneRendererTest, CachedFollowBackgroundEqualsRedrawingIt) {
+  // The follow camera copies the part in view of a background drawn once;
+  // an off-by-one in where it is copied would shift the walls by a pixel
+  // (a 200-level difference on their edges). Compare with redrawing the map
+  // under the same (snapped) camera, at three robot positions, one near the
+  // map's edge so that part of the frame lies outside the background.
+  const sim::OccupancyGrid grid = testing::doorGrid();
+  scenarios::EpisodeInfo info = testing::doorInfo(grid, 160, 120);
+  info.render.camera = "follow";
+  info.render.follow_extent = 4.0;  // 120 px / 4 m = 30 px/m
+  SceneStyle cached_style, redrawn_style;
+  cached_style.overlay = redrawn_style.overlay = false;
+  redrawn_style.cache_background = false;
+  SceneRenderer cached(info, cached_style);
+  SceneRenderer redrawn(info, redrawn_style);
+  ASSERT_TRUE(cached.cachesBackground());
+  ASSERT_FALSE(redrawn.cachesBackground());
+  for (const sim::Vec2& at : {sim::Vec2(5.83, 3.91), sim::Vec2(6.1, 4.02), sim::Vec2(0.7, 7.6)}) {
+    scenarios::StepRecord record;
+    record.robot = sim::Pose2{at.x(), at.y(), 0.3};
+    // The redrawn renderer follows the robot exactly; put its robot where the
+    // cached one's snapped camera centre is, so both cameras agree.
+    const Camera camera = cached.cameraFor(record);
+    EXPECT_LT((camera.center() - at).norm(), 0.5 / 30.0 + 1e-9);  // snapped by at most half a drawing pixel
+    const Image a = cached.render(record, {});
+    scenarios::StepRecord shifted = record;
+    shifted.robot.x = camera.center().x();
+    shifted.robot.y = camera.center().y();
+    const Image& b = redrawn.render(shifted, {});
+    int worst = 0;
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = 0; x < a.width; ++x) {
+        // Ignore the robot itself, drawn at slightly different places.
+        if ((Vec2(x + 0.5, y + 0.5) - Vec2(80, 60)).norm() < 16.0) continue;
+        worst = std::max(worst, channelDistance(a.at(x, y), b.at(x, y)));
+      }
+    }
+    EXPECT_LE(worst, 2) << "robot at " << at.transpose();
   }
 }
 
