@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/render_observer.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
 #include "scenarios/scenario_loader.hpp"
@@ -73,13 +74,18 @@ int runScenario(const RunOptions& options) {
 
   scenarios::CsvLog log((out / "log.csv").string());
   episode.addObserver(&log);
+  RunRendering rendering(options.video, options.frames);
+  rendering.attach(episode);
   const scenarios::Summary summary = episode.run();
   progress.reset();
   scenarios::writeSummaryJson(summary, (out / "summary.json").string());
+  rendering.writePlots(out.string());
 
   if (!options.quiet) {
     std::printf("%s\n", scenarios::summaryLine(summary).c_str());
-    std::printf("  wrote %s\n", out.string().c_str());
+    std::printf("  wrote %s (summary.json, log.csv, path.png, speed.png)\n", out.string().c_str());
+    if (!options.video.empty()) std::printf("  wrote %s\n", options.video.c_str());
+    if (!options.frames.empty()) std::printf("  wrote frames into %s\n", options.frames.c_str());
   }
   return 0;
 }

@@ -41,6 +41,8 @@ void validateTebConfig(const TebConfig& c) {
   positive(c.band.dt_min, "band.dt_min");
   require(c.band.dt_min < c.band.dt_ref - c.band.dt_hysteresis, "band.dt_min",
           "must be less than dt_ref - dt_hysteresis");
+  require(std::isfinite(c.band.dt_max) && c.band.dt_max >= c.band.dt_ref + c.band.dt_hysteresis,
+          "band.dt_max", "must be >= dt_ref + dt_hysteresis");
   positive(c.band.reinit_distance, "band.reinit_distance");
   nonNegative(c.band.goal_tolerance, "band.goal_tolerance");
 

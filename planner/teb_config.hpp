@@ -24,6 +24,9 @@ struct BandConfig {
   int min_poses = 3;
   int max_poses = 60;
   double dt_min = 0.02;           // s, lower bound of every interval in the solve
+  // s, upper bound of every interval in the solve: a longer one would let a
+  // human slip between two poses unseen by the human terms.
+  double dt_max = 0.5;
   double reinit_distance = 0.6;   // m: a local goal this far from the last band's end starts a fresh band
   double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
 };

@@ -2,6 +2,7 @@
 
 #include "planner/teb_optimizer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
@@ -134,12 +135,14 @@ double TebOptimizer::evaluate(const PlanningScene& scene, const Band& band, Band
   return total;
 }
 
-OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min, Band& band) const {
+OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min, double dt_max,
+                                       Band& band) const {
   OptimizerResult result;
   if (band.size() < 2 || !band.finite()) {
     result.status = "bad band";
     return result;
   }
+  for (double& dt : band.dts) dt = std::clamp(dt, dt_min, dt_max);
   band.refreshTimes();
   Objective o{this, &scene, band, {}, {}, std::numeric_limits<double>::infinity(), 0, false};
   std::vector<double> x;
@@ -148,9 +151,13 @@ OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min
 
   nlopt::opt opt(static_cast<nlopt::algorithm>(algorithm_), n);
   std::vector<double> lower(n, -HUGE_VAL);
-  for (int k = 0; k + 1 < band.size(); ++k) lower[n - 1 - k] = dt_min;
+  std::vector<double> upper(n, HUGE_VAL);
+  for (int k = 0; k + 1 < band.size(); ++k) {
+    lower[n - 1 - k] = dt_min;
+    upper[n - 1 - k] = dt_max;
+  }
   opt.set_lower_bounds(lower);
-  for (unsigned i = 0; i < n; ++i) x[i] = std::max(x[i], lower[i]);
+  opt.set_upper_bounds(upper);
   opt.set_min_objective(objective, &o);
   opt.set_maxeval(config_.max_evaluations);
   opt.set_ftol_rel(config_.ftol_rel);

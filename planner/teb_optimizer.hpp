@@ -1,7 +1,7 @@
 #pragma once
 // The band's solve: the free poses (all but the first; of the last only its
 // heading) and every interval are NLopt's variables, the cost is the sum of
-// the terms, each interval bounded below by dt_min. NLopt's L-BFGS (with
+// the terms, each interval bounded to [dt_min, dt_max]. NLopt's L-BFGS (with
 // set_vector_storage) is the default: on this problem it reached the lowest
 // cost per millisecond of the gradient methods NLopt offers (measured in
 // bench/planner_teb_bench.cpp: "Algorithms"). Iterations are bounded by
@@ -29,9 +29,10 @@ class TebOptimizer {
   // Throws std::invalid_argument for an unknown algorithm name.
   TebOptimizer(const OptimizerConfig& config, CostTerms terms);
 
-  // Improves `band` in place (its times refreshed). On failure the band is
-  // left as the best finite point met, or unchanged.
-  OptimizerResult optimize(const PlanningScene& scene, double dt_min, Band& band) const;
+  // Improves `band` in place (its times refreshed), each interval within
+  // [dt_min, dt_max]. On failure the band is left as the best finite point
+  // met, or unchanged.
+  OptimizerResult optimize(const PlanningScene& scene, double dt_min, double dt_max, Band& band) const;
 
   // The total cost and its gradient with respect to every pose and interval
   // (time dependencies folded into the intervals); per-term costs if asked.

@@ -98,7 +98,7 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   const int outer = config_.optimizer.outer_iterations;
   for (int i = 0; i < outer && solved; ++i) {
     resizeBand(band_, config_.band);
-    last_result_ = optimizer_.optimize(scene, config_.band.dt_min, band_);
+    last_result_ = optimizer_.optimize(scene, config_.band.dt_min, config_.band.dt_max, band_);
     solved = last_result_.ok;
   }
   if (!solved || !band_.finite() || !feasible(input.field, radius)) {

@@ -255,12 +255,14 @@ void GlContext::beginFrameFromBackground(int x, int y, const Color& clear) {
   const int x0 = std::max(0, x), y0 = std::max(0, y);
   const int x1 = std::min(dw, x + bw), y1 = std::min(dh, y + bh);
   const bool covers = x0 == 0 && y0 == 0 && x1 == dw && y1 == dh;
+  const bool overlaps = x1 > x0 && y1 > y0;
   if (!covers) {
+    // A full clear: llvmpipe's scissored clears measured slower than this.
     glBindFramebuffer(GL_FRAMEBUFFER, s.draw.fbo);
     glClearColor(clear.r, clear.g, clear.b, clear.a);
     glClear(GL_COLOR_BUFFER_BIT);
   }
-  if (x1 > x0 && y1 > y0) {
+  if (overlaps) {
     // GL rows count from the bottom of each buffer.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, s.background.fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.draw.fbo);

@@ -93,6 +93,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   const fs::path target(path);
   std::error_code error;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), error);
+  if (fs::is_directory(target, error)) throw sim::InputError(path, 0, "--video", "is a folder, not a video file");
   temp_path_ = path + ".part";
   log_path_ = path + ".ffmpeg.log";
   if (!std::ofstream(temp_path_, std::ios::binary).good()) {

@@ -1,5 +1,5 @@
 #pragma once
-// Hand-made scenes for the render tests and benchmark: grids, episode info
+// Hand-made scenes for the render tests: grids, episode info
 // and step records built directly, with no episode, planner or perception
 // code involved.
 

@@ -93,6 +93,8 @@ TEST(VideoEncoderTest, RejectsBadRatesAndSizes) {
   EXPECT_THROW(VideoEncoder(dir + "/x.mp4", 16, 16, 0.0), sim::InputError);
   EXPECT_THROW(VideoEncoder(dir + "/x.mp4", 16, 16, std::nan("")), sim::InputError);
   EXPECT_THROW(VideoEncoder(dir + "/x.mp4", 0, 16, 10.0), sim::InputError);
+  fs::create_directories(dir + "/folder.mp4");
+  EXPECT_THROW(VideoEncoder(dir + "/folder.mp4", 16, 16, 10.0), sim::InputError);
   VideoEncoder video(dir + "/y.mp4", 16, 16, 10.0);
   EXPECT_THROW(video.write(Image(8, 8)), std::logic_error);
 }
