@@ -2,6 +2,7 @@
 
 #include "planner/human_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lookout::planner {
@@ -18,11 +19,10 @@ HumanMotion::HumanMotion(const PlannedHuman& human)
 
 int HumanMotion::segmentAt(double t) const {
   if (prediction_.empty()) return -1;
-  const int last = static_cast<int>(prediction_.size()) - 2;
-  for (int i = 0; i < last; ++i) {
-    if (t < prediction_[i + 1].t) return i;
-  }
-  return last;
+  // The first knot after t ends the segment (the last segment extends beyond).
+  const auto after = std::upper_bound(prediction_.begin() + 1, prediction_.end() - 1, t,
+                                      [](double value, const TimedPose& p) { return value < p.t; });
+  return static_cast<int>(after - prediction_.begin()) - 1;
 }
 
 Vec2 HumanMotion::velocity(double t) const {

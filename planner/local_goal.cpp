@@ -2,9 +2,32 @@
 
 #include "planner/local_goal.hpp"
 
+#include <cmath>
+
 #include "planner/polyline.hpp"
 
 namespace lookout::planner {
+
+namespace {
+
+// The polyline without the vertices that lie (within 1 mm) on the straight
+// line through their neighbours: the same path, fewer segments to project on.
+std::vector<Vec2> dropCollinear(const std::vector<Vec2>& points) {
+  if (points.size() < 3) return points;
+  std::vector<Vec2> out{points.front()};
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const Vec2 a = out.back();
+    const Vec2 c = points[i + 1];
+    const double length = (c - a).norm();
+    const double off = length > 1e-9 ? std::abs(sim::cross(a, c, points[i])) / length : 0.0;
+    const bool between = (points[i] - a).dot(c - points[i]) > 0.0;
+    if (off > 1e-3 || !between) out.push_back(points[i]);
+  }
+  out.push_back(points.back());
+  return out;
+}
+
+}  // namespace
 
 LocalGoal localGoal(const std::vector<Vec2>& global_path, const Vec2& robot, double lookahead) {
   const PathProjection start = projectOntoPath(global_path, robot);
@@ -20,6 +43,7 @@ LocalGoal localGoal(const std::vector<Vec2>& global_path, const Vec2& robot, dou
     if (s > start.arc_length && s < end) out.path.push_back(global_path[i]);
   }
   out.path.push_back(out.goal);
+  out.path = dropCollinear(out.path);
   return out;
 }
 

@@ -2,13 +2,22 @@
 
 #include "planner/obstacle_term.hpp"
 
+#include <cmath>
+
 namespace lookout::planner {
 
 double ObstacleTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
   if (scene.field == nullptr) return 0.0;
+  const sim::OccupancyGrid& grid = scene.field->grid();
+  // The clearance is at least the cell-centre distance less a cell diagonal:
+  // beyond reach of both penalties, the exact (dearer) lookup is skipped.
+  const double reach = scene.robot_radius + std::max(config_.min_distance, config_.inflation_distance) +
+                       std::sqrt(2.0) * grid.resolution();
   double cost = 0.0;
   for (int k = 1; k < band.size(); ++k) {
     const Vec2 p = band.poses[k].position();
+    const sim::CellIndex cell = grid.cellOf(p);
+    if (grid.inBounds(cell.x(), cell.y()) && scene.field->cellDistance(cell.x(), cell.y()) > reach) continue;
     const sim::DistanceField::SquareHit hit = scene.field->nearestSquare(p);
     if (!hit.found) continue;  // outside the grid, or no obstacle at all
     const double d = hit.distance - scene.robot_radius;

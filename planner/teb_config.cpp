@@ -44,6 +44,7 @@ void validateTebConfig(const TebConfig& c) {
   require(std::isfinite(c.band.dt_max) && c.band.dt_max >= c.band.dt_ref + c.band.dt_hysteresis,
           "band.dt_max", "must be >= dt_ref + dt_hysteresis");
   positive(c.band.reinit_distance, "band.reinit_distance");
+  positive(c.band.fresh_band_deviation, "band.fresh_band_deviation");
   nonNegative(c.band.goal_tolerance, "band.goal_tolerance");
 
   require(c.optimizer.lbfgs_storage >= 1, "optimizer.lbfgs_storage", "must be >= 1");

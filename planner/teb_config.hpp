@@ -28,6 +28,9 @@ struct BandConfig {
   // human slip between two poses unseen by the human terms.
   double dt_max = 0.5;
   double reinit_distance = 0.6;   // m: a local goal this far from the last band's end starts a fresh band
+  // m: a warm-started band farther than this from the global path is solved
+  // alongside a fresh band from the path, and the cheaper one kept.
+  double fresh_band_deviation = 0.5;
   double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "planner/local_goal.hpp"
+#include "planner/polyline.hpp"
 #include "planner/segment_velocity.hpp"
 
 namespace lookout::planner {
@@ -17,6 +18,13 @@ bool finitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y
 bool usablePath(const std::vector<Vec2>* path) {
   return path != nullptr && !path->empty() &&
          std::all_of(path->begin(), path->end(), [](const Vec2& p) { return p.allFinite(); });
+}
+
+// The farthest any pose of the band lies from the path.
+double maxPathDeviation(const Band& band, const std::vector<Vec2>& path) {
+  double farthest = 0.0;
+  for (const Pose2& p : band.poses) farthest = std::max(farthest, projectOntoPath(path, p.position()).distance);
+  return farthest;
 }
 
 TebConfig validated(const TebConfig& config) {
@@ -87,19 +95,23 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   const LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);
   scene.local_path = local.path;
   scene.end_at_rest = local.is_path_end;
-  if (!warmStartBand(band_, pose, local.goal, config_.band)) {
-    const BandMotion motion{scene.max_forward, scene.max_turn, scene.max_linear_accel, twist.v,
-                            scene.end_at_rest};
-    band_ = initialBand(pose, local.path, local.goal, config_.band, motion);
-  }
+  const BandMotion motion{scene.max_forward, scene.max_turn, scene.max_linear_accel, twist.v,
+                          scene.end_at_rest};
+  const bool warm = warmStartBand(band_, pose, local.goal, config_.band);
+  if (!warm) band_ = initialBand(pose, local.path, local.goal, config_.band, motion);
+  bool solved = solve(scene, band_, last_result_);
 
-  // The solve (resized before each outer iteration), then the checks.
-  bool solved = true;
-  const int outer = config_.optimizer.outer_iterations;
-  for (int i = 0; i < outer && solved; ++i) {
-    resizeBand(band_, config_.band);
-    last_result_ = optimizer_.optimize(scene, config_.band.dt_min, config_.band.dt_max, band_);
-    solved = last_result_.ok;
+  // A warm band that strayed from the path may sit in a poor local minimum
+  // (around an obstacle on the wrong side): a fresh band from the path is
+  // solved too and the cheaper of the two kept.
+  if (warm && maxPathDeviation(band_, local.path) > config_.band.fresh_band_deviation) {
+    Band fresh = initialBand(pose, local.path, local.goal, config_.band, motion);
+    OptimizerResult fresh_result;
+    if (solve(scene, fresh, fresh_result) && (!solved || fresh_result.cost < last_result_.cost)) {
+      band_ = std::move(fresh);
+      last_result_ = std::move(fresh_result);
+      solved = true;
+    }
   }
   if (!solved || !band_.finite() || !feasible(input.field, radius)) {
     band_ = {};
@@ -126,6 +138,16 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   }
   last_good_ = std::move(stored);
   return out;
+}
+
+bool TebPlanner::solve(const PlanningScene& scene, Band& band, OptimizerResult& result) const {
+  // Outer iterations: resize, then a bounded solve.
+  for (int i = 0; i < config_.optimizer.outer_iterations; ++i) {
+    resizeBand(band, config_.band);
+    result = optimizer_.optimize(scene, config_.band.dt_min, config_.band.dt_max, band);
+    if (!result.ok) return false;
+  }
+  return true;
 }
 
 bool TebPlanner::feasible(const sim::DistanceField* field, double radius) const {

@@ -39,6 +39,7 @@ class TebPlanner : public LocalPlanner {
 
  private:
   LocalPlannerOutput fallback(const LocalPlannerInput& input, const Twist& twist, PlannerMode mode);
+  bool solve(const PlanningScene& scene, Band& band, OptimizerResult& result) const;
   bool feasible(const sim::DistanceField* field, double radius) const;
 
   TebConfig config_;

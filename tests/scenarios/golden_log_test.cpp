@@ -63,7 +63,8 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
-                         ::testing::Values(Golden{"door", 0x0ull}, Golden{"corridor", 0x0ull}),
+                         ::testing::Values(Golden{"door", 0x4a494cedb888e19dull},
+                                           Golden{"corridor", 0x63de9c49245883a9ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace
