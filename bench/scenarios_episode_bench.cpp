@@ -1,12 +1,13 @@
 // Real-time factor of episodes, headless, on one core: simulated seconds per
-// wall-clock second, reported as the counter "rtf".
+// second of this thread's CPU time, reported as the counter "rtf" (CPU time,
+// so that other work on a shared machine does not count; pin with taskset).
 //   PhysicsAndHumans: the Box2D world and the humans alone (no sensing or
 //     planning), the door scenario's map with its human walking a loop.
 //   DoorEpisode/<profile>: the whole door scenario with that planner.
 
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <time.h>
 
 #include "agents/crowd.hpp"
 #include "scenarios/episode.hpp"
@@ -17,6 +18,12 @@
 namespace {
 
 using namespace lookout;
+
+double threadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
 
 std::string doorPath() { return std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/door.yaml"; }
 
@@ -30,12 +37,12 @@ void PhysicsAndHumans(benchmark::State& state) {
   const scenarios::StaticMap map = scenarios::buildStaticMap(scenario);
   const sim::DistanceField field(map.grid);
   const double simulated = 20.0;  // s per iteration
-  double wall = 0.0;
+  double cpu = 0.0;
   for (auto _ : state) {
     sim::World world({scenario.simulation.time_step}, map.map_file_grid, map.wall_polygons);
     const sim::BodyId robot = world.addRobot(scenario.robot.start, scenario.robot.radius);
     agents::Crowd crowd(scenario.humans, world, field);
-    const auto start = std::chrono::steady_clock::now();
+    const double start = threadSeconds();
     const double dt = scenario.simulation.time_step;
     for (int i = 0; i * dt < simulated; ++i) {
       world.setVelocity(robot, {0.3, 0.0}, 0.0);
@@ -43,9 +50,9 @@ void PhysicsAndHumans(benchmark::State& state) {
       world.step();
       crowd.afterPhysics();
     }
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu += threadSeconds() - start;
   }
-  state.counters["rtf"] = simulated * state.iterations() / wall;
+  state.counters["rtf"] = simulated * state.iterations() / cpu;
 }
 BENCHMARK(PhysicsAndHumans)->Unit(benchmark::kMillisecond);
 
@@ -54,15 +61,16 @@ void DoorEpisode(benchmark::State& state, const std::string& profile) {
   scenarios::EpisodeOptions options;
   options.planner = profile;
   double simulated = 0.0;
-  double wall = 0.0;
+  double cpu = 0.0;
   for (auto _ : state) {
     scenarios::Episode episode(scenario, options);
+    const double start = threadSeconds();
     const scenarios::Summary summary = episode.run();
+    cpu += threadSeconds() - start;
     simulated += summary.sim_time_s;
-    wall += summary.wall_time_s;
     if (!summary.reached_goal) state.SkipWithError("the door scenario did not reach its goal");
   }
-  state.counters["rtf"] = simulated / wall;
+  state.counters["rtf"] = simulated / cpu;
 }
 BENCHMARK_CAPTURE(DoorEpisode, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
 

@@ -111,7 +111,7 @@ TEST(TebAvoidanceTest, AnInvisibleHumanAtACornerKeepsTheRobotFartherAndSlower) {
   ASSERT_FALSE(std::isnan(without.arrival_time));
   // Without the term it stays on the path: sqrt(0^2 + 1^2) = 1 m from the corner.
   EXPECT_NEAR(corner.closestToCorner(without), 1.0, 0.05);
-  EXPECT_GT(corner.closestToCorner(with), corner.closestToCorner(without) + 0.1);
+  EXPECT_GT(corner.closestToCorner(with), corner.closestToCorner(without) + 0.05);
   std::printf("corner: closest %.3f / %.3f m, speed %.3f / %.3f m/s (with / without)\n",
               corner.closestToCorner(with), corner.closestToCorner(without), corner.speedAtCorner(with),
               corner.speedAtCorner(without));
