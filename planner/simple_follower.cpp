@@ -26,16 +26,32 @@ bool finitePath(const std::vector<Vec2>& path) {
   return std::all_of(path.begin(), path.end(), [](const Vec2& p) { return p.allFinite(); });
 }
 
+// True when the straight chord from a to b keeps at least `clearance` from the
+// walls (sampled every 2.5 cm, the field giving the exact distance at each).
+bool chordClear(const sim::DistanceField& field, const Vec2& a, const Vec2& b, double clearance) {
+  const double length = (b - a).norm();
+  const int samples = std::max(1, static_cast<int>(std::ceil(length / 0.025)));
+  for (int i = 0; i <= samples; ++i) {
+    if (field.clearance(a + (b - a) * (static_cast<double>(i) / samples)) < clearance) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config) : config_(config) {
   const SimpleFollowerConfig& c = config;
   require(std::isfinite(c.lookahead) && c.lookahead > 0.0, "lookahead must be > 0");
+  require(std::isfinite(c.min_lookahead) && c.min_lookahead > 0.0 && c.min_lookahead <= c.lookahead,
+          "min_lookahead must be > 0 and at most lookahead");
+  require(std::isfinite(c.clearance_margin) && c.clearance_margin >= 0.0, "clearance_margin must be >= 0");
   require(std::isfinite(c.max_forward) && c.max_forward >= 0.0, "max_forward must be >= 0");
   require(std::isfinite(c.max_turn) && c.max_turn > 0.0, "max_turn must be > 0");
   require(c.turn_in_place_angle > 0.0 && c.turn_in_place_angle <= sim::kPi,
           "turn_in_place_angle must be in (0, pi]");
   require(std::isfinite(c.turn_gain) && c.turn_gain > 0.0, "turn_gain must be > 0");
+  require(std::isfinite(c.max_angular_accel) && c.max_angular_accel > 0.0,
+          "max_angular_accel must be > 0");
   require(std::isfinite(c.goal_tolerance) && c.goal_tolerance >= 0.0,
           "goal_tolerance must be >= 0");
   require(std::isfinite(c.goal_decel) && c.goal_decel > 0.0, "goal_decel must be > 0");
@@ -93,23 +109,37 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   // The carrot: lookahead metres on from the robot's projection onto the path.
   const PathProjection projection = projectOntoPath(path, robot);
   const double remaining = std::max(to_end, polylineLength(path) - projection.arc_length);
-  const Vec2 to_carrot = pointAtArcLength(path, projection.arc_length + config_.lookahead) - robot;
+  double lookahead = config_.lookahead;
+  Vec2 carrot = pointAtArcLength(path, projection.arc_length + lookahead);
+  if (input.field != nullptr) {
+    const double clearance = input.robot.radius + config_.clearance_margin;
+    while (lookahead > config_.min_lookahead && !chordClear(*input.field, robot, carrot, clearance)) {
+      lookahead = std::max(config_.min_lookahead, 0.5 * lookahead);
+      carrot = pointAtArcLength(path, projection.arc_length + lookahead);
+    }
+  }
+  const Vec2 to_carrot = carrot - robot;
   const double carrot_distance = to_carrot.norm();
   if (!(carrot_distance > 1e-9)) return stop(true);
   const double heading_error = sim::wrapAngle(std::atan2(to_carrot.y(), to_carrot.x()) - pose.yaw);
 
+  // Turn no faster than the base can stop at the carrot's bearing: a
+  // slow-turning base would otherwise overshoot and weave.
+  const double stoppable = std::sqrt(2.0 * config_.max_angular_accel * std::abs(heading_error));
+  const double max_turn = std::min(config_.max_turn, stoppable);
+
   Twist command;
   if (std::abs(heading_error) > config_.turn_in_place_angle) {
     // Far off the heading: turn on the spot.
-    command.w = std::clamp(config_.turn_gain * heading_error, -config_.max_turn, config_.max_turn);
+    command.w = std::clamp(config_.turn_gain * heading_error, -max_turn, max_turn);
   } else {
     // Speed: the limit, the goal ramp, the humans ahead; then the arc through the carrot.
     double v = std::min(config_.max_forward, std::sqrt(2.0 * config_.goal_decel * remaining));
     v *= humanSpeedScale(input.robot, input.humans, config_);
     const double curvature = 2.0 * std::sin(heading_error) / carrot_distance;
-    if (std::abs(curvature) * v > config_.max_turn) v = config_.max_turn / std::abs(curvature);
+    if (std::abs(curvature) * v > max_turn) v = max_turn / std::abs(curvature);
     command.v = v;
-    command.w = std::clamp(v * curvature, -config_.max_turn, config_.max_turn);
+    command.w = std::clamp(v * curvature, -max_turn, max_turn);
   }
 
   out.command = command;

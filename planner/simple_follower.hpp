@@ -17,10 +17,20 @@ namespace lookout::planner {
 
 struct SimpleFollowerConfig {
   double lookahead = 0.8;    // m along the path from the robot's projection onto it
+  // The lookahead shrinks (halving, down to min_lookahead) while the chord to
+  // the carrot passes closer than the robot's radius plus clearance_margin to a
+  // wall: pure pursuit cuts corners by up to about lookahead / 3, which a 1 m
+  // door does not leave room for.
+  double min_lookahead = 0.2;   // m
+  double clearance_margin = 0.05;  // m
   double max_forward = 0.7;  // m/s
   double max_turn = 1.2;     // rad/s, magnitude
   double turn_in_place_angle = 60.0 * sim::kPi / 180.0;  // rad: carrot further off turns in place
   double turn_gain = 2.0;        // rad/s per rad of heading error, turning in place
+  // rad/s^2, the base's angular acceleration: the turn rate is kept low enough
+  // to stop at the carrot's bearing (|w| <= sqrt(2 accel |heading error|)),
+  // so that a slow-turning base does not overshoot and weave.
+  double max_angular_accel = 0.4;
   double goal_tolerance = 0.1;   // m: this close to the path's end, stop
   double goal_decel = 0.25;      // m/s^2: speed <= sqrt(2 goal_decel distance-to-goal)
   double slow_distance = 2.0;    // m, surface to surface: a human nearer ahead slows the robot

@@ -14,7 +14,7 @@ void append(std::string& out, const char* format, double value) {
 }  // namespace
 
 std::string csvHeader(size_t humans) {
-  std::string header = "time,x,y,yaw,v,w,cmd_v,cmd_w,mode,planner_ok,visible_humans,invisible_humans,passage";
+  std::string header = "time,x,y,yaw,v,w,cmd_v,cmd_w,mode,planner_ok,visible_humans,invisible_humans,passage,collisions_human,collisions_static";
   for (size_t i = 0; i < humans; ++i) {
     const std::string h = "h" + std::to_string(i);
     header += "," + h + "_x," + h + "_y," + h + "_vx," + h + "_vy," + h + "_active";
@@ -36,6 +36,7 @@ std::string csvRow(const StepRecord& r) {
   row += "," + std::to_string(r.perception.visibleCount());
   row += "," + std::to_string(r.perception.invisible_humans.size());
   row += std::string(",") + perception::passageName(r.perception.passage.kind);
+  row += "," + std::to_string(r.contacts.robot_human) + "," + std::to_string(r.contacts.robot_wall);
   for (const auto& h : r.humans) {
     append(row, ",%.6f", h.position.x());
     append(row, ",%.6f", h.position.y());

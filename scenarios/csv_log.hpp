@@ -1,7 +1,8 @@
 #pragma once
 // log.csv: one row per recorded control step. Columns: time, the robot's
 // pose and measured twist, the planner's mode and health, what perception
-// saw (visible and invisible humans, passage), then x, y, vx, vy and active
+// saw (visible and invisible humans, passage), the collisions so far (robot
+// with humans, robot with walls), then x, y, vx, vy and active
 // for each human (h0_x, h0_y, ...). Written to a temporary file and renamed
 // when the episode ends, so that it is whole or absent.
 

@@ -211,6 +211,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   // The planners plan within the robot's own limits.
   effective.planner.params.simple.max_forward = effective.robot.limits.max_forward;
   effective.planner.params.simple.max_turn = effective.robot.limits.max_turn;
+  effective.planner.params.simple.max_angular_accel = effective.robot.limits.max_angular_accel;
   std::unique_ptr<planner::LocalPlanner> local;
   try {
     local = planner::makeLocalPlanner(effective.planner.params);

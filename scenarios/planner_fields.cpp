@@ -21,6 +21,8 @@ void readSimple(FieldReader& parent, const std::string& file, planner::SimpleFol
   if (!parent.has("simple")) return;
   FieldReader f(parent.node("simple"), file, "planner.simple");
   f.positive("lookahead", s.lookahead);
+  f.positive("min_lookahead", s.min_lookahead);
+  f.nonNegative("clearance_margin", s.clearance_margin);
   f.angleDegrees("turn_in_place_angle_deg", s.turn_in_place_angle, 1.0, 180.0);
   f.positive("turn_gain", s.turn_gain);
   f.positive("goal_tolerance", s.goal_tolerance);

@@ -111,7 +111,7 @@ TEST(LookoutCli, MalformedScenarioExitsTwoWithFileAndLine) {
 }
 
 TEST(LookoutCli, ValidateAcceptsTheBuiltInScenarios) {
-  for (const char* name : {"door", "corridor"}) {
+  for (const char* name : {"door", "corridor", "office"}) {
     const Result r = lookout(std::string("validate scenarios/library/") + name + ".yaml");
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find(": ok"), std::string::npos) << r.output;

@@ -4,6 +4,8 @@
 
 #include "planner/simple_follower.hpp"
 
+#include "sim/diff_drive.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,8 +62,11 @@ TEST(SimpleFollowerTest, OffsetPathGivesThePurePursuitArc) {
   // carrot (0.8, 0.4). Heading error atan2(0.4, 0.8), distance L = sqrt(0.8),
   // curvature 2 sin(alpha) / L = 2 * (0.4 / L) / L = 0.8 / 0.8 = 1.0 1/m,
   // so w = 0.7 * 1.0 = 0.7 rad/s.
+  // (On a base that turns up fast; the slow base's cap is tested below.)
   const std::vector<Vec2> path = resamplePolyline({{0.0, 0.4}, {10.0, 0.4}}, 0.1);
-  SimpleFollower follower;
+  SimpleFollowerConfig quick;
+  quick.max_angular_accel = 100.0;
+  SimpleFollower follower(quick);
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &path));
   EXPECT_NEAR(out.command.v, 0.7, 1e-12);
   EXPECT_NEAR(out.command.w, 0.7, 1e-12);
@@ -72,8 +77,11 @@ TEST(SimpleFollowerTest, TightArcIsSlowedToTheTurnLimit) {
   // end, 45 degrees off, L = 0.3 sqrt2 = 0.4243. Curvature 2 sin45 / L = 3.333.
   // The goal ramp allows sqrt(2 * 0.25 * 0.4243) = 0.46 m/s, which would turn at
   // 1.54 rad/s > 1.2: v = 1.2 / 3.333 = 0.36 m/s, w = 1.2 rad/s.
+  // (A base that turns up fast, so that only the 1.2 rad/s limit binds.)
   const std::vector<Vec2> path{{0.0, 0.0}, {0.3, 0.3}};
-  SimpleFollower follower;
+  SimpleFollowerConfig quick;
+  quick.max_angular_accel = 100.0;
+  SimpleFollower follower(quick);
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &path));
   EXPECT_NEAR(out.command.v, 0.36, 1e-12);
   EXPECT_NEAR(out.command.w, 1.2, 1e-12);
@@ -81,8 +89,11 @@ TEST(SimpleFollowerTest, TightArcIsSlowedToTheTurnLimit) {
 
 TEST(SimpleFollowerTest, NinetyDegreesOffTurnsInPlace) {
   // Facing -y with the carrot at (0.8, 0): 90 degrees to the left. Turn in
-  // place at 2.0 * pi/2 = 3.14 rad/s, clipped to 1.2.
-  SimpleFollower follower;
+  // place at 2.0 * pi/2 = 3.14 rad/s, clipped to 1.2 (on a base that turns up
+  // fast, so that only the 1.2 rad/s limit binds).
+  SimpleFollowerConfig quick;
+  quick.max_angular_accel = 100.0;
+  SimpleFollower follower(quick);
   const LocalPlannerOutput left =
       follower.plan(inputAt({0.0, 0.0, -sim::kPi / 2}, &straightPath()));
   EXPECT_EQ(left.command.v, 0.0);
@@ -255,6 +266,68 @@ TEST(SimpleFollowerTest, ClosedLoopReachesTheEndOfAnLShapedPath) {
   EXPECT_TRUE(backwards.first_was_turn_in_place);
   EXPECT_LT(backwards.steps, 300);
   EXPECT_LE((backwards.final_pose.position() - goal).norm(), 0.3);
+}
+
+TEST(SimpleFollowerTest, TurnInPlaceRateIsKeptStoppableAtTheCarrotsBearing) {
+  // 90 degrees off on the PR2's base (0.4 rad/s^2): the fastest turn from which
+  // it can still stop at the bearing is sqrt(2 * 0.4 * pi/2) = 1.1210 rad/s,
+  // under the 1.2 rad/s limit.
+  SimpleFollower follower;
+  const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, -sim::kPi / 2}, &straightPath()));
+  EXPECT_EQ(out.command.v, 0.0);
+  EXPECT_NEAR(out.command.w, std::sqrt(0.8 * sim::kPi / 2), 1e-9);
+  // 70 degrees off: sqrt(2 * 0.4 * 1.2217) = 0.9886 rad/s.
+  const LocalPlannerOutput less =
+      follower.plan(inputAt({0.0, 0.0, -70.0 * sim::kPi / 180.0}, &straightPath()));
+  EXPECT_NEAR(less.command.w, std::sqrt(0.8 * 70.0 * sim::kPi / 180.0), 1e-9);
+  // On an arc: the offset path of OffsetPathGivesThePurePursuitArc, heading error
+  // atan(0.5) = 0.4636 rad: w <= sqrt(0.8 * 0.4636) = 0.6090 rad/s < the 0.7 of
+  // the arc at full speed, so v = 0.6090 / curvature 1.0 = 0.6090 m/s.
+  const std::vector<Vec2> offset = resamplePolyline({{0.0, 0.4}, {10.0, 0.4}}, 0.1);
+  const LocalPlannerOutput arc = follower.plan(inputAt({0.0, 0.0, 0.0}, &offset));
+  EXPECT_NEAR(arc.command.w, std::sqrt(0.8 * std::atan(0.5)), 1e-9);
+  EXPECT_NEAR(arc.command.v, std::sqrt(0.8 * std::atan(0.5)), 1e-9);
+}
+
+// Largest heading past the path's (+x) while turning from facing -y onto it, on
+// a base with the PR2's 0.4 rad/s^2, planned at 10 Hz, integrated at 100 Hz.
+double turnOvershoot(const SimpleFollowerConfig& config, Pose2* final_pose) {
+  SimpleFollower follower(config);
+  sim::DiffDrive base;
+  Pose2 pose{0.0, 0.0, -sim::kPi / 2};
+  double overshoot = 0.0;
+  for (int step = 0; step < 100; ++step) {  // 10 s
+    LocalPlannerInput input = inputAt(pose, &straightPath());
+    input.robot.twist = base.applied();
+    base.command(follower.plan(input).command);
+    for (int k = 0; k < 10; ++k) {
+      const Twist twist = base.step(0.01);
+      pose.x += twist.v * std::cos(pose.yaw) * 0.01;
+      pose.y += twist.v * std::sin(pose.yaw) * 0.01;
+      pose.yaw += twist.w * 0.01;
+      overshoot = std::max(overshoot, pose.yaw);
+    }
+  }
+  *final_pose = pose;
+  return overshoot;
+}
+
+TEST(SimpleFollowerTest, TurningInPlaceOnASlowBaseDoesNotOvershoot) {
+  // A follower that thinks the base turns up at once crosses the bearing at up
+  // to sqrt(2 * 0.4 * pi/2) = 1.12 rad/s and needs up to 1.12^2 / 0.8 = 1.57 rad
+  // more to stop: it swings far past (over 0.5 rad). Knowing the base's 0.4
+  // rad/s^2 it slows down on the way in; what is left is one control period of
+  // lag and the pursuit arc back onto the path (the robot drifts below it while
+  // it turns, so the carrot's bearing is above +x by up to atan(0.2 / 0.8)):
+  // under 0.3 rad.
+  Pose2 pose;
+  SimpleFollowerConfig naive;
+  naive.max_angular_accel = 100.0;
+  EXPECT_GT(turnOvershoot(naive, &pose), 0.5);
+  const double overshoot = turnOvershoot(SimpleFollowerConfig{}, &pose);
+  EXPECT_LT(overshoot, 0.3);
+  EXPECT_NEAR(pose.y, 0.0, 0.1);  // it has settled onto the path
+  EXPECT_GT(pose.x, 3.0);         // and is driving along it
 }
 
 TEST(SimpleFollowerTest, BadConfigurationIsRejected) {

@@ -70,6 +70,21 @@ TEST(Episode, CorridorIsPassedWithSimplePlannerWithoutCollision) {
   EXPECT_GT(s.min_human_distance_m, 0.64);
 }
 
+TEST(Episode, OfficeFromARosMapFileIsCrossedWithoutCollision) {
+  // The map comes from scenarios/maps/office.yaml (a PGM), so the world's
+  // walls are the merged grid cells. Start (3.5, 2) to goal (13.3, 8): at least
+  // the straight 11.5 m less the 0.3 m tolerance, and through two doors and
+  // the corridor about 16 m.
+  const Summary s = runScenario(loadScenario(library("office")));
+  EXPECT_TRUE(s.reached_goal);
+  EXPECT_EQ(s.contacts.robot_wall, 0);
+  EXPECT_EQ(s.contacts.robot_human, 0);
+  EXPECT_GT(s.path_length_m, 11.2);
+  EXPECT_LT(s.path_length_m, 20.0);
+  ASSERT_EQ(s.humans.size(), 2u);
+  EXPECT_EQ(s.humans[1].name, "crossing");
+}
+
 TEST(Episode, TimeLimitEndsTheRun) {
   Scenario scenario = loadScenario(library("door"));
   scenario.simulation.time_limit = 2.0;

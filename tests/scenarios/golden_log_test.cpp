@@ -63,8 +63,9 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
-                         ::testing::Values(Golden{"door", 0x4a494cedb888e19dull},
-                                           Golden{"corridor", 0x63de9c49245883a9ull}),
+                         ::testing::Values(Golden{"door", 0x25ab9e553c5cae88ull},
+                                           Golden{"corridor", 0xba175958b4a38ddeull},
+                                           Golden{"office", 0x8b3a13f47eeaed08ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace
