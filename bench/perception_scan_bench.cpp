@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "shared_maps.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,31 +26,8 @@ using perception::Lidar;
 using sim::Pose2;
 using sim::Vec2;
 
-struct Map {
-  sim::OccupancyGrid grid;
-  sim::DistanceField field;
-  GridRayCaster caster;
-  std::vector<Pose2> poses;
-};
-
-const Map& loadMap(const std::string& name) {
-  static std::vector<std::pair<std::string, std::unique_ptr<Map>>> cache;
-  for (const auto& [n, m] : cache) {
-    if (n == name) return *m;
-  }
-  auto map = std::make_unique<Map>();
-  map->grid = sim::loadRosMap(std::string(LOOKOUT_SHARED_DIR) + "/maps/" + name + ".yaml");
-  map->field = sim::DistanceField(map->grid);
-  map->caster = GridRayCaster(map->grid);
-  sim::Rng rng(17);
-  while (map->poses.size() < 64) {
-    const Pose2 p{rng.uniform(0.0, map->grid.widthMeters()), rng.uniform(0.0, map->grid.heightMeters()),
-                  rng.uniform(-sim::kPi, sim::kPi)};
-    if (map->field.clearance(p.position()) >= 0.34) map->poses.push_back(p);
-  }
-  cache.emplace_back(name, std::move(map));
-  return *cache.back().second;
-}
+using Map = bench::SharedMap;
+const Map& loadMap(const std::string& name) { return bench::sharedMap(name); }
 
 void mapScanGrid(benchmark::State& state, const std::string& name) {
   const Map& map = loadMap(name);
