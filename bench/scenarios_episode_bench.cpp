@@ -73,6 +73,9 @@ void DoorEpisode(benchmark::State& state, const std::string& profile) {
   state.counters["rtf"] = simulated / cpu;
 }
 BENCHMARK_CAPTURE(DoorEpisode, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(DoorEpisode, smb, std::string("smb"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(DoorEpisode, cohan, std::string("cohan"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(DoorEpisode, cohan_invisible, std::string("cohan-invisible"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

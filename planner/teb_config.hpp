@@ -18,35 +18,39 @@ namespace lookout::planner {
 
 // The band: poses and time intervals from the robot to a local goal.
 struct BandConfig {
-  double lookahead = 3.0;         // m along the global path to the local goal (TEB's max_global_plan_lookahead_dist)
-  double dt_ref = 0.3;            // s, the reference time interval between poses
-  double dt_hysteresis = 0.1;     // s: a pose is inserted above dt_ref + this, removed below dt_ref - this
+  // m along the global path to the local goal (TEB's max_global_plan_lookahead_dist).
+  double lookahead = 3.0;
+  double dt_ref = 0.3;         // s, the reference time interval between poses
+  // s: a pose is inserted above dt_ref + this, removed below dt_ref - this.
+  double dt_hysteresis = 0.1;
   int min_poses = 3;
   int max_poses = 60;
   double dt_min = 0.02;           // s, lower bound of every interval in the solve
   // s, upper bound of every interval in the solve: a longer one would let a
   // human slip between two poses unseen by the human terms.
   double dt_max = 0.5;
-  double reinit_distance = 0.6;   // m: a local goal this far from the last band's end starts a fresh band
+  // m: a local goal this far from the last band's end starts a fresh band.
+  double reinit_distance = 0.6;
   // m: a warm-started band farther than this from the global path is solved
   // alongside a fresh band from the path, and the cheaper one kept.
-  double fresh_band_deviation = 0.5;
+  double fresh_band_deviation = 1.0;
   double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
 };
 
 struct OptimizerConfig {
-  // NLopt gradient algorithm: "lbfgs" (default, measured best: bench/planner_teb_bench.cpp),
+  // NLopt gradient algorithm: "lbfgs" (the default, see teb_optimizer.hpp),
   // "tnewton", "var2", "mma", "ccsaq", "slsqp".
   std::string algorithm = "lbfgs";
   int lbfgs_storage = 10;         // L-BFGS vector storage (NLopt's set_vector_storage)
   // Outer iterations per cycle, each a resize of the band then a solve of at
   // most max_evaluations cost evaluations (TEB's no_outer_iterations).
   int outer_iterations = 2;
-  int max_evaluations = 60;
+  int max_evaluations = 40;
   double ftol_rel = 1e-6;
   double xtol_rel = 1e-6;
-  // ms of wall time per cycle; 0 = no limit (the default: a time limit makes
-  // runs depend on the machine, and Lookout replays bit for bit).
+  // ms of wall time per solve (NLopt's maxtime); 0 = no limit, the default:
+  // a time limit makes runs depend on the machine, and Lookout replays bit
+  // for bit.
   double max_time_ms = 0.0;
 };
 

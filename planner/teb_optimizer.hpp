@@ -1,12 +1,17 @@
 #pragma once
 // The band's solve: the free poses (all but the first; of the last only its
 // heading) and every interval are NLopt's variables, the cost is the sum of
-// the terms, each interval bounded to [dt_min, dt_max]. NLopt's L-BFGS (with
-// set_vector_storage) is the default: on this problem it reached the lowest
-// cost per millisecond of the gradient methods NLopt offers (measured in
-// bench/planner_teb_bench.cpp: "Algorithms"). Iterations are bounded by
-// max_evaluations (and optionally wall time) per cycle; the best point met is
-// kept, so that an early stop or a roundoff-limited end still returns it.
+// the terms, each interval bounded to [dt_min, dt_max]. Iterations are
+// bounded by max_evaluations (and optionally wall time) per solve; the best
+// point met is kept, so that an early stop or a roundoff-limited end still
+// returns it.
+//
+// Why L-BFGS (LD_LBFGS, vector storage 10): in bench/planner_teb_bench.cpp
+// ("Algorithms", ~33 poses, 3 visible and 4 invisible humans, same budget)
+// it ends the cycles at a mean cost of 45, against 84-86 for MMA, CCSAQ and
+// VAR2, 103 for the truncated Newton and 4500 for SLSQP; MMA and CCSAQ are
+// cheaper per cycle (0.8-0.9 ms against 1.3 ms median) but stop at twice the
+// cost. Storage 3 or 5 is a little faster and a little worse, 20 no better.
 
 #include <string>
 #include <vector>

@@ -97,17 +97,19 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   scene.end_at_rest = local.is_path_end;
   const BandMotion motion{scene.max_forward, scene.max_turn, scene.max_linear_accel, twist.v,
                           scene.end_at_rest};
+  cycle_evaluations_ = 0;
   const bool warm = warmStartBand(band_, pose, local.goal, config_.band);
   if (!warm) band_ = initialBand(pose, local.path, local.goal, config_.band, motion);
-  bool solved = solve(scene, band_, last_result_);
+  bool solved = solve(scene, band_, last_result_, config_.optimizer.outer_iterations);
 
   // A warm band that strayed from the path may sit in a poor local minimum
   // (around an obstacle on the wrong side): a fresh band from the path is
-  // solved too and the cheaper of the two kept.
+  // solved too, with one outer iteration to bound the cycle's time, and the
+  // cheaper of the two kept.
   if (warm && maxPathDeviation(band_, local.path) > config_.band.fresh_band_deviation) {
     Band fresh = initialBand(pose, local.path, local.goal, config_.band, motion);
     OptimizerResult fresh_result;
-    if (solve(scene, fresh, fresh_result) && (!solved || fresh_result.cost < last_result_.cost)) {
+    if (solve(scene, fresh, fresh_result, 1) && (!solved || fresh_result.cost < last_result_.cost)) {
       band_ = std::move(fresh);
       last_result_ = std::move(fresh_result);
       solved = true;
@@ -140,11 +142,12 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   return out;
 }
 
-bool TebPlanner::solve(const PlanningScene& scene, Band& band, OptimizerResult& result) const {
+bool TebPlanner::solve(const PlanningScene& scene, Band& band, OptimizerResult& result, int outer) {
   // Outer iterations: resize, then a bounded solve.
-  for (int i = 0; i < config_.optimizer.outer_iterations; ++i) {
+  for (int i = 0; i < outer; ++i) {
     resizeBand(band, config_.band);
     result = optimizer_.optimize(scene, config_.band.dt_min, config_.band.dt_max, band);
+    cycle_evaluations_ += result.evaluations;
     if (!result.ok) return false;
   }
   return true;

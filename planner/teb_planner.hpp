@@ -35,11 +35,12 @@ class TebPlanner : public LocalPlanner {
   const TebProfile& profile() const { return profile_; }
   // The last cycle's solve and band (for tests and benchmarks).
   const OptimizerResult& lastResult() const { return last_result_; }
+  int lastCycleEvaluations() const { return cycle_evaluations_; }  // all solves of the last cycle
   const Band& band() const { return band_; }
 
  private:
   LocalPlannerOutput fallback(const LocalPlannerInput& input, const Twist& twist, PlannerMode mode);
-  bool solve(const PlanningScene& scene, Band& band, OptimizerResult& result) const;
+  bool solve(const PlanningScene& scene, Band& band, OptimizerResult& result, int outer);
   bool feasible(const sim::DistanceField* field, double radius) const;
 
   TebConfig config_;
@@ -48,6 +49,7 @@ class TebPlanner : public LocalPlanner {
   ModeSwitcher modes_;
   Band band_;
   OptimizerResult last_result_;
+  int cycle_evaluations_ = 0;
   std::optional<StoredPlan> last_good_;
 };
 

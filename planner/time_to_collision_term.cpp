@@ -2,9 +2,29 @@
 
 #include "planner/time_to_collision_term.hpp"
 
+#include <cmath>
+
 #include "planner/robot_motion_ad.hpp"
 
 namespace lookout::planner {
+
+namespace {
+
+// Plain doubles first: touching now, or closing in on a course that hits
+// within the threshold? (The AutoDiff pass below only runs then.)
+bool onCollisionCourse(const Band& band, int k, const HumanMotion& human, double R, double threshold) {
+  const int j = k + 1 < band.size() ? k : k - 1;
+  const double t = band.times[k];
+  const Vec2 C = human.position(t) - band.poses[k].position();
+  const Vec2 V = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j] - human.velocity(t);
+  const double cc = C.squaredNorm(), cv = C.dot(V), vv = V.squaredNorm();
+  if (cc <= R * R) return true;
+  if (vv < 1e-9 || cv <= 0.0) return false;
+  const double disc = cv * cv - vv * (cc - R * R);
+  return disc > 0.0 && (cv - std::sqrt(disc)) / vv < threshold;
+}
+
+}  // namespace
 
 double TimeToCollisionTerm::evaluate(const PlanningScene& scene, const Band& band,
                                      BandGradient& grad) const {
@@ -13,6 +33,7 @@ double TimeToCollisionTerm::evaluate(const PlanningScene& scene, const Band& ban
   for (const HumanMotion& human : scene.humans) {
     const double R = scene.robot_radius + human.radius() + config_.margin;
     for (int k = 1; k < band.size(); ++k) {
+      if (!onCollisionCourse(band, k, human, R, config_.threshold)) continue;
       const RobotMotionAd m = robotMotionAt(band, k);
       const Vec2 vh = human.velocity(m.t.value());
       // C from the robot to the human, V the robot's velocity relative to the human.

@@ -1,4 +1,4 @@
-// CoHAN's visibility cost, by AutoDiff.
+// CoHAN's visibility cost, by AutoDiff (only where it is active).
 
 #include "planner/visibility_term.hpp"
 
@@ -17,13 +17,16 @@ double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
     const std::optional<Vec2> facing = human.facing(config_.min_speed);
     if (!facing) continue;
     for (int k = 1; k < band.size(); ++k) {
+      // Plain doubles first: near enough, and out of view?
+      const Vec2 offset = band.poses[k].position() - human.position(band.times[k]);
+      const double n_value = offset.norm();
+      if (n_value >= config_.range || n_value < 1e-9) continue;
+      if (facing->dot(offset) / n_value >= cos_half_fov) continue;  // in view
+
       const RobotMotionAd m = robotMotionAt(band, k);
       const AdVec2 d = m.position - humanPositionAd(human, m.t);  // human to robot
-      const double n_value = std::sqrt(d.x().value() * d.x().value() + d.y().value() * d.y().value());
-      if (n_value >= config_.range || n_value < 1e-9) continue;
       const Ad n = sqrt(d.dot(d));
       const Ad cos_psi = (facing->x() * d.x() + facing->y() * d.y()) / n;
-      if (cos_psi.value() >= cos_half_fov) continue;  // in view
       const Ad value = (cos_half_fov - cos_psi) * (config_.range - n) / config_.range;
       cost += config_.weight * value.value() * value.value();
       addAdGradient(m, value.derivatives(), 2.0 * config_.weight * value.value(), grad);

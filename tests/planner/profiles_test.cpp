@@ -20,6 +20,38 @@ TEST(ProfilesTest, SimpleIsKnownAndBuilt) {
   EXPECT_EQ(planner->name(), "simple");
 }
 
+TEST(ProfilesTest, TheOptimizingProfilesAreKnownAndBuilt) {
+  const std::vector<std::string> expected{"simple", "smb", "cohan", "cohan-invisible"};
+  EXPECT_EQ(plannerProfileNames(), expected);
+  for (const char* name : {"smb", "cohan", "cohan-invisible"}) {
+    PlannerParams params;
+    params.profile = name;
+    const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params);
+    ASSERT_NE(planner, nullptr);
+    EXPECT_EQ(planner->name(), name);
+  }
+}
+
+TEST(ProfilesTest, TheOptimizingProfilesGetTheTebParameters) {
+  // teb.limits.max_forward 0.3: far from the goal, after a few cycles from
+  // 0.3 m/s, the command is at most 0.3 m/s.
+  PlannerParams params;
+  params.profile = "cohan";
+  params.teb.limits.max_forward = 0.3;
+  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params);
+  const std::vector<Vec2> path{{0.0, 0.0}, {10.0, 0.0}};
+  LocalPlannerInput input;
+  input.global_path = &path;
+  input.goal = {10.0, 0.0, 0.0};
+  input.robot.twist = {0.3, 0.0};
+  const LocalPlannerOutput out = planner->plan(input);
+  EXPECT_TRUE(out.ok);
+  EXPECT_LE(out.command.v, 0.3);
+  EXPECT_GT(out.command.v, 0.25);
+  params.teb.band.dt_ref = -1.0;
+  EXPECT_THROW(makeLocalPlanner(params), std::invalid_argument);
+}
+
 TEST(ProfilesTest, TheProfileGetsItsParameters) {
   // max_forward 0.3: on a straight path far from the goal the command is 0.3 m/s.
   PlannerParams params;

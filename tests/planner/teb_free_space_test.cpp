@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "planner/teb_planner.hpp"
 #include "teb_loop_fixture.hpp"
@@ -62,6 +63,7 @@ TEST(TebFreeSpaceTest, DrivenTimeToTheGoalIsWithinTenPercentOfTheOptimum) {
   const testing::LoopResult result = testing::runClosedLoop(planner, setup);
   ASSERT_FALSE(std::isnan(result.arrival_time)) << "did not arrive";
   EXPECT_EQ(result.failures, 0);
+  RecordProperty("arrival_time_s", std::to_string(result.arrival_time));
   EXPECT_LE(result.arrival_time, 1.1 * trapezoidTime(5.0));
   EXPECT_GE(result.arrival_time, trapezoidTime(5.0) - 0.3);  // the limits cannot be beaten
   double max_v = 0.0;

@@ -1,0 +1,149 @@
+// Robustness of the band planner: a solve that turns non-finite falls back to
+// the last good plan shifted in time, then to a stop within the acceleration
+// limits, always with ok = false and never a NaN; bad inputs are survived.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "planner/cost_terms.hpp"
+#include "planner/teb_fallback.hpp"
+#include "planner/teb_planner.hpp"
+#include "teb_loop_fixture.hpp"
+
+namespace lookout::planner {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A term that poisons the cost once `armed` is set.
+class PoisonTerm : public CostTerm {
+ public:
+  explicit PoisonTerm(const bool* armed) : armed_(armed) {}
+  const char* name() const override { return "poison"; }
+  double evaluate(const PlanningScene&, const Band&, BandGradient&) const override {
+    return *armed_ ? kNaN : 0.0;
+  }
+
+ private:
+  const bool* armed_;
+};
+
+struct Straight {
+  std::vector<Vec2> path = testing::straightPath({0.0, 0.0}, {10.0, 0.0});
+  LocalPlannerInput at(double t, double x, double v) const {
+    LocalPlannerInput input;
+    input.time = t;
+    input.robot.pose = {x, 0.0, 0.0};
+    input.robot.twist = {v, 0.0};
+    input.goal = {10.0, 0.0, 0.0};
+    input.global_path = &path;
+    return input;
+  }
+};
+
+TEST(TebFallbackTest, ANonFiniteSolveSendsTheLastPlanShiftedThenAStop) {
+  bool armed = false;
+  const TebConfig config;
+  CostTerms terms = makeCostTerms(config, tebProfile("cohan"));
+  terms.push_back(std::make_unique<PoisonTerm>(&armed));
+  TebPlanner planner(config, tebProfile("cohan"), std::move(terms));
+  const Straight s;
+
+  // A good plan at t = 0, robot at 0.5 m/s.
+  const LocalPlannerOutput good = planner.plan(s.at(0.0, 0.0, 0.5));
+  ASSERT_TRUE(good.ok);
+  ASSERT_GE(good.trajectory.size(), 3u);
+
+  // At t = 0.4 the solve fails: the command is the good plan's twist on the
+  // interval under way at 0.4 s, its poses moved 0.4 s earlier.
+  armed = true;
+  const LocalPlannerOutput shifted = planner.plan(s.at(0.4, 0.2, 0.5));
+  EXPECT_FALSE(shifted.ok);
+  EXPECT_EQ(planner.lastResult().status, "non-finite cost");
+  std::size_t k = 0;
+  while (good.trajectory[k + 1].t <= 0.4) ++k;
+  const TimedPose& a = good.trajectory[k];
+  const TimedPose& b = good.trajectory[k + 1];
+  EXPECT_NEAR(shifted.command.v, (b.pose.x - a.pose.x) / (b.t - a.t), 1e-9);
+  ASSERT_FALSE(shifted.trajectory.empty());
+  EXPECT_NEAR(shifted.trajectory.front().t, b.t - 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(shifted.trajectory.front().pose.x, b.pose.x);
+
+  // At t = 1.5 the good plan is older than max_age (1 s): a stop. From
+  // 0.5 m/s, one control period (0.1 s) at 0.3 m/s^2 takes 0.03 off.
+  const LocalPlannerOutput stop = planner.plan(s.at(1.5, 0.7, 0.5));
+  EXPECT_FALSE(stop.ok);
+  EXPECT_NEAR(stop.command.v, 0.47, 1e-12);
+  EXPECT_DOUBLE_EQ(stop.command.w, 0.0);
+  // The braking trajectory reaches rest: 0.5 / 0.03 = 16.7, so 17 periods.
+  EXPECT_EQ(stop.trajectory.size(), 18u);
+
+  // Healthy again: ok.
+  armed = false;
+  EXPECT_TRUE(planner.plan(s.at(1.6, 0.7, 0.47)).ok);
+}
+
+TEST(TebFallbackTest, BadInputsGiveAFiniteStopNotANaN) {
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  const Straight s;
+  // No path at all.
+  LocalPlannerInput no_path = s.at(0.0, 0.0, 0.2);
+  no_path.global_path = nullptr;
+  LocalPlannerOutput out = planner.plan(no_path);
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(std::isfinite(out.command.v) && std::isfinite(out.command.w));
+  // A NaN pose.
+  LocalPlannerInput nan_pose = s.at(0.1, kNaN, 0.2);
+  out = planner.plan(nan_pose);
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(std::isfinite(out.command.v) && std::isfinite(out.command.w));
+  // A NaN twist and a NaN human are ignored; the plan is still good.
+  LocalPlannerInput nan_twist = s.at(0.2, 0.0, kNaN);
+  PlannedHuman ghost;
+  ghost.position = {kNaN, 1.0};
+  nan_twist.humans.push_back(ghost);
+  InvisibleHuman hidden;
+  hidden.position = {2.0, kNaN};
+  nan_twist.invisible_humans.push_back(hidden);
+  out = planner.plan(nan_twist);
+  EXPECT_TRUE(out.ok);
+  EXPECT_TRUE(std::isfinite(out.command.v) && std::isfinite(out.command.w));
+  for (const TimedPose& p : out.trajectory) EXPECT_TRUE(std::isfinite(p.pose.x) && std::isfinite(p.t));
+}
+
+TEST(TebFallbackTest, SafeStopBrakesWithinTheLimits) {
+  // 0.7 m/s and 1.0 rad/s: one period takes 0.03 m/s and 0.04 rad/s off.
+  const LocalPlannerOutput out = safeStop({0.0, 0.0, 0.0}, {0.7, -1.0}, sim::DiffDriveLimits{}, 0.1);
+  EXPECT_NEAR(out.command.v, 0.67, 1e-12);
+  EXPECT_NEAR(out.command.w, -0.96, 1e-12);
+  EXPECT_TRUE(out.ok);  // the caller decides
+  const LocalPlannerOutput nan = safeStop({0.0, 0.0, 0.0}, {kNaN, kNaN}, sim::DiffDriveLimits{}, 0.1);
+  EXPECT_DOUBLE_EQ(nan.command.v, 0.0);
+  EXPECT_DOUBLE_EQ(nan.command.w, 0.0);
+}
+
+TEST(TebFallbackTest, AtTheGoalItStops) {
+  TebPlanner planner(TebConfig{}, tebProfile("smb"));
+  const Straight s;
+  const LocalPlannerOutput out = planner.plan(s.at(0.0, 9.97, 0.0));  // 3 cm < goal_tolerance 5 cm
+  EXPECT_TRUE(out.ok);
+  EXPECT_DOUBLE_EQ(out.command.v, 0.0);
+}
+
+TEST(TebFallbackTest, BadParametersAreRejected) {
+  TebConfig config;
+  config.band.min_poses = 2;
+  EXPECT_THROW(TebPlanner(config, tebProfile("smb")), std::invalid_argument);
+  config = TebConfig{};
+  config.limits.max_forward = kNaN;
+  EXPECT_THROW(TebPlanner(config, tebProfile("smb")), std::invalid_argument);
+  config = TebConfig{};
+  config.optimizer.algorithm = "newton";
+  EXPECT_THROW(TebPlanner(config, tebProfile("smb")), std::invalid_argument);
+  EXPECT_THROW(tebProfile("teb"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lookout::planner

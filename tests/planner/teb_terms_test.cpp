@@ -1,0 +1,139 @@
+// Cost term values worked out by hand on small bands, and what each profile
+// reports.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/cost_terms.hpp"
+#include "planner/invisible_human_term.hpp"
+#include "planner/kinematics_term.hpp"
+#include "planner/teb_planner.hpp"
+#include "planner/time_term.hpp"
+#include "planner/velocity_term.hpp"
+#include "teb_loop_fixture.hpp"
+
+namespace lookout::planner {
+namespace {
+
+Band threePoses(double x1, double dt0, double x2, double dt1) {
+  Band band;
+  band.poses = {{0.0, 0.0, 0.0}, {x1, 0.0, 0.0}, {x2, 0.0, 0.0}};
+  band.dts = {dt0, dt1};
+  band.refreshTimes();
+  return band;
+}
+
+PlanningScene hiddenHumanAt(double x, double y) {
+  PlanningScene scene;  // robot radius 0.34
+  InvisibleHuman h;
+  h.position = {x, y};
+  h.radius = 0.3;
+  scene.invisible_humans.push_back(h);
+  return scene;
+}
+
+TEST(InvisibleHumanTermTest, TheCostOfEquationSixByHand) {
+  // Hidden human at (1, 1.64). Pose 1 at (1, 0), t = 0.3 s: d = 1.64 - 0.64 =
+  // 1.0 m, within the reaction time: V / d = 1.5, 0.7 over the threshold,
+  // cost 2 * 0.7^2 = 0.98. Pose 2 at (1, 1.14)... is off the x axis, so put
+  // pose 2 at (2, 0), t = 1.0 s: centre distance sqrt(1 + 1.64^2) = 1.921,
+  // d = 1.281, (1.5 - 0.68) / 1.281 = 0.640 < 0.8: no cost.
+  const InvisibleHumanTerm term{InvisibleHumanTermConfig{}};
+  const PlanningScene scene = hiddenHumanAt(1.0, 1.64);
+  const Band band = threePoses(1.0, 0.3, 2.0, 0.7);
+  BandGradient grad;
+  grad.reset(band.size());
+  EXPECT_NEAR(term.evaluate(scene, band, grad), 0.98, 1e-12);
+  // d cost / d y_1 = 2 * 2 * 0.7 * (-1.5 / 1.0^2) * (dy / centre = -1) = +4.2.
+  EXPECT_NEAR(grad.y[1], 4.2, 1e-12);
+  EXPECT_DOUBLE_EQ(grad.t[1], 0.0);  // within the reaction time V / d does not change with t
+}
+
+TEST(InvisibleHumanTermTest, AfterTheReactionTimeTheHumanSlowsDown) {
+  // Pose 1 at t = 1.0 s, d = 0.5 m: (1.5 - 0.68 * 1) / 0.5 = 1.64, 0.84 over:
+  // 2 * 0.84^2 = 1.4112. d cost / d t = 2 * 2 * 0.84 * (-0.68 / 0.5) = -4.5696.
+  const InvisibleHumanTerm term{InvisibleHumanTermConfig{}};
+  const PlanningScene scene = hiddenHumanAt(1.0, 1.14);
+  const Band band = threePoses(1.0, 1.0, 5.0, 0.5);
+  BandGradient grad;
+  grad.reset(band.size());
+  EXPECT_NEAR(term.evaluate(scene, band, grad), 1.4112, 1e-12);
+  EXPECT_NEAR(grad.t[1], -4.5696, 1e-12);
+  // The paper's V = 1.3: (1.3 - 0.68) / 0.5 = 1.24, 0.44 over: 2 * 0.44^2 = 0.3872.
+  InvisibleHumanTermConfig paper;
+  paper.human_speed = 1.3;
+  EXPECT_NEAR(InvisibleHumanTerm(paper).evaluate(scene, band, grad), 0.3872, 1e-12);
+}
+
+TEST(InvisibleHumanTermTest, OffInPassThroughAndClampedWhenTouching) {
+  const InvisibleHumanTerm term{InvisibleHumanTermConfig{}};
+  PlanningScene scene = hiddenHumanAt(1.0, 0.5);  // pose 1 overlaps the disc
+  const Band band = threePoses(1.0, 0.3, 5.0, 0.5);
+  BandGradient grad;
+  grad.reset(band.size());
+  // d clamped to 0.05: 1.5 / 0.05 = 30, 29.2 over: 2 * 29.2^2 = 1705.28; finite.
+  EXPECT_NEAR(term.evaluate(scene, band, grad), 1705.28, 1e-9);
+  scene.invisible_humans_active = false;
+  EXPECT_DOUBLE_EQ(term.evaluate(scene, band, grad), 0.0);
+}
+
+TEST(BandTermsTest, TimeVelocityAndKinematicsByHand) {
+  // 1 m in 2 s (0.5 m/s) then 1 m in 1.25 s (0.8 m/s): time 3.25 s; the
+  // second interval is 0.8 - (0.7 - 0.01) = 0.11 m/s over: 100 * 0.11^2 =
+  // 1.21. On a straight line with headings along it the arc residual is zero.
+  const Band band = threePoses(1.0, 2.0, 2.0, 1.25);
+  const PlanningScene scene;
+  BandGradient grad;
+  grad.reset(band.size());
+  EXPECT_NEAR(TimeTerm(TimeTermConfig{}).evaluate(scene, band, grad), 3.25, 1e-12);
+  EXPECT_NEAR(VelocityTerm(VelocityTermConfig{}).evaluate(scene, band, grad), 1.21, 1e-12);
+  EXPECT_NEAR(KinematicsTerm(KinematicsTermConfig{}).evaluate(scene, band, grad), 0.0, 1e-12);
+  // A sideways step of 0.1 m with both headings 0: e = 2 * 0.1 = 0.2, 1000 * 0.04 = 40.
+  Band sideways = threePoses(1.0, 1.0, 2.0, 1.0);
+  sideways.poses[2].y = 0.1;
+  EXPECT_NEAR(KinematicsTerm(KinematicsTermConfig{}).evaluate(scene, sideways, grad), 40.0, 1e-12);
+}
+
+TEST(TermListTest, EachProfileHasItsTerms) {
+  auto names = [](const TebProfile& profile) {
+    std::vector<std::string> out;
+    for (const auto& term : makeCostTerms(TebConfig{}, profile)) out.push_back(term->name());
+    return out;
+  };
+  const std::vector<std::string> common{"time", "velocity", "acceleration", "kinematics", "obstacle", "path"};
+  std::vector<std::string> smb = common;
+  smb.push_back("human_obstacle");
+  EXPECT_EQ(names(tebProfile("smb")), smb);
+  std::vector<std::string> cohan = common;
+  for (const char* n : {"human_safety", "time_to_collision", "directional", "visibility"}) cohan.push_back(n);
+  EXPECT_EQ(names(tebProfile("cohan")), cohan);
+  cohan.push_back("invisible_human");
+  EXPECT_EQ(names(tebProfile("cohan-invisible")), cohan);
+}
+
+TEST(TermListTest, ThePlanReportsEachTermsShareSummingToTheCost) {
+  const std::vector<Vec2> path = testing::straightPath({0.0, 0.0}, {10.0, 0.0});
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  LocalPlannerInput input;
+  input.robot.pose = {0.0, 0.0, 0.0};
+  input.goal = {10.0, 0.0, 0.0};
+  input.global_path = &path;
+  InvisibleHuman hidden;
+  hidden.position = {1.0, 1.0};
+  input.invisible_humans.push_back(hidden);
+  const LocalPlannerOutput out = planner.plan(input);
+  ASSERT_TRUE(out.ok);
+  ASSERT_EQ(out.costs.size(), 11u);
+  double sum = 0.0;
+  for (const TermCost& c : out.costs) sum += c.cost;
+  EXPECT_NEAR(sum, planner.lastResult().cost, 1e-9);
+  const auto invisible = std::find_if(out.costs.begin(), out.costs.end(),
+                                      [](const TermCost& c) { return c.name == "invisible_human"; });
+  ASSERT_NE(invisible, out.costs.end());
+  EXPECT_GT(invisible->cost, 0.0);  // 1.41 m centre to centre, 0.77 m surface: active
+}
+
+}  // namespace
+}  // namespace lookout::planner
