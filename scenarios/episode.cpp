@@ -212,6 +212,8 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   effective.planner.params.simple.max_forward = effective.robot.limits.max_forward;
   effective.planner.params.simple.max_turn = effective.robot.limits.max_turn;
   effective.planner.params.simple.max_angular_accel = effective.robot.limits.max_angular_accel;
+  effective.planner.params.teb.limits = effective.robot.limits;
+  effective.planner.params.teb.control_period = 1.0 / effective.simulation.control_rate;
   std::unique_ptr<planner::LocalPlanner> local;
   try {
     local = planner::makeLocalPlanner(effective.planner.params);

@@ -1,5 +1,7 @@
 // The `planner:` block: the profile and the parameters of each planner.
 
+#include <stdexcept>
+
 #include "scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
@@ -54,7 +56,13 @@ void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
   f.positive("replan_period", spec.replan_period);
   readGlobal(f, file, spec.params.global);
   readSimple(f, file, spec.params.simple);
+  readTeb(f, file, spec.params.teb);
   f.finish();
+  try {
+    planner::validateTebConfig(spec.params.teb);
+  } catch (const std::invalid_argument& e) {
+    f.failAt(node, "teb", e.what());
+  }
 }
 
 }  // namespace lookout::scenarios

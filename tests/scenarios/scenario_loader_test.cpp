@@ -151,6 +151,35 @@ TEST(ScenarioLoader, UnknownTriggerAndWallKinds) {
   EXPECT_EQ(e.key(), "map.walls[0].circle");
 }
 
+TEST(ScenarioLoader, PlannerAndPerceptionBlocksAreRead) {
+  TempDir dir;
+  const std::string text = validScenario() +
+                           "planner:\n"                                      // line 16
+                           "  profile: cohan-invisible\n"                    // 17
+                           "  teb:\n"                                        // 18
+                           "    invisible_human: {human_speed: 1.3}\n"       // 19
+                           "    modes: {pass_through_speed: 0.2}\n"          // 20
+                           "perception:\n"                                   // 21
+                           "  passages: {wall_max_distance: 2.0}\n";         // 22
+  const Scenario s = loadScenario(dir.write("planner.yaml", text));
+  EXPECT_EQ(s.planner.params.profile, "cohan-invisible");
+  EXPECT_DOUBLE_EQ(s.planner.params.teb.invisible_human.human_speed, 1.3);  // the paper's V
+  EXPECT_DOUBLE_EQ(s.planner.params.teb.modes.pass_through_speed, 0.2);     // the code's cap
+  EXPECT_DOUBLE_EQ(s.robot.perception.passage.wall_max_distance, 2.0);
+  // An unknown term's key, on line 19.
+  std::string bad = text;
+  bad.replace(bad.find("human_speed"), 11, "human_sped");
+  const auto e = loadError(dir, bad);
+  EXPECT_EQ(e.line(), 19);
+  EXPECT_EQ(e.key(), "planner.teb.invisible_human.human_sped");
+  // An unknown profile.
+  std::string unknown = text;
+  unknown.replace(unknown.find("cohan-invisible"), 15, "teleport");
+  const auto p = loadError(dir, unknown);
+  EXPECT_EQ(p.line(), 17);
+  EXPECT_NE(p.rule().find("known: simple, smb, cohan, cohan-invisible"), std::string::npos) << p.rule();
+}
+
 TEST(ScenarioLoader, NoMapAtAllIsAnError) {
   TempDir dir;
   const auto e = loadError(dir, "robot:\n  start: [0, 0, 0]\n  goal: [1, 0]\n");

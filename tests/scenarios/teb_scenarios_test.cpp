@@ -1,10 +1,11 @@
 // The band planner's profiles on the built-in scenarios, whole episodes:
-// every profile reaches the goal of door.yaml and corridor.yaml with no
+// every profile reaches the goal of each built-in scenario with no
 // collision; in the door scenario cohan-invisible goes through the doorway
 // (the invisible-human constraint must not freeze it, the problem of the
 // paper's section III-A: Pass Through switches the cost off and caps the
-// speed). The corridor's minimum distances are recorded as test properties
-// (see the note in the last test).
+// speed); in the corridor, cohan keeps the human who steps out farther than
+// smb does (the paper's Table III ordering, but for cohan-invisible: see the
+// last test).
 
 #include <gtest/gtest.h>
 
@@ -91,7 +92,8 @@ TEST_P(EveryProfile, ReachesTheGoalWithNoCollision) {
 
 INSTANTIATE_TEST_SUITE_P(
     BuiltIn, EveryProfile,
-    ::testing::Combine(::testing::Values("door", "corridor"), ::testing::Values("smb", "cohan", "cohan-invisible")),
+    ::testing::Combine(::testing::Values("door", "corridor", "office"),
+                       ::testing::Values("smb", "cohan", "cohan-invisible")),
     [](const auto& info) {
       std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param);
       for (char& c : name) {
@@ -100,19 +102,34 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-TEST(TebScenariosTest, InTheCorridorTheSideOpeningIsAWallPassage) {
-  // Why cohan-invisible cannot keep more distance than cohan in
-  // corridor.yaml as written (reported, not asserted): the side opening
-  // with the opposite wall makes the paper's wall passage (the mirrored
-  // ray's range within 1 m of the invisible human's distance), so the robot
-  // is in Pass Through, the invisible-human cost off, from the first
-  // detection on; and the corridor's centre line is 1.46 m (surface) from
-  // the invisible human, beyond equation (6)'s reach (V / 0.8 = 1.875 m, and
-  // only within the 0.5 s reaction time; at dt = 1 s, 1.03 m).
-  DoorWatch watch;
-  const Summary s = run("corridor", "cohan-invisible", &watch);
-  EXPECT_TRUE(s.reached_goal);
-  EXPECT_TRUE(watch.pass_through);
+TEST(TebScenariosTest, InTheCorridorHumanAwarenessKeepsTheEmergingHumanFarther) {
+  // corridor.yaml: the human steps out of the side opening and crosses ahead
+  // of the robot. smb sees it only as an obstacle and drives on at full speed
+  // (0.77 m, centre to centre, when this test was written); cohan keeps its
+  // safety distance and time to collision once it sees the human (0.93 m):
+  // asked to beat smb by 5 cm.
+  //
+  // Not asserted: cohan-invisible beating cohan. With the reference code's
+  // equation (6) parameters (V 1.5, a 0.68, threshold 0.8, weight 2) the term
+  // is active only for d < V / 0.8 = 1.875 m within the 0.5 s reaction time,
+  // nearer than Algorithm 1 puts the side opening's human while its corner is
+  // in the front half, so cohan-invisible drives as cohan (0.93 m). Threshold
+  // 0.4 with weight 20 gave 1.15 m here but froze the robot at a plain corner
+  // (TebAvoidanceTest's corner run): see the note on issue 4.
+  const Summary smb = run("corridor", "smb");
+  const Summary cohan = run("corridor", "cohan");
+  const Summary invisible = run("corridor", "cohan-invisible");
+  ::testing::Test::RecordProperty("smb_min_human_distance_m", std::to_string(smb.min_human_distance_m));
+  ::testing::Test::RecordProperty("cohan_min_human_distance_m", std::to_string(cohan.min_human_distance_m));
+  ::testing::Test::RecordProperty("cohan_invisible_min_human_distance_m",
+                                  std::to_string(invisible.min_human_distance_m));
+  std::printf("corridor min human distance: smb %.3f, cohan %.3f, cohan-invisible %.3f m\n",
+              smb.min_human_distance_m, cohan.min_human_distance_m, invisible.min_human_distance_m);
+  EXPECT_GT(cohan.min_human_distance_m, smb.min_human_distance_m + 0.05);
+  for (const Summary* s : {&smb, &cohan, &invisible}) {
+    EXPECT_TRUE(s->reached_goal) << s->planner;
+    EXPECT_EQ(s->contacts.robot_human, 0) << s->planner;
+  }
 }
 
 }  // namespace
