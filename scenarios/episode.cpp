@@ -68,6 +68,7 @@ struct Episode::State {
   EpisodeOptions options;
 
   std::vector<sim::Vec2> global_path;
+  std::vector<sim::Vec2> human_positions;  // reused at every physics step
   double last_replan = -1e9;
   int record_index = 0;
 
@@ -185,9 +186,9 @@ struct Episode::State {
     crowd.afterPhysics();
     clock.tick();
 
-    std::vector<sim::Vec2> humans;
-    for (const auto& h : crowd.states()) humans.push_back(h.position);
-    metrics.physicsStep(dt, robotPose().position(), robotTwist().v, humans);
+    human_positions.clear();
+    for (const auto& h : crowd.states()) human_positions.push_back(h.position);
+    metrics.physicsStep(dt, robotPose().position(), robotTwist().v, human_positions);
   }
 
   bool collided() const {
