@@ -14,6 +14,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"Lookout: a headless 2D social-navigation simulator with invisible-human anticipation."};
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 done (a run that missed its goal is still done), 2 bad input (the message names "
+      "the file, the line and the key), 1 internal failure.\nRun `lookout COMMAND --help` for a command's options.");
   lookout::apps::CommandAction action;
   lookout::apps::addRunCommand(app, action);
   lookout::apps::addValidateCommand(app, action);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "apps/render_observer.hpp"
+#include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
 #include "scenarios/scenario_loader.hpp"
@@ -96,7 +97,9 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = app.add_subcommand("run", "Run one episode of a scenario");
   command->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
-  command->add_option("--planner", options->planner, "Planner profile (overrides the scenario's)");
+  std::string profiles;
+  for (const auto& name : planner::plannerProfileNames()) profiles += (profiles.empty() ? "" : ", ") + name;
+  command->add_option("--planner", options->planner, "Planner profile, overriding the scenario's: " + profiles);
   CLI::Option* seed = command->add_option("--seed", options->seed, "Seed of the episode's random generator");
   command->add_option("--out", options->out, "Output folder (default runs/SCENARIO_NAME)");
   command->add_option("--video", options->video, "Write an MP4 video of the run");
