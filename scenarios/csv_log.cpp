@@ -60,14 +60,10 @@ void CsvLog::begin(const EpisodeInfo& info) {
   (void)info;
   file_ = std::fopen(temporary_.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write " + temporary_);
-  humans_ = 0;
 }
 
 void CsvLog::step(const StepRecord& record) {
-  if (record.index == 0) {
-    humans_ = record.humans.size();
-    std::fprintf(file_, "%s\n", csvHeader(humans_).c_str());
-  }
+  if (record.index == 0) std::fprintf(file_, "%s\n", csvHeader(record.humans.size()).c_str());
   std::fprintf(file_, "%s\n", csvRow(record).c_str());
 }
 

@@ -26,7 +26,6 @@ class CsvLog : public EpisodeObserver {
   std::string path_;
   std::string temporary_;
   std::FILE* file_ = nullptr;
-  size_t humans_ = 0;
 };
 
 // The CSV row of a record, as written (for tests and hashing).

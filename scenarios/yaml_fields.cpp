@@ -66,8 +66,6 @@ YAML::Node FieldReader::node(const std::string& key) const {
   return node_[key];
 }
 
-YAML::Node FieldReader::value(const std::string& key) { return node(key); }
-
 void FieldReader::fail(const std::string& key, const std::string& rule) const {
   const YAML::Node at = node_.IsMap() && !key.empty() ? node_[key] : node_;
   failAt(at.IsDefined() ? at : node_, key, rule);
@@ -83,7 +81,7 @@ void FieldReader::require(const std::string& key) const {
 
 void FieldReader::number(const std::string& key, double& out, double min, double max) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   const double v = readNumber(n, file_, keyPath(key));
   if (v < min || v > max) {
     failAt(n, key, "must be between " + describe(min) + " and " + describe(max) + ", got " + describe(v));
@@ -93,7 +91,7 @@ void FieldReader::number(const std::string& key, double& out, double min, double
 
 void FieldReader::positive(const std::string& key, double& out) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   const double v = readNumber(n, file_, keyPath(key));
   if (v <= 0.0) failAt(n, key, "must be greater than 0, got " + describe(v));
   out = v;
@@ -101,7 +99,7 @@ void FieldReader::positive(const std::string& key, double& out) {
 
 void FieldReader::nonNegative(const std::string& key, double& out) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   const double v = readNumber(n, file_, keyPath(key));
   if (v < 0.0) failAt(n, key, "must not be negative, got " + describe(v));
   out = v;
@@ -109,7 +107,7 @@ void FieldReader::nonNegative(const std::string& key, double& out) {
 
 void FieldReader::integer(const std::string& key, int& out, int min, int max) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   long long v = 0;
   if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
     failAt(n, key, "expected a whole number");
@@ -123,7 +121,7 @@ void FieldReader::integer(const std::string& key, int& out, int min, int max) {
 
 void FieldReader::seed(const std::string& key, std::uint64_t& out) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   unsigned long long v = 0;
   if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-' ||
       !YAML::convert<unsigned long long>::decode(n, v)) {
@@ -134,7 +132,7 @@ void FieldReader::seed(const std::string& key, std::uint64_t& out) {
 
 void FieldReader::boolean(const std::string& key, bool& out) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) failAt(n, key, "expected true or false");
   out = v;
@@ -142,14 +140,14 @@ void FieldReader::boolean(const std::string& key, bool& out) {
 
 void FieldReader::text(const std::string& key, std::string& out) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   if (!n.IsScalar()) failAt(n, key, "expected a string");
   out = n.Scalar();
 }
 
 void FieldReader::choice(const std::string& key, std::string& out, const std::set<std::string>& allowed) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   std::string v;
   if (n.IsScalar()) v = n.Scalar();
   if (!n.IsScalar() || allowed.count(v) == 0) {
@@ -162,12 +160,12 @@ void FieldReader::choice(const std::string& key, std::string& out, const std::se
 
 void FieldReader::point(const std::string& key, sim::Vec2& out) {
   if (!has(key)) return;
-  out = readPoint(value(key), file_, keyPath(key));
+  out = readPoint(node(key), file_, keyPath(key));
 }
 
 void FieldReader::pose(const std::string& key, sim::Pose2& out, bool yaw_optional) {
   if (!has(key)) return;
-  const YAML::Node n = value(key);
+  const YAML::Node n = node(key);
   const bool size_ok = n.IsSequence() && (n.size() == 3 || (yaw_optional && n.size() == 2));
   if (!size_ok) {
     failAt(n, key, yaw_optional ? "expected [x, y] or [x, y, yaw]" : "expected [x, y, yaw] (yaw in radians)");

@@ -56,7 +56,6 @@ class FieldReader {
   const YAML::Node& self() const { return node_; }
 
  private:
-  YAML::Node value(const std::string& key);
   YAML::Node node_;
   std::string file_;
   std::string path_;
