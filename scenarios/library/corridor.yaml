@@ -1,46 +1,58 @@
-# Corridor with a side opening: a 3 m wide, 16 m long corridor along x, and a
-# 1.2 m wide side corridor opening on its upper wall at x = 8 .. 9.2. A human
-# waits in the side corridor, out of the robot's sight, steps out when the
-# robot comes near, and crosses the corridor ahead of it towards the far lower
-# side: the paper's sudden-emergence scenario. How close the robot comes to
-# this human is the measure the planner profiles are compared on.
+# Sudden emergence from a side door: a 2.6 m wide, 20 m long corridor along x
+# with a 1.2 m doorway in its upper wall (x = 8 .. 9.2) into a room
+# (x = 4 .. 13, y = 2.6 .. 6.6). A human stands in the room just left of the
+# doorway, behind the corridor's upper wall and out of the robot's sight. When
+# the robot comes near, the human steps out through the doorway, turns right
+# and walks away along the corridor's upper half, ahead of the robot: the
+# paper's sudden-emergence scenario. How close the robot comes to this human
+# is the measure the planner profiles are compared on.
+#
+# Algorithm 1 puts the invisible human just behind the doorway's left jamb,
+# about where the real one stands. In a corridor this narrow the wall passage
+# (one invisible human, the lower wall at about its distance) is detected
+# about 1 m before the doorway, so cohan-invisible slows to the Pass Through
+# speed before the human can be seen.
 name: corridor
-description: A human steps out of a side opening and crosses ahead of the robot.
+description: A human steps out of a side door just ahead of the robot.
 
 map:
   resolution: 0.05
   walls:
-    - segment: {from: [0, 0], to: [16, 0], thickness: 0.2}
-    - segment: {from: [0, 0], to: [0, 3], thickness: 0.2}
-    - segment: {from: [16, 0], to: [16, 3], thickness: 0.2}
-    # upper wall, broken by the side opening
-    - segment: {from: [0, 3], to: [8, 3], thickness: 0.2}
-    - segment: {from: [9.2, 3], to: [16, 3], thickness: 0.2}
-    # the side corridor
-    - segment: {from: [8, 3], to: [8, 7], thickness: 0.2}
-    - segment: {from: [9.2, 3], to: [9.2, 7], thickness: 0.2}
-    - segment: {from: [8, 7], to: [9.2, 7], thickness: 0.2}
+    - segment: {from: [0, 0], to: [20, 0], thickness: 0.2}
+    - segment: {from: [0, 0], to: [0, 2.6], thickness: 0.2}
+    - segment: {from: [20, 0], to: [20, 2.6], thickness: 0.2}
+    # upper wall, broken by the doorway
+    - segment: {from: [0, 2.6], to: [8, 2.6], thickness: 0.2}
+    - segment: {from: [9.2, 2.6], to: [20, 2.6], thickness: 0.2}
+    # the room behind it
+    - segment: {from: [4, 2.6], to: [4, 6.6], thickness: 0.2}
+    - segment: {from: [4, 6.6], to: [13, 6.6], thickness: 0.2}
+    - segment: {from: [13, 6.6], to: [13, 2.6], thickness: 0.2}
 
 robot:
-  start: [1.0, 1.5, 0.0]
-  goal: [15.0, 1.5]
+  start: [1.0, 1.3, 0.0]
+  goal: [15.0, 1.3]
   radius: 0.34
 
 humans:
   - name: emerging
-    start: [8.6, 5.5]
+    # 0.7 m above the wall's top face (y = 2.7): hidden from the corridor
+    # until the human is in the doorway.
+    start: [7.2, 3.4]
     speed: 1.3
     route:
-      - [8.6, 2.0]
-      - [10.0, 0.7]
-    # fires when the robot is near x = 5.95 (distance sqrt(2.65^2 + 4^2) = 4.8)
-    trigger: {robot_within: 4.8}
+      - [8.6, 3.1]
+      - [9.0, 1.8]
+      - [19.5, 1.8]
+    # fires when the robot's centre is near x = 7.2 - sqrt(2.5^2 - 2.1^2)
+    # = 5.84; the human is in the doorway 1.1 s later.
+    trigger: {robot_within: 2.5}
 
 perception:
   # A wall passage (one invisible human, a wall opposite at about its
-  # distance) counts only within 2 m, the door rule's longest side: the paper
-  # sets no limit, and the 3 m corridor would read as a passage from 4.5 m off,
-  # switching cohan-invisible to Pass Through long before the opening.
+  # distance) counts only within 2 m, the door rule's longest side. The paper
+  # sets no limit; without one this corridor reads as a passage from x = 3.3,
+  # 4.7 m before the doorway, and cohan-invisible crawls the whole way there.
   passages: {wall_max_distance: 2.0}
 
 planner:
@@ -53,7 +65,7 @@ simulation:
   seed: 1
 
 render:
-  width: 960
-  height: 480
+  width: 1200
+  height: 420
   fps: 10
   camera: fit

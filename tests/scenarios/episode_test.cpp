@@ -64,9 +64,10 @@ TEST(Episode, CorridorIsPassedWithSimplePlannerWithoutCollision) {
   EXPECT_TRUE(s.reached_goal);
   EXPECT_EQ(s.contacts.robot_wall, 0);
   EXPECT_EQ(s.contacts.robot_human, 0);
-  // The human steps out 1 to 3 m ahead of the robot: the distance drops well below
-  // the 4 m at which it stood in the side corridor, but they never touch (0.64 m).
-  EXPECT_LT(s.min_human_distance_m, 3.0);
+  // The human steps out of the doorway about 2 m ahead of the robot, which
+  // first comes within 2.5 m of it at the trigger: the distance drops below
+  // that, but they never touch (0.34 + 0.3 = 0.64 m).
+  EXPECT_LT(s.min_human_distance_m, 2.0);
   EXPECT_GT(s.min_human_distance_m, 0.64);
 }
 

@@ -64,7 +64,7 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
                          ::testing::Values(Golden{"door", 0x25ab9e553c5cae88ull},
-                                           Golden{"corridor", 0x3d66a6f872e12af9ull},
+                                           Golden{"corridor", 0xc41dfddafda94436ull},
                                            Golden{"office", 0x8b3a13f47eeaed08ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 

@@ -4,8 +4,7 @@
 // (the invisible-human constraint must not freeze it, the problem of the
 // paper's section III-A: Pass Through switches the cost off and caps the
 // speed); in the corridor, cohan keeps the human who steps out farther than
-// smb does (the paper's Table III ordering, but for cohan-invisible: see the
-// last test).
+// smb does, and cohan-invisible farther than cohan (the paper's Table III).
 
 #include <gtest/gtest.h>
 
@@ -47,6 +46,21 @@ class DoorWatch : public EpisodeObserver {
   double still_for = 0.0;
   sim::Pose2 last_;
   bool has_last_ = false;
+};
+
+// Where the robot first went into Pass Through, and its speed at the first
+// step the human is in the corridor (its centre below the doorway's wall line
+// y = 2.6).
+class EmergenceWatch : public EpisodeObserver {
+ public:
+  void step(const StepRecord& r) override {
+    if (r.mode == "pass_through" && std::isnan(pass_through_x)) pass_through_x = r.robot.x;
+    if (std::isnan(speed_at_emergence) && r.humans.at(0).position.y() < 2.6) {
+      speed_at_emergence = std::abs(r.twist.v);
+    }
+  }
+  double pass_through_x = std::numeric_limits<double>::quiet_NaN();
+  double speed_at_emergence = std::numeric_limits<double>::quiet_NaN();
 };
 
 Summary run(const std::string& scenario, const std::string& profile, EpisodeObserver* observer = nullptr) {
@@ -103,29 +117,47 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(TebScenariosTest, InTheCorridorHumanAwarenessKeepsTheEmergingHumanFarther) {
-  // corridor.yaml: the human steps out of the side opening and crosses ahead
-  // of the robot. smb sees it only as an obstacle and drives on at full speed
-  // (0.77 m, centre to centre, when this test was written); cohan keeps its
-  // safety distance and time to collision once it sees the human (0.93 m):
-  // asked to beat smb by 5 cm.
-  //
-  // Not asserted: cohan-invisible beating cohan. With the reference code's
-  // equation (6) parameters (V 1.5, a 0.68, threshold 0.8, weight 2) the term
-  // is active only for d < V / 0.8 = 1.875 m within the 0.5 s reaction time,
-  // nearer than Algorithm 1 puts the side opening's human while its corner is
-  // in the front half, so cohan-invisible drives as cohan (0.93 m). Threshold
-  // 0.4 with weight 20 gave 1.15 m here but froze the robot at a plain corner
-  // (TebAvoidanceTest's corner run): see the note on issue 4.
+  // corridor.yaml: the human steps out of the side door about 2 m ahead of the
+  // robot and walks away along the corridor. The paper's Table III ordering,
+  // smb < cohan < cohan-invisible, each asked to win by 10 cm (when this test
+  // was written: 0.73, 0.91 and 1.25 m centre to centre; the paper's 5 runs
+  // gave 0.58, 0.92 and 1.25 m).
+  // - smb sees the human only as a lidar obstacle and drives on at full speed
+  //   until it is in the way.
+  // - cohan predicts the human's walk once it sees it and keeps its safety
+  //   distance and time to collision: it slows and gives way.
+  // - cohan-invisible anticipates the doorway: the invisible human Algorithm 1
+  //   puts behind the left jamb, with the lower wall opposite at about its
+  //   distance, is a wall passage once it is within 2 m (robot near x = 7.05,
+  //   with or without a real human there), and Pass Through caps the speed at
+  //   0.3 m/s. The human, in view from x = 6.85, steps into the corridor
+  //   while cohan-invisible is at 0.36 m/s and cohan at 0.70 m/s.
+  //   (Equation (6) itself adds about 2 cm here: the invisible human stays
+  //   about 1.8 m from the footprint, where V / d = 0.83 is just over the 0.8
+  //   threshold.)
   const Summary smb = run("corridor", "smb");
-  const Summary cohan = run("corridor", "cohan");
-  const Summary invisible = run("corridor", "cohan-invisible");
+  EmergenceWatch cohan_watch;
+  const Summary cohan = run("corridor", "cohan", &cohan_watch);
+  EmergenceWatch invisible_watch;
+  const Summary invisible = run("corridor", "cohan-invisible", &invisible_watch);
   ::testing::Test::RecordProperty("smb_min_human_distance_m", std::to_string(smb.min_human_distance_m));
   ::testing::Test::RecordProperty("cohan_min_human_distance_m", std::to_string(cohan.min_human_distance_m));
   ::testing::Test::RecordProperty("cohan_invisible_min_human_distance_m",
                                   std::to_string(invisible.min_human_distance_m));
   std::printf("corridor min human distance: smb %.3f, cohan %.3f, cohan-invisible %.3f m\n",
               smb.min_human_distance_m, cohan.min_human_distance_m, invisible.min_human_distance_m);
-  EXPECT_GT(cohan.min_human_distance_m, smb.min_human_distance_m + 0.05);
+  EXPECT_GT(cohan.min_human_distance_m, smb.min_human_distance_m + 0.1);
+  EXPECT_GT(invisible.min_human_distance_m, cohan.min_human_distance_m + 0.1);
+  // Why: cohan-invisible reads the doorway as a wall passage before it is
+  // there and goes into Pass Through; cohan never does. When the human steps
+  // into the corridor, cohan-invisible is the slower one.
+  std::printf("Pass Through from x %.2f; speed as the human steps out: cohan %.2f, cohan-invisible %.2f m/s\n",
+              invisible_watch.pass_through_x, cohan_watch.speed_at_emergence, invisible_watch.speed_at_emergence);
+  EXPECT_TRUE(std::isnan(cohan_watch.pass_through_x));
+  EXPECT_LT(invisible_watch.pass_through_x, 8.0);
+  ASSERT_FALSE(std::isnan(cohan_watch.speed_at_emergence));
+  ASSERT_FALSE(std::isnan(invisible_watch.speed_at_emergence));
+  EXPECT_LT(invisible_watch.speed_at_emergence, cohan_watch.speed_at_emergence - 0.1);
   for (const Summary* s : {&smb, &cohan, &invisible}) {
     EXPECT_TRUE(s->reached_goal) << s->planner;
     EXPECT_EQ(s->contacts.robot_human, 0) << s->planner;
