@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -162,6 +163,33 @@ TEST(TebScenariosTest, InTheCorridorHumanAwarenessKeepsTheEmergingHumanFarther) 
     EXPECT_TRUE(s->reached_goal) << s->planner;
     EXPECT_EQ(s->contacts.robot_human, 0) << s->planner;
   }
+}
+
+TEST(TebScenariosTest, TheCorridorOrderingHoldsOverFiveNoisyRuns) {
+  // As the paper did, 5 runs each; here with 5 cm of Gaussian noise on each
+  // tracked human coordinate, seeds 1 to 5, so each run differs (cohan gave
+  // 0.88 to 0.95 m when this test was written, cohan-invisible 1.23 to 1.27,
+  // smb 0.73). Means compared, each asked to win by 10 cm; every run reaches
+  // the goal with no collision.
+  Scenario scenario = loadScenario(library("corridor"));
+  scenario.robot.perception.tracker.position_noise_stddev = 0.05;
+  const char* profiles[] = {"smb", "cohan", "cohan-invisible"};
+  double mean[3] = {0.0, 0.0, 0.0};
+  for (int p = 0; p < 3; ++p) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      EpisodeOptions options;
+      options.planner = profiles[p];
+      options.seed = seed;
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_TRUE(s.reached_goal) << profiles[p] << " seed " << seed;
+      EXPECT_EQ(s.contacts.robot_human, 0) << profiles[p] << " seed " << seed;
+      mean[p] += s.min_human_distance_m / 5.0;
+    }
+  }
+  std::printf("corridor, 5 noisy runs, mean min human distance: smb %.3f, cohan %.3f, cohan-invisible %.3f m\n",
+              mean[0], mean[1], mean[2]);
+  EXPECT_GT(mean[1], mean[0] + 0.1);
+  EXPECT_GT(mean[2], mean[1] + 0.1);
 }
 
 }  // namespace
