@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/new_folders.hpp"
 #include "apps/render_observer.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
@@ -55,6 +58,18 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// The encoder writes H.264 in an MP4 container whatever the name says, so
+// the name must say .mp4.
+void checkVideoPath(const std::string& video) {
+  if (video.empty()) return;
+  std::string extension = std::filesystem::path(video).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".mp4") {
+    throw sim::InputError(video, 0, "--video", "must name an .mp4 file (the video is H.264 in MP4)");
+  }
+}
+
 int runScenario(const RunOptions& options) {
   const scenarios::Scenario scenario = scenarios::loadScenario(options.scenario);
   scenarios::EpisodeOptions episode_options;
@@ -67,6 +82,12 @@ int runScenario(const RunOptions& options) {
 
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs") / scenario.name
                                                         : std::filesystem::path(options.out);
+  checkVideoPath(options.video);
+  // A run that fails from here on removes the folders it made.
+  NewFolders created;
+  created.add(out);
+  if (!options.frames.empty()) created.add(options.frames);
+  if (!options.video.empty()) created.add(std::filesystem::path(options.video).parent_path());
   std::error_code error;
   std::filesystem::create_directories(out, error);
   if (error || !std::filesystem::is_directory(out)) {
@@ -81,6 +102,7 @@ int runScenario(const RunOptions& options) {
   progress.reset();
   scenarios::writeSummaryJson(summary, (out / "summary.json").string());
   rendering.writePlots(out.string());
+  created.keep();
 
   if (!options.quiet) {
     std::printf("%s\n", scenarios::summaryLine(summary).c_str());

@@ -110,6 +110,39 @@ TEST(LookoutCli, MalformedScenarioExitsTwoWithFileAndLine) {
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "summary.json"));
 }
 
+TEST(LookoutCli, VideoNotNamedMp4IsBadInputAndLeavesNoFolder) {
+  // The encoder writes MP4 whatever the name: an .avi name is refused before
+  // anything is written, and the --out folder (two new levels) is not made.
+  TempFolder dir;
+  const Result r = lookout("run scenarios/library/door.yaml --out " + (dir.path() / "new" / "out").string() +
+                           " --video " + (dir.path() / "door.avi").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("door.avi: --video: must name an .mp4 file"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "new"));
+  EXPECT_FALSE(fs::exists(dir.path() / "door.avi"));
+}
+
+TEST(LookoutCli, FailedRunRemovesTheFoldersItMade) {
+  // /proc refuses new folders, so the frame writer fails once the episode is
+  // set up and --out has been created: the failed run takes --out away
+  // again. A folder that was there before stays, with its files.
+  TempFolder dir;
+  const fs::path fresh = dir.path() / "fresh";
+  Result r = lookout("run scenarios/library/door.yaml --out " + fresh.string() + " --frames /proc/lookout/frames");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--frames"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(fresh));
+
+  const fs::path existing = dir.path() / "existing";
+  fs::create_directories(existing);
+  std::ofstream(existing / "notes.txt") << "mine\n";
+  r = lookout("run scenarios/library/door.yaml --out " + existing.string() + " --frames /proc/lookout/frames");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(fs::exists(existing / "notes.txt"));
+  EXPECT_FALSE(fs::exists(existing / "log.csv"));
+  EXPECT_FALSE(fs::exists(existing / "summary.json"));
+}
+
 TEST(LookoutCli, ValidateAcceptsTheBuiltInScenarios) {
   for (const char* name : {"door", "corridor", "office"}) {
     const Result r = lookout(std::string("validate scenarios/library/") + name + ".yaml");
