@@ -2,6 +2,7 @@
 
 #include "planner/teb_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,8 +11,8 @@ namespace lookout::planner {
 
 namespace {
 
-void require(bool ok, const std::string& field, const char* rule) {
-  if (!ok) throw std::invalid_argument("TebConfig." + field + ": " + rule);
+void require(bool ok, const std::string& field, const std::string& rule) {
+  if (!ok) throw TebConfigError(field, rule);
 }
 
 void positive(double value, const std::string& field) {
@@ -47,6 +48,12 @@ void validateTebConfig(const TebConfig& c) {
   positive(c.band.fresh_band_deviation, "band.fresh_band_deviation");
   nonNegative(c.band.goal_tolerance, "band.goal_tolerance");
 
+  const std::vector<std::string>& algorithms = optimizerAlgorithmNames();
+  if (std::find(algorithms.begin(), algorithms.end(), c.optimizer.algorithm) == algorithms.end()) {
+    std::string known;
+    for (const std::string& name : algorithms) known += (known.empty() ? "" : ", ") + name;
+    require(false, "optimizer.algorithm", "unknown '" + c.optimizer.algorithm + "' (known: " + known + ")");
+  }
   require(c.optimizer.lbfgs_storage >= 1, "optimizer.lbfgs_storage", "must be >= 1");
   require(c.optimizer.outer_iterations >= 1, "optimizer.outer_iterations", "must be >= 1");
   require(c.optimizer.max_evaluations >= 1, "optimizer.max_evaluations", "must be >= 1");

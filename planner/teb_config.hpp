@@ -9,7 +9,9 @@
 // Costs are soft penalties. A term "penalised above x with weight w" costs
 // w * max(value - x, 0)^2 per pose (the squared error g2o gives TEB's edges).
 
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/diff_drive.hpp"
 #include "sim/geometry.hpp"
@@ -172,8 +174,25 @@ struct TebConfig {
   InvisibleHumanTermConfig invisible_human;
 };
 
-// Throws std::invalid_argument naming the field and the rule for a value the
-// planner cannot use (non-finite, a non-positive limit, min_poses < 3, ...).
+// What validateTebConfig throws: the field ("band.dt_min") and the rule it
+// broke, so that a scenario file can point at the key's line.
+class TebConfigError : public std::invalid_argument {
+ public:
+  TebConfigError(const std::string& field, const std::string& rule)
+      : std::invalid_argument("TebConfig." + field + ": " + rule), field_(field), rule_(rule) {}
+  const std::string& field() const { return field_; }
+  const std::string& rule() const { return rule_; }
+
+ private:
+  std::string field_;
+  std::string rule_;
+};
+
+// The names optimizer.algorithm accepts, the default first.
+const std::vector<std::string>& optimizerAlgorithmNames();
+
+// Throws TebConfigError for a value the planner cannot use (non-finite, a
+// non-positive limit, min_poses < 3, an unknown algorithm, ...).
 void validateTebConfig(const TebConfig& config);
 
 }  // namespace lookout::planner

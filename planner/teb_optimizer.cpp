@@ -12,15 +12,24 @@ namespace lookout::planner {
 
 namespace {
 
+struct NamedAlgorithm {
+  const char* name;
+  nlopt::algorithm algorithm;
+};
+
+// The gradient-based NLopt algorithms the band can use; bench/RESULTS.md
+// compares them.
+constexpr NamedAlgorithm kAlgorithms[] = {
+    {"lbfgs", nlopt::LD_LBFGS}, {"tnewton", nlopt::LD_TNEWTON_PRECOND_RESTART},
+    {"var2", nlopt::LD_VAR2},   {"mma", nlopt::LD_MMA},
+    {"ccsaq", nlopt::LD_CCSAQ}, {"slsqp", nlopt::LD_SLSQP},
+};
+
 nlopt::algorithm algorithmNamed(const std::string& name) {
-  if (name == "lbfgs") return nlopt::LD_LBFGS;
-  if (name == "tnewton") return nlopt::LD_TNEWTON_PRECOND_RESTART;
-  if (name == "var2") return nlopt::LD_VAR2;
-  if (name == "mma") return nlopt::LD_MMA;
-  if (name == "ccsaq") return nlopt::LD_CCSAQ;
-  if (name == "slsqp") return nlopt::LD_SLSQP;
-  throw std::invalid_argument("optimizer.algorithm: unknown '" + name +
-                              "' (known: lbfgs, tnewton, var2, mma, ccsaq, slsqp)");
+  for (const NamedAlgorithm& a : kAlgorithms) {
+    if (name == a.name) return a.algorithm;
+  }
+  throw TebConfigError("optimizer.algorithm", "unknown '" + name + "'");
 }
 
 // Variables: x, y, yaw of poses 1 .. n-2, the last pose's yaw, then dt_0 .. dt_{n-2}.
@@ -112,6 +121,15 @@ const char* resultName(nlopt::result r) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& optimizerAlgorithmNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const NamedAlgorithm& a : kAlgorithms) out.emplace_back(a.name);
+    return out;
+  }();
+  return names;
+}
 
 TebOptimizer::TebOptimizer(const OptimizerConfig& config, CostTerms terms)
     : config_(config), terms_(std::move(terms)), algorithm_(algorithmNamed(config.algorithm)) {}

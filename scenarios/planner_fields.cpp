@@ -60,8 +60,20 @@ void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
   f.finish();
   try {
     planner::validateTebConfig(spec.params.teb);
-  } catch (const std::invalid_argument& e) {
-    f.failAt(node, "teb", e.what());
+  } catch (const planner::TebConfigError& e) {
+    // At the key's own line when the file sets it ("band.dt_min" under
+    // teb:), else at the line of the teb: block.
+    YAML::Node at = node["teb"];
+    std::string field = e.field();
+    for (std::size_t start = 0; at.IsMap();) {
+      const std::size_t dot = field.find('.', start);
+      const YAML::Node child = at[field.substr(start, dot - start)];
+      if (!child.IsDefined()) break;
+      at = child;
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    f.failAt(at, "teb." + field, e.rule());
   }
 }
 

@@ -180,6 +180,34 @@ TEST(ScenarioLoader, PlannerAndPerceptionBlocksAreRead) {
   EXPECT_NE(p.rule().find("known: simple, smb, cohan, cohan-invisible"), std::string::npos) << p.rule();
 }
 
+TEST(ScenarioLoader, BandRulesAcrossKeysPointAtTheKeysLine) {
+  // dt_min must stay under dt_ref - dt_hysteresis (0.3 - 0.1 by default): a
+  // rule between two keys, checked after reading, still reported at the line
+  // of the key that sets it; an unknown algorithm at its own line too.
+  TempDir dir;
+  const std::string text = validScenario() +
+                           "planner:\n"               // line 16
+                           "  profile: cohan\n"       // 17
+                           "  teb:\n"                 // 18
+                           "    band:\n"              // 19
+                           "      dt_ref: 0.3\n"      // 20
+                           "      dt_min: 0.25\n"     // 21
+                           "    optimizer:\n"         // 22
+                           "      algorithm: lbfgs\n";  // 23
+  const auto e = loadError(dir, text);
+  EXPECT_EQ(e.line(), 21);
+  EXPECT_EQ(e.key(), "planner.teb.band.dt_min");
+  EXPECT_EQ(e.rule(), "must be less than dt_ref - dt_hysteresis");
+
+  std::string bad = text;
+  bad.replace(bad.find("0.25"), 4, "0.1");
+  bad.replace(bad.find("algorithm: lbfgs"), 16, "algorithm: newton");
+  const auto a = loadError(dir, bad);
+  EXPECT_EQ(a.line(), 23);
+  EXPECT_EQ(a.key(), "planner.teb.optimizer.algorithm");
+  EXPECT_NE(a.rule().find("unknown 'newton' (known: lbfgs,"), std::string::npos) << a.rule();
+}
+
 TEST(ScenarioLoader, NoMapAtAllIsAnError) {
   TempDir dir;
   const auto e = loadError(dir, "robot:\n  start: [0, 0, 0]\n  goal: [1, 0]\n");
