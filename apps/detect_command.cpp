@@ -42,7 +42,8 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-// "x,y,yaw" as three finite numbers; false when it is not.
+// "x,y,yaw" as three finite numbers, the yaw kept in (-pi, pi]; false when
+// it is not.
 bool parsePose(const std::string& text, Pose2& pose) {
   double v[3];
   std::size_t at = 0;
@@ -56,7 +57,7 @@ bool parsePose(const std::string& text, Pose2& pose) {
     if (end != field.c_str() + field.size() || !std::isfinite(v[i])) return false;
     at = comma + 1;
   }
-  pose = Pose2{v[0], v[1], v[2]};
+  pose = Pose2{v[0], v[1], sim::wrapAngle(v[2])};
   return true;
 }
 

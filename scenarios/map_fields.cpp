@@ -68,6 +68,7 @@ void readMap(const YAML::Node& node, const std::string& file, Scenario& scenario
     map.file = resolved.lexically_normal().string();
   }
   f.positive("resolution", map.resolution);
+  scenario.lines.map_resolution = f.has("resolution") ? lineOf(node["resolution"]) : scenario.lines.map;
   f.nonNegative("margin", map.margin);
   if (f.has("walls")) {
     const YAML::Node walls = f.node("walls");

@@ -50,6 +50,7 @@ struct PlannerSpec {
 // a wall is only known once the map is loaded).
 struct SourceLines {
   int map = 0;
+  int map_resolution = 0;  // the map's line when the key is absent
   int robot_start = 0;
   int robot_goal = 0;
   std::vector<int> human_start;

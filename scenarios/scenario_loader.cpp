@@ -59,7 +59,12 @@ StaticMap buildStaticMap(const Scenario& scenario) {
     map.grid = map.map_file_grid;
     sim::rasterizeWalls(map.wall_polygons, map.grid);
   } else {
-    map.grid = sim::gridForWalls(map.wall_polygons, scenario.map.resolution, scenario.map.margin);
+    try {
+      map.grid = sim::gridForWalls(map.wall_polygons, scenario.map.resolution, scenario.map.margin);
+    } catch (const sim::InputError& e) {
+      // The only rule gridForWalls has: too many cells for the resolution.
+      throw sim::InputError(scenario.path, scenario.lines.map_resolution, "map." + e.key(), e.rule());
+    }
   }
   return map;
 }

@@ -172,7 +172,8 @@ void FieldReader::pose(const std::string& key, sim::Pose2& out, bool yaw_optiona
   }
   out.x = readNumber(n[0], file_, keyPath(key));
   out.y = readNumber(n[1], file_, keyPath(key));
-  if (n.size() == 3) out.yaw = readNumber(n[2], file_, keyPath(key));
+  // Any finite yaw is an angle: kept in (-pi, pi].
+  if (n.size() == 3) out.yaw = sim::wrapAngle(readNumber(n[2], file_, keyPath(key)));
 }
 
 void FieldReader::angleDegrees(const std::string& key, double& out_radians, double min_deg, double max_deg) {

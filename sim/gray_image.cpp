@@ -15,14 +15,14 @@
 #include <memory>
 
 #include "sim/input_error.hpp"
+#include "sim/occupancy_grid.hpp"
 
 namespace lookout::sim {
 
 namespace {
 
-// Anything larger than this is not a floor plan: refuse it rather than
-// allocate gigabytes.
-constexpr long long kMaxPixels = 1LL << 28;
+// A map image has one pixel per grid cell.
+constexpr long long kMaxPixels = kMaxGridCells;
 
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
   throw InputError(path, 0, "", rule);
@@ -30,7 +30,10 @@ constexpr long long kMaxPixels = 1LL << 28;
 
 void checkSize(const std::string& path, long long width, long long height) {
   if (width <= 0 || height <= 0) fail(path, "image has no pixels");
-  if (width * height > kMaxPixels) fail(path, "image is too large");
+  if (width * height > kMaxPixels) {
+    fail(path, "image is too large (" + std::to_string(width) + " x " + std::to_string(height) +
+                   " pixels, at most " + std::to_string(kMaxPixels) + ")");
+  }
 }
 
 // --- PGM ---------------------------------------------------------------

@@ -16,6 +16,12 @@ enum class Cell : std::uint8_t { Free = 0, Occupied = 1, Unknown = 2 };
 
 using CellIndex = Eigen::Vector2i;
 
+// The most cells a map grid may have: 2^26, 67 million, a 400 x 400 m floor
+// at 5 cm. The distance field and the world built on a grid take about 26
+// bytes a cell, so this bound keeps a run under about 2 GB; a larger map is
+// refused, not allocated.
+constexpr long long kMaxGridCells = 1LL << 26;
+
 class OccupancyGrid {
  public:
   OccupancyGrid() = default;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/input_error.hpp"
 
@@ -148,8 +149,13 @@ OccupancyGrid gridForWalls(const std::vector<Polygon>& polygons, double resoluti
   const Vec2 origin(std::floor(lo.x() / resolution) * resolution, std::floor(lo.y() / resolution) * resolution);
   const double cells_x = std::ceil((hi.x() - origin.x()) / resolution);
   const double cells_y = std::ceil((hi.y() - origin.y()) / resolution);
-  if (cells_x * cells_y > static_cast<double>(1 << 28))
-    throw InputError("", 0, "walls", "the walls span too large an area for the grid resolution");
+  if (cells_x * cells_y > static_cast<double>(kMaxGridCells)) {
+    char size[160];
+    std::snprintf(size, sizeof(size), "%.0f x %.0f cells at %g m, more than the %lld a map may have", cells_x,
+                  cells_y, resolution, kMaxGridCells);
+    throw InputError("", 0, "resolution",
+                     std::string("the walls span too large an area for the resolution: ") + size);
+  }
   OccupancyGrid grid(std::max(1, static_cast<int>(cells_x)), std::max(1, static_cast<int>(cells_y)),
                      resolution, origin);
   rasterizeWalls(polygons, grid);

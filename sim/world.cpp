@@ -138,12 +138,14 @@ namespace {
 b2Body* createDisc(b2World& world, const Vec2& position, double yaw, double radius, double mass,
                    bool fixed_rotation, std::uintptr_t tag) {
   if (!(radius > 0.0) || !std::isfinite(radius)) throw InputError("", 0, "radius", "must be > 0");
-  if (!position.allFinite() || !std::isfinite(yaw))
-    throw InputError("", 0, "start", "position must be finite");
+  // Box2D keeps single-precision floats: a coordinate past 1e6 m, or a
+  // non-finite one, has no place in a floor plan.
+  if (!position.allFinite() || position.cwiseAbs().maxCoeff() > 1e6 || !std::isfinite(yaw))
+    throw InputError("", 0, "start", "position must be finite and within 1e6 m of the origin");
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = toB2(position);
-  def.angle = static_cast<float>(yaw);
+  def.angle = static_cast<float>(wrapAngle(yaw));
   def.fixedRotation = fixed_rotation;
   def.allowSleep = false;
   def.linearDamping = 0.0f;

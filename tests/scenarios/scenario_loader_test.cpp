@@ -208,6 +208,28 @@ TEST(ScenarioLoader, BandRulesAcrossKeysPointAtTheKeysLine) {
   EXPECT_NE(a.rule().find("unknown 'newton' (known: lbfgs,"), std::string::npos) << a.rule();
 }
 
+TEST(ScenarioLoader, AnyFiniteYawIsWrappedIntoPlusMinusPi) {
+  // 7 rad is 7 - 2 pi = 0.7168 rad; 1e300 rad is some angle, but a finite one
+  // (Box2D, in floats, would take it for infinity and abort).
+  TempDir dir;
+  Scenario s = loadScenario(dir.write("a.yaml", edited("start: [0.8, 1.5, 0]", "start: [0.8, 1.5, 7]")));
+  EXPECT_NEAR(s.robot.start.yaw, 7.0 - 2.0 * sim::kPi, 1e-12);
+  s = loadScenario(dir.write("b.yaml", edited("start: [0.8, 1.5, 0]", "start: [0.8, 1.5, 1e300]")));
+  EXPECT_LE(std::abs(s.robot.start.yaw), sim::kPi);
+}
+
+TEST(ScenarioLoader, AResolutionTooFineForTheWallsNamesItsLine) {
+  // The room's walls span x -0.2 .. 4.2 and y -0.2 .. 3.2, with the 0.5 m
+  // margin 5.4 x 4.4 m: at 0.0005 m that is 10800 x 8800 = 95 million cells
+  // (x gets one more, the origin floored to a whole cell), over the 2^26 =
+  // 67.1 million a grid may have. resolution is on line 3.
+  TempDir dir;
+  const auto e = loadError(dir, edited("resolution: 0.05", "resolution: 0.0005"));
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "map.resolution");
+  EXPECT_NE(e.rule().find(" x 8800 cells at 0.0005 m"), std::string::npos) << e.rule();
+}
+
 TEST(ScenarioLoader, NoMapAtAllIsAnError) {
   TempDir dir;
   const auto e = loadError(dir, "robot:\n  start: [0, 0, 0]\n  goal: [1, 0]\n");

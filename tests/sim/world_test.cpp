@@ -248,6 +248,19 @@ TEST(WorldTest, ThinWallsStillStopTheRobot) {
   EXPECT_THROW(World({}, kNoGrid, {box(0.0, 0.0, 0.004, 0.004)}), InputError);
 }
 
+TEST(WorldTest, StartsBox2DCannotHoldAreRefusedAndYawsWrapped) {
+  // Box2D keeps floats: 1e300 would be infinity to it. A coordinate past
+  // 1e6 m is refused; a huge but finite yaw is an angle like any other.
+  World world({}, kNoGrid, {});
+  EXPECT_THROW(world.addRobot({2e6, 0.0, 0.0}, 0.34), InputError);
+  EXPECT_THROW(world.addHuman(Vec2(0.0, -1e300), 0.3), InputError);
+  const BodyId robot = world.addRobot({1.0, 2.0, 7.0}, 0.34);
+  // 7 rad is 7 - 2 pi = 0.7168 rad (to float precision).
+  EXPECT_NEAR(world.pose(robot).yaw, 7.0 - 2.0 * kPi, 1e-6);
+  const BodyId other = world.addRobot({5.0, 2.0, 1e300}, 0.34);
+  EXPECT_TRUE(std::isfinite(world.pose(other).yaw));
+}
+
 TEST(WorldTest, NonFiniteVelocityIsAStop) {
   World world({}, kNoGrid, {});
   const BodyId human = world.addHuman(Vec2(0.0, 0.0), 0.3);
