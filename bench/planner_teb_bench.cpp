@@ -146,6 +146,15 @@ void Cycle(benchmark::State& state) {
 }
 BENCHMARK(Cycle)->Arg(3)->Arg(6)->Iterations(2000)->Unit(benchmark::kMicrosecond);
 
+// The 33-pose case with the invisible-human cost's "stopping" formulation.
+void CycleStopping(benchmark::State& state) {
+  TebConfig config;
+  config.band.lookahead = 6.0;
+  config.invisible_human.formulation = "stopping";
+  runCycles(state, config);
+}
+BENCHMARK(CycleStopping)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+
 void Algorithms(benchmark::State& state, const std::string& algorithm) {
   TebConfig config;
   config.band.lookahead = 6.0;

@@ -6,6 +6,7 @@
 #include "planner/directional_term.hpp"
 #include "planner/human_obstacle_term.hpp"
 #include "planner/human_safety_term.hpp"
+#include "planner/invisible_human_stopping_term.hpp"
 #include "planner/invisible_human_term.hpp"
 #include "planner/kinematics_term.hpp"
 #include "planner/obstacle_term.hpp"
@@ -37,7 +38,11 @@ CostTerms makeCostTerms(const TebConfig& config, const TebProfile& profile) {
     terms.push_back(std::make_unique<VisibilityTerm>(config.visibility));
   }
   if (profile.invisible_humans) {
-    terms.push_back(std::make_unique<InvisibleHumanTerm>(config.invisible_human));
+    if (config.invisible_human.formulation == "stopping") {
+      terms.push_back(std::make_unique<InvisibleHumanStoppingTerm>(config.invisible_human));
+    } else {
+      terms.push_back(std::make_unique<InvisibleHumanTerm>(config.invisible_human));
+    }
   }
   return terms;
 }

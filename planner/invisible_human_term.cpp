@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "planner/footprint_gap.hpp"
+
 namespace lookout::planner {
 
 double InvisibleHumanTerm::evaluate(const PlanningScene& scene, const Band& band,
@@ -13,10 +15,9 @@ double InvisibleHumanTerm::evaluate(const PlanningScene& scene, const Band& band
   double cost = 0.0;
   for (const InvisibleHuman& human : scene.invisible_humans) {
     for (int k = 1; k < band.size(); ++k) {
-      const Vec2 offset = band.poses[k].position() - human.position;
-      const double centre = offset.norm();
-      const double raw = centre - scene.robot_radius - human.radius;
-      const double d = std::max(raw, c.min_distance);
+      const FootprintGap gap =
+          footprintGap(band.poses[k].position(), scene.robot_radius, human.position, human.radius, c.min_distance);
+      const double d = gap.d;
       // The speed the human may still have at the pose's time.
       const double t = band.times[k];
       const bool reacting = t <= c.reaction_time;
@@ -26,12 +27,10 @@ double InvisibleHumanTerm::evaluate(const PlanningScene& scene, const Band& band
       if (over == 0.0) continue;
       cost += c.weight * over * over;
       const double dc_dvalue = 2.0 * c.weight * over;
-      // d value / d d = -value / d (unless clamped); d d / d p = offset / centre.
-      if (raw > c.min_distance && centre > 1e-12) {
-        const double dc_dcentre = dc_dvalue * (-value / d);
-        grad.x[k] += dc_dcentre * offset.x() / centre;
-        grad.y[k] += dc_dcentre * offset.y() / centre;
-      }
+      // d value / d d = -value / d; d d / d p from the gap (zero when clamped).
+      const double dc_dd = dc_dvalue * (-value / d);
+      grad.x[k] += dc_dd * gap.gradient.x();
+      grad.y[k] += dc_dd * gap.gradient.y();
       // d value / d t = -a / d while the human is still decelerating.
       if (!reacting && speed > 0.0) grad.t[k] += dc_dvalue * (-c.deceleration / d);
     }

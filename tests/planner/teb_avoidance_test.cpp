@@ -71,12 +71,12 @@ TEST(TebAvoidanceTest, AStandingHumanInTheWayIsPassedAtTheSafetyDistance) {
 struct CornerRun {
   sim::DistanceField field{boxWorld(12.0, 7.0, {{0.0, 3.0, 5.0, 3.2}, {6.2, 3.0, 12.0, 3.2}})};
   Vec2 corner{5.0, 3.0};
-  LoopResult run(const std::string& profile) {
+  LoopResult run(const std::string& profile, const TebConfig& config = TebConfig{}) {
     LoopSetup setup = straightRun(field, 2.0, 1.0, 10.0);
     InvisibleHuman hidden;
     hidden.position = {5.3, 3.45};
     setup.invisible_humans.push_back(hidden);
-    TebPlanner planner(TebConfig{}, tebProfile(profile));
+    TebPlanner planner(config, tebProfile(profile));
     return runClosedLoop(planner, setup);
   }
   double closestToCorner(const LoopResult& r) const {
@@ -117,6 +117,30 @@ TEST(TebAvoidanceTest, AnInvisibleHumanAtACornerKeepsTheRobotFartherAndSlower) {
               corner.speedAtCorner(without));
   EXPECT_LT(corner.speedAtCorner(with), corner.speedAtCorner(without) - 0.05);
   // Both in "normal" mode throughout (no passage was reported).
+  for (const auto& out : with.outputs) EXPECT_NE(out.mode, "pass_through");
+}
+
+TEST(TebAvoidanceTest, TheStoppingFormulationActsFartherOutAndNeverFreezes) {
+  // The "stopping" form, threshold 1: at 0.7 m/s the robot's stopping way
+  // 1.5 (0.5 + 0.7 / 0.6) = 2.5 m is over the gap within 2.5 m of the hidden
+  // human's disc (the paper's form, at its 0.8, only within 1.9 m; at 0.5,
+  // which reaches 3 m, it stops the robot short of the corner). It must keep
+  // the robot at least 10 cm farther from the corner than cohan (1 m) and at
+  // least 0.1 m/s slower there (cohan: about 0.69 m/s), and still arrive
+  // within 1.6 times cohan's time.
+  TebConfig config;
+  config.invisible_human.formulation = "stopping";
+  CornerRun corner;
+  const LoopResult with = corner.run("cohan-invisible", config);
+  const LoopResult without = corner.run("cohan");
+  ASSERT_FALSE(std::isnan(with.arrival_time)) << "froze or crawled";
+  ASSERT_FALSE(std::isnan(without.arrival_time));
+  std::printf("stopping: closest %.3f / %.3f m, speed %.3f / %.3f m/s, arrival %.1f / %.1f s\n",
+              corner.closestToCorner(with), corner.closestToCorner(without), corner.speedAtCorner(with),
+              corner.speedAtCorner(without), with.arrival_time, without.arrival_time);
+  EXPECT_GT(corner.closestToCorner(with), corner.closestToCorner(without) + 0.1);
+  EXPECT_LT(corner.speedAtCorner(with), corner.speedAtCorner(without) - 0.1);
+  EXPECT_LT(with.arrival_time, 1.6 * without.arrival_time);
   for (const auto& out : with.outputs) EXPECT_NE(out.mode, "pass_through");
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -60,17 +61,30 @@ double costOf(const TebOptimizer& optimizer, const PlanningScene& scene, Band ba
   return optimizer.evaluate(scene, band, unused);
 }
 
+// All 12 terms (every switch on, the human-obstacle one too); case 12 is the
+// invisible-human term's "stopping" formulation, in the last term's place.
+constexpr int kCases = 13;
+CostTerms termsFor(int index) {
+  TebProfile all;
+  all.human_obstacles = all.human_aware = all.invisible_humans = true;
+  TebConfig config;
+  if (index == 12) config.invisible_human.formulation = "stopping";
+  return makeCostTerms(config, all);
+}
+std::string caseName(int index) {
+  const std::string name = termsFor(index)[std::min(index, 11)]->name();
+  return index == 12 ? name + "_stopping" : name;
+}
+
 class TermGradientTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(TermGradientTest, MatchesCentralDifferences) {
-  // All terms, the human-obstacle one too (every switch on).
-  TebProfile all;
-  all.human_obstacles = all.human_aware = all.invisible_humans = true;
-  CostTerms terms = makeCostTerms(TebConfig{}, all);
+  CostTerms terms = termsFor(GetParam());
   ASSERT_EQ(terms.size(), 12u);
-  const std::string name = terms[GetParam()]->name();
+  const int index = std::min(GetParam(), 11);
+  const std::string name = caseName(GetParam());
   CostTerms one;
-  one.push_back(std::move(terms[GetParam()]));
+  one.push_back(std::move(terms[index]));
   const TebOptimizer optimizer(OptimizerConfig{}, std::move(one));
 
   const GradientScene g;
@@ -112,12 +126,8 @@ TEST_P(TermGradientTest, MatchesCentralDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryTerm, TermGradientTest, ::testing::Range(0, 12),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           TebProfile all;
-                           all.human_obstacles = all.human_aware = all.invisible_humans = true;
-                           return std::string(makeCostTerms(TebConfig{}, all)[info.param]->name());
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryTerm, TermGradientTest, ::testing::Range(0, kCases),
+                         [](const ::testing::TestParamInfo<int>& info) { return caseName(info.param); });
 
 }  // namespace
 }  // namespace lookout::planner

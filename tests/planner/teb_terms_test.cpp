@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "planner/cost_terms.hpp"
+#include "planner/invisible_human_stopping_term.hpp"
 #include "planner/invisible_human_term.hpp"
 #include "planner/kinematics_term.hpp"
 #include "planner/teb_planner.hpp"
@@ -77,6 +78,66 @@ TEST(InvisibleHumanTermTest, OffInPassThroughAndClampedWhenTouching) {
   EXPECT_NEAR(term.evaluate(scene, band, grad), 1705.28, 1e-9);
   scene.invisible_humans_active = false;
   EXPECT_DOUBLE_EQ(term.evaluate(scene, band, grad), 0.0);
+}
+
+InvisibleHumanTermConfig stoppingForm() {
+  InvisibleHumanTermConfig c;
+  c.formulation = "stopping";
+  return c;
+}
+
+TEST(InvisibleHumanStoppingTermTest, TheStoppingWayOverTheGapByHand) {
+  // Hidden human at (1, 1.64); pose 1 at (1, 0), reached in 2 s: v = 0.5
+  // m/s, d = 1.64 - 0.64 = 1 m. c = 1.5 (0.5 + 0.5 / 0.6) / 1 = 1.5 * 4/3 =
+  // 2, 1 over the threshold 1: cost 2 * 1^2 = 2. Pose 2 at (5, 0) in 4 s:
+  // v = 1, d = hypot(4, 1.64) - 0.64 = 3.683, c = 1.5 * (0.5 + 1/0.6) / 3.683
+  // = 0.88 < 1: nothing.
+  const InvisibleHumanStoppingTerm term{stoppingForm()};
+  const PlanningScene scene = hiddenHumanAt(1.0, 1.64);
+  const Band band = threePoses(1.0, 2.0, 5.0, 4.0);
+  BandGradient grad;
+  grad.reset(band.size());
+  EXPECT_NEAR(term.evaluate(scene, band, grad), 2.0, 1e-12);
+  // d cost / d c = 2 * 2 * 1 = 4. Through d: d c / d d = -2, d d / d y_1 =
+  // -1 (the human is above): +8. Through v: d c / d v = 1.5 / 0.6 = 2.5, so
+  // d cost / d v = 10; d v / d x_1 = 1 / 2 s: +5; d v / d dt_0 = -0.5 / 2:
+  // -2.5 (arriving later, i.e. slower, is cheaper); nothing on the clock.
+  EXPECT_NEAR(grad.y[1], 8.0, 1e-12);
+  EXPECT_NEAR(grad.x[1], 5.0, 1e-12);
+  EXPECT_NEAR(grad.dt[0], -2.5, 1e-12);
+  EXPECT_DOUBLE_EQ(grad.t[1], 0.0);
+}
+
+TEST(InvisibleHumanStoppingTermTest, WaitingBesideTheHumanCostsTheSameHoweverLong) {
+  // Poses 0 and 1 both at the origin (standing), the human at (0, 1.14):
+  // d = 0.5. Stopping: v = 0, c = 1.5 * 0.5 / 0.5 = 1.5, cost 2 * 0.5^2 =
+  // 0.5 whether the wait lasts 0.3 s or 3 s. The paper's clock instead
+  // forgets the human: 1.5 / 0.5 = 3 within the reaction time (cost
+  // 2 * 2.2^2 = 9.68), but 1.5 - 0.68 * 3 < 0 after 3 s (cost 0), which is
+  // why postponing pays there. Pose 2, 5 m on in 10 s, costs nothing in both.
+  const PlanningScene scene = hiddenHumanAt(0.0, 1.14);
+  const InvisibleHumanStoppingTerm stopping{stoppingForm()};
+  const InvisibleHumanTerm paper{InvisibleHumanTermConfig{}};
+  BandGradient grad;
+  grad.reset(3);
+  EXPECT_NEAR(stopping.evaluate(scene, threePoses(0.0, 0.3, 5.0, 10.0), grad), 0.5, 1e-12);
+  EXPECT_NEAR(stopping.evaluate(scene, threePoses(0.0, 3.0, 5.0, 10.0), grad), 0.5, 1e-12);
+  EXPECT_NEAR(paper.evaluate(scene, threePoses(0.0, 0.3, 5.0, 10.0), grad), 9.68, 1e-12);
+  EXPECT_DOUBLE_EQ(paper.evaluate(scene, threePoses(0.0, 3.0, 5.0, 10.0), grad), 0.0);
+}
+
+TEST(InvisibleHumanStoppingTermTest, ChosenByTheFormulationAndChecked) {
+  TebConfig config;
+  config.invisible_human.formulation = "stopping";
+  CostTerms terms = makeCostTerms(config, tebProfile("cohan-invisible"));
+  EXPECT_NE(dynamic_cast<const InvisibleHumanStoppingTerm*>(terms.back().get()), nullptr);
+  EXPECT_STREQ(terms.back()->name(), "invisible_human");
+  EXPECT_NO_THROW(validateTebConfig(config));
+  config.invisible_human.formulation = "sight";
+  EXPECT_THROW(validateTebConfig(config), TebConfigError);
+  config.invisible_human.formulation = "stopping";
+  config.invisible_human.braking = 0.0;
+  EXPECT_THROW(validateTebConfig(config), TebConfigError);
 }
 
 TEST(BandTermsTest, TimeVelocityAndKinematicsByHand) {

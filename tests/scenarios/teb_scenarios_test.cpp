@@ -121,7 +121,7 @@ TEST(TebScenariosTest, InTheCorridorHumanAwarenessKeepsTheEmergingHumanFarther) 
   // corridor.yaml: the human steps out of the side door about 2 m ahead of the
   // robot and walks away along the corridor. The paper's Table III ordering,
   // smb < cohan < cohan-invisible, each asked to win by 10 cm (when this test
-  // was written: 0.73, 0.91 and 1.25 m centre to centre; the paper's 5 runs
+  // was written: 0.73, 0.91 and 1.24 m centre to centre; the paper's 5 runs
   // gave 0.58, 0.92 and 1.25 m).
   // - smb sees the human only as a lidar obstacle and drives on at full speed
   //   until it is in the way.
@@ -133,7 +133,7 @@ TEST(TebScenariosTest, InTheCorridorHumanAwarenessKeepsTheEmergingHumanFarther) 
   //   with or without a real human there), and Pass Through caps the speed at
   //   0.3 m/s. The human, in view from x = 6.85, steps into the corridor
   //   while cohan-invisible is at 0.36 m/s and cohan at 0.70 m/s.
-  //   (Equation (6) itself adds about 2 cm here: the invisible human stays
+  //   (Equation (6) itself adds about 1 cm here: the invisible human stays
   //   about 1.8 m from the footprint, where V / d = 0.83 is just over the 0.8
   //   threshold.)
   const Summary smb = run("corridor", "smb");
@@ -190,6 +190,39 @@ TEST(TebScenariosTest, TheCorridorOrderingHoldsOverFiveNoisyRuns) {
               mean[0], mean[1], mean[2]);
   EXPECT_GT(mean[1], mean[0] + 0.1);
   EXPECT_GT(mean[2], mean[1] + 0.1);
+}
+
+TEST(TebScenariosTest, TheStoppingFormulationKeepsTheHumanFartherWithoutPassThrough) {
+  // The corridor with passage detection off (no triangle fits, no wall
+  // passage within 1 mm), so the invisible-human cost alone must do it. The
+  // paper's equation (6) at its 0.8 threshold barely acts here (the invisible
+  // human stays about 1.8 m from the footprint; 0.95 m against cohan's 0.91
+  // when this test was written). The "stopping" form acts within 2.5 m at
+  // full speed: the robot keeps to the far side of the corridor and slows
+  // before the door (1.54 m, in 24 s against cohan's 26 s). Asked: 0.3 m more
+  // than cohan, never Pass Through, slower than cohan as the human steps out.
+  Scenario scenario = loadScenario(library("corridor"));
+  scenario.robot.perception.passage.wall_max_distance = 0.001;
+  scenario.robot.perception.passage.min_side = 0.0;
+  scenario.robot.perception.passage.max_side = 0.001;
+  scenario.planner.params.teb.invisible_human.formulation = "stopping";
+  EpisodeOptions options;
+  options.planner = "cohan-invisible";
+  EmergenceWatch stopping_watch;
+  Episode episode(scenario, options);
+  episode.addObserver(&stopping_watch);
+  const Summary stopping = episode.run();
+  EmergenceWatch cohan_watch;
+  const Summary cohan = run("corridor", "cohan", &cohan_watch);
+  std::printf("no passages: cohan-invisible (stopping) %.3f m in %.1f s, cohan %.3f m in %.1f s\n",
+              stopping.min_human_distance_m, stopping.time_to_goal_s, cohan.min_human_distance_m,
+              cohan.time_to_goal_s);
+  EXPECT_TRUE(stopping.reached_goal);
+  EXPECT_EQ(stopping.contacts.robot_human, 0);
+  EXPECT_TRUE(std::isnan(stopping_watch.pass_through_x));
+  EXPECT_GT(stopping.min_human_distance_m, cohan.min_human_distance_m + 0.3);
+  EXPECT_LT(stopping_watch.speed_at_emergence, cohan_watch.speed_at_emergence - 0.1);
+  EXPECT_LT(stopping.time_to_goal_s, 1.6 * cohan.time_to_goal_s);  // cautious, not crawling
 }
 
 }  // namespace
