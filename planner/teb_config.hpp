@@ -146,7 +146,8 @@ struct InvisibleHumanTermConfig {
   // clockless form V (reaction_time + v_n / braking) / d, which does not
   // reward postponing (invisible_human_stopping_term.hpp).
   std::string formulation = "paper";
-  double braking = 0.6;             // m/s^2, "stopping": the robot's braking (PR2: 0.3 .. 1)
+  double braking = 0.6;             // m/s^2, "stopping": tuned, not the base limit (0.3): with
+                                    // threshold 1 it acts within 2.5 m at 0.7 m/s
   double stopping_threshold = 1.0;  // "stopping": penalised above (a ratio of distances)
   double human_speed = 1.5;     // V, m/s. Code: 1.5; paper: 1.3
   double deceleration = 0.68;   // a, m/s^2. Code: 0.68; paper: at most 2.94 (0.3 g)
