@@ -225,5 +225,29 @@ TEST(TebScenariosTest, TheStoppingFormulationKeepsTheHumanFartherWithoutPassThro
   EXPECT_LT(stopping.time_to_goal_s, 1.6 * cohan.time_to_goal_s);  // cautious, not crawling
 }
 
+TEST(TebScenariosTest, TheStoppingFormulationNeedsNoPassThroughToGoThroughDoors) {
+  // The office, room to room through two 1.2 m doors, with passage detection
+  // off: the paper's form then freezes at a door (the problem of its
+  // section III-A; 90 s time limit when this test was written), which is
+  // what Pass Through is for. The stopping form goes through (72.8 s): at a
+  // door the robot may stand still for free but cannot lower the cost by
+  // waiting, so the time and path terms carry it on, slowly.
+  Scenario scenario = loadScenario(library("office"));
+  scenario.robot.perception.passage.wall_max_distance = 0.001;
+  scenario.robot.perception.passage.min_side = 0.0;
+  scenario.robot.perception.passage.max_side = 0.001;
+  scenario.planner.params.teb.invisible_human.formulation = "stopping";
+  EpisodeOptions options;
+  options.planner = "cohan-invisible";
+  DoorWatch watch;
+  Episode episode(scenario, options);
+  episode.addObserver(&watch);
+  const Summary s = episode.run();
+  EXPECT_TRUE(s.reached_goal) << endReasonName(s.end_reason);
+  EXPECT_EQ(s.contacts.robot_human, 0);
+  EXPECT_EQ(s.contacts.robot_wall, 0);
+  EXPECT_FALSE(watch.pass_through);
+}
+
 }  // namespace
 }  // namespace lookout::scenarios
