@@ -64,12 +64,28 @@ class EmergenceWatch : public EpisodeObserver {
   double speed_at_emergence = std::numeric_limits<double>::quiet_NaN();
 };
 
-Summary run(const std::string& scenario, const std::string& profile, EpisodeObserver* observer = nullptr) {
+Summary run(const Scenario& scenario, const std::string& profile, EpisodeObserver* observer = nullptr) {
   EpisodeOptions options;
   options.planner = profile;
-  Episode episode(loadScenario(library(scenario)), options);
+  Episode episode(scenario, options);
   if (observer != nullptr) episode.addObserver(observer);
   return episode.run();
+}
+
+Summary run(const std::string& scenario, const std::string& profile, EpisodeObserver* observer = nullptr) {
+  return run(loadScenario(library(scenario)), profile, observer);
+}
+
+// A built-in scenario with passage detection off (no triangle fits, no wall
+// passage within 1 mm), so that Pass Through never comes, and the
+// invisible-human cost's "stopping" formulation.
+Scenario stoppingWithoutPassages(const std::string& name) {
+  Scenario scenario = loadScenario(library(name));
+  scenario.robot.perception.passage.wall_max_distance = 0.001;
+  scenario.robot.perception.passage.min_side = 0.0;
+  scenario.robot.perception.passage.max_side = 0.001;
+  scenario.planner.params.teb.invisible_human.formulation = "stopping";
+  return scenario;
 }
 
 TEST(TebScenariosTest, CohanInvisibleGoesThroughTheDoorWithoutFreezing) {
@@ -193,25 +209,16 @@ TEST(TebScenariosTest, TheCorridorOrderingHoldsOverFiveNoisyRuns) {
 }
 
 TEST(TebScenariosTest, TheStoppingFormulationKeepsTheHumanFartherWithoutPassThrough) {
-  // The corridor with passage detection off (no triangle fits, no wall
-  // passage within 1 mm), so the invisible-human cost alone must do it. The
+  // The corridor with passage detection off, so the invisible-human cost
+  // alone must do it. The
   // paper's equation (6) at its 0.8 threshold barely acts here (the invisible
   // human stays about 1.8 m from the footprint; 0.95 m against cohan's 0.91
   // when this test was written). The "stopping" form acts within 2.5 m at
   // full speed: the robot keeps to the far side of the corridor and slows
   // before the door (1.54 m, in 24 s against cohan's 26 s). Asked: 0.3 m more
   // than cohan, never Pass Through, slower than cohan as the human steps out.
-  Scenario scenario = loadScenario(library("corridor"));
-  scenario.robot.perception.passage.wall_max_distance = 0.001;
-  scenario.robot.perception.passage.min_side = 0.0;
-  scenario.robot.perception.passage.max_side = 0.001;
-  scenario.planner.params.teb.invisible_human.formulation = "stopping";
-  EpisodeOptions options;
-  options.planner = "cohan-invisible";
   EmergenceWatch stopping_watch;
-  Episode episode(scenario, options);
-  episode.addObserver(&stopping_watch);
-  const Summary stopping = episode.run();
+  const Summary stopping = run(stoppingWithoutPassages("corridor"), "cohan-invisible", &stopping_watch);
   EmergenceWatch cohan_watch;
   const Summary cohan = run("corridor", "cohan", &cohan_watch);
   std::printf("no passages: cohan-invisible (stopping) %.3f m in %.1f s, cohan %.3f m in %.1f s\n",
@@ -232,17 +239,8 @@ TEST(TebScenariosTest, TheStoppingFormulationNeedsNoPassThroughToGoThroughDoors)
   // what Pass Through is for. The stopping form goes through (72.8 s): at a
   // door the robot may stand still for free but cannot lower the cost by
   // waiting, so the time and path terms carry it on, slowly.
-  Scenario scenario = loadScenario(library("office"));
-  scenario.robot.perception.passage.wall_max_distance = 0.001;
-  scenario.robot.perception.passage.min_side = 0.0;
-  scenario.robot.perception.passage.max_side = 0.001;
-  scenario.planner.params.teb.invisible_human.formulation = "stopping";
-  EpisodeOptions options;
-  options.planner = "cohan-invisible";
   DoorWatch watch;
-  Episode episode(scenario, options);
-  episode.addObserver(&watch);
-  const Summary s = episode.run();
+  const Summary s = run(stoppingWithoutPassages("office"), "cohan-invisible", &watch);
   EXPECT_TRUE(s.reached_goal) << endReasonName(s.end_reason);
   EXPECT_EQ(s.contacts.robot_human, 0);
   EXPECT_EQ(s.contacts.robot_wall, 0);
