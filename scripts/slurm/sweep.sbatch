@@ -17,10 +17,14 @@
 # Task K runs
 #   $LOOKOUT sweep SWEEP_ARGS... --jobs C --shard K/N --out OUT_DIR/shard-K --quiet
 # where N is the array's task count and C the task's CPUs (--cpus-per-task,
-# 1 by default; pass --jobs in SWEEP_ARGS to choose otherwise). The array must
+# 1 by default; pass --jobs or -j in SWEEP_ARGS to choose otherwise: lookout's
+# own default, every core of the node, would crowd the node). The array must
 # be numbered 1..N (--array=1-N, a throttle such as 1-N%4 is fine); merged
 # shards give the same table.md, table.csv and table.json as the unsharded
 # sweep, byte for byte, and the same runs.csv but for its wall-clock columns.
+#
+# A task run again (resubmitted, requeued) resumes its shard: the runs that
+# are complete in OUT_DIR/shard-K are skipped.
 #
 # To wait in the shell instead: sbatch --wait --array=1-N ... (its exit status
 # is the highest of the tasks'). To merge within Slurm, after the array's job
@@ -58,7 +62,7 @@ jobs=(--jobs "${SLURM_CPUS_PER_TASK:-1}")
 for arg in "$@"; do
   case $arg in
     --out | --out=* | --shard | --shard=*) fail "SWEEP_ARGS must not hold $arg: the script sets --out and --shard" ;;
-    --jobs | --jobs=*) jobs=() ;;
+    --jobs | --jobs=* | -j | -j*) jobs=() ;;
   esac
 done
 
