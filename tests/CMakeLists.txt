@@ -24,3 +24,15 @@ endforeach()
 if(TARGET lookout_apps_tests)
   add_dependencies(lookout_apps_tests lookout)
 endif()
+
+# End to end on Slurm: a sweep as a job array on a throwaway one-node cluster,
+# merged, matches the same sweep run in one process. Needs root, slurm-wlm and
+# munge (scripts/setup-cluster); skipped otherwise. `ctest -L cluster` runs it.
+add_test(NAME cluster.slurm_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_sweep_test.sh $<TARGET_FILE:lookout> ${PROJECT_SOURCE_DIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm_sweep PROPERTIES
+  SKIP_RETURN_CODE 77
+  TIMEOUT 900
+  RUN_SERIAL TRUE
+  LABELS cluster)
