@@ -31,6 +31,8 @@ struct RunOptions {
   std::string frames;
   std::uint64_t seed = 0;
   bool has_seed = false;
+  bool canonical = false;
+  std::vector<std::string> sets;  // KEY=VALUE
   bool quiet = false;
 };
 
@@ -70,9 +72,26 @@ void checkVideoPath(const std::string& video) {
   }
 }
 
+}  // namespace
+
+std::vector<scenarios::Override> parseSets(const std::vector<std::string>& sets, const std::string& flag) {
+  std::vector<scenarios::Override> overrides;
+  for (const auto& text : sets) {
+    const size_t equals = text.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw sim::InputError(flag, 0, text, "expected KEY=VALUE, like planner.teb.invisible_human.weight=0");
+    }
+    overrides.push_back({text.substr(0, equals), text.substr(equals + 1), flag, 0});
+  }
+  return overrides;
+}
+
+namespace {
+
 int runScenario(const RunOptions& options) {
-  const scenarios::Scenario scenario = scenarios::loadScenario(options.scenario);
+  const scenarios::Scenario scenario = scenarios::loadScenario(options.scenario, parseSets(options.sets, "--set"));
   scenarios::EpisodeOptions episode_options;
+  episode_options.canonical = options.canonical;
   if (!options.planner.empty()) episode_options.planner = options.planner;
   if (options.has_seed) episode_options.seed = options.seed;
   auto progress = std::make_shared<Progress>(!options.quiet);
@@ -126,6 +145,11 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   command->add_option("--out", options->out, "Output folder (default runs/SCENARIO_NAME)");
   command->add_option("--video", options->video, "Write an MP4 video of the run");
   command->add_option("--frames", options->frames, "Write PNG frames into this folder");
+  command->add_flag("--canonical", options->canonical,
+                    "Run the scenario as written: no variation drawn from the seed (as `variation: none`)");
+  command->add_option("--set", options->sets,
+                      "Set a scenario key, KEY=VALUE with a dotted key (planner.teb.invisible_human.weight=0); "
+                      "repeatable");
   command->add_flag("--quiet", options->quiet, "Print nothing but errors");
   command->callback([options, seed, &action] {
     options->has_seed = seed->count() > 0;

@@ -1,12 +1,20 @@
 #pragma once
-// `lookout run SCENARIO [--planner NAME] [--seed N] [--out DIR] [--video FILE]
-// [--frames DIR] [--quiet]`: runs one episode, writes DIR/summary.json,
-// DIR/log.csv and the plots, and prints a one-line summary.
+// `lookout run SCENARIO [--planner NAME] [--seed N] [--canonical] [--set K=V]...
+// [--out DIR] [--video FILE] [--frames DIR] [--quiet]`: runs one episode,
+// writes DIR/summary.json, DIR/log.csv and the plots, and prints a one-line
+// summary.
+
+#include <string>
+#include <vector>
 
 #include "apps/command.hpp"
+#include "scenarios/scenario_loader.hpp"
 
 namespace lookout::apps {
 
 void addRunCommand(CLI::App& app, CommandAction& action);
+
+// KEY=VALUE texts as scenario overrides; errors name `flag`.
+std::vector<scenarios::Override> parseSets(const std::vector<std::string>& sets, const std::string& flag);
 
 }  // namespace lookout::apps

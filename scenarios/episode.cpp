@@ -14,6 +14,7 @@
 #include "sim/input_error.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/rng.hpp"
+#include "scenarios/variation.hpp"
 #include "sim/world.hpp"
 
 namespace lookout::scenarios {
@@ -72,11 +73,12 @@ struct Episode::State {
   double last_replan = -1e9;
   int record_index = 0;
 
-  State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map, sim::DistanceField static_field)
+  State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map, sim::DistanceField static_field,
+        const sim::Rng& seeded)
       : scenario(s),
         map(std::move(static_map)),
         field(std::move(static_field)),
-        rng(o.seed.value_or(s.simulation.seed)),
+        rng(seeded),
         clock(s.simulation.time_step, s.simulation.control_rate),
         world(sim::WorldConfig{s.simulation.time_step}, map.map_file_grid, map.wall_polygons),
         drive(s.robot.limits),
@@ -208,6 +210,10 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   sim::DistanceField field(map.grid);
   validatePlacement(scenario, field);
   Scenario effective = scenario;
+  // The episode's one generator: first the run's variation, then every
+  // step's sensor noise.
+  sim::Rng rng(options.seed.value_or(scenario.simulation.seed));
+  if (!options.canonical) applyVariation(effective, field, rng);
   if (options.planner) effective.planner.params.profile = *options.planner;
   // The planners plan within the robot's own limits.
   effective.planner.params.simple.max_forward = effective.robot.limits.max_forward;
@@ -222,7 +228,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
     throw sim::InputError(scenario.path, 0, "planner.profile", e.what());
   }
 
-  state_ = std::make_unique<State>(effective, options, std::move(map), std::move(field));
+  state_ = std::make_unique<State>(effective, options, std::move(map), std::move(field), rng);
   State& s = *state_;
   s.local_planner = std::move(local);
   s.robot = s.world.addRobot(effective.robot.start, effective.robot.radius);
@@ -245,6 +251,8 @@ void Episode::addObserver(EpisodeObserver* observer) { state_->observers.push_ba
 
 const EpisodeInfo& Episode::info() const { return state_->info; }
 
+const Scenario& Episode::scenario() const { return state_->scenario; }
+
 Summary Episode::run() {
   State& s = *state_;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -256,6 +264,7 @@ Summary Episode::run() {
   double last_progress = -1e9;
   while (true) {
     if (s.clock.isControlStep()) {
+      if (s.options.cancel != nullptr && s.options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
       const double time = s.clock.time();
       const StepRecord record = s.controlStep(time);
       s.metrics.controlStep(record);

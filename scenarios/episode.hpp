@@ -8,9 +8,11 @@
 // source of randomness, and every layer is stepped in a fixed order, so the
 // same scenario and seed give the same log bit for bit.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,15 +25,26 @@ namespace lookout::scenarios {
 struct EpisodeOptions {
   std::optional<std::string> planner;    // overrides the scenario's profile
   std::optional<std::uint64_t> seed;     // overrides the scenario's seed
+  // Runs the scenario as written, without its `variation:` (the canonical run).
+  bool canonical = false;
+  // Checked at every control step; when it reads true, run() throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
   // Called now and then with the simulated time, for progress display.
   std::function<void(double time, double time_limit)> progress;
 };
 
+// Thrown by Episode::run() when EpisodeOptions::cancel was set (Ctrl-C in a sweep).
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("the episode was cancelled") {}
+};
+
 class Episode {
  public:
-  // Builds the map, the world, the humans and the planner; throws
-  // sim::InputError for a scenario that cannot run (a start inside a wall,
-  // an unknown planner profile).
+  // Builds the map, draws the run's variation from the seed (unless
+  // options.canonical), then builds the world, the humans and the planner;
+  // throws sim::InputError for a scenario that cannot run (a start inside a
+  // wall, an unknown planner profile).
   Episode(const Scenario& scenario, const EpisodeOptions& options = {});
   ~Episode();
   Episode(const Episode&) = delete;
@@ -43,6 +56,8 @@ class Episode {
   Summary run();
 
   const EpisodeInfo& info() const;
+  // The scenario as this episode runs it: profile, limits and the drawn variation applied.
+  const Scenario& scenario() const;
 
  private:
   struct State;

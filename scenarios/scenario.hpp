@@ -10,6 +10,7 @@
 #include "perception/perception.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/episode_observer.hpp"
+#include "scenarios/variation.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/walls.hpp"
 
@@ -67,6 +68,7 @@ struct Scenario {
   PlannerSpec planner;
   SimulationSpec simulation;
   RenderSettings render;
+  Variation variation;  // how runs vary with the seed; off for `variation: none`
   SourceLines lines;
 };
 

@@ -18,6 +18,7 @@ void readHumans(const YAML::Node& node, const std::string& file, Scenario& scena
 void readTeb(FieldReader& planner_block, const std::string& file, planner::TebConfig& config);
 void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readSimulation(const YAML::Node& node, const std::string& file, Scenario& scenario);
+void readVariation(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readRender(const YAML::Node& node, const std::string& file, Scenario& scenario);
 
 }  // namespace lookout::scenarios

@@ -18,16 +18,20 @@ const char* collisionRuleName(CollisionRule rule) {
   return "never";
 }
 
-Scenario loadScenario(const std::string& path) {
+namespace {
+
+YAML::Node loadRoot(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw sim::InputError(path, 0, "", "no such scenario file");
   }
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw sim::InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
+}
+
+Scenario parseScenario(const YAML::Node& root, const std::string& path) {
   if (!root.IsMap()) {
     throw sim::InputError(path, lineOf(root), "", "a scenario file is a mapping with map, robot, humans, ...");
   }
@@ -47,8 +51,70 @@ Scenario loadScenario(const std::string& path) {
   readPlanner(top.node("planner"), path, scenario);
   readSimulation(top.node("simulation"), path, scenario);
   readRender(top.node("render"), path, scenario);
+  readVariation(top.node("variation"), path, scenario);
   top.finish();
   return scenario;
+}
+
+[[noreturn]] void overrideFails(const Override& o, const std::string& path, const std::string& rule) {
+  throw sim::InputError(o.file, o.line, o.key, rule + " (overriding " + path + ")");
+}
+
+// Walks the dotted key down from the root, making the mappings it lacks,
+// and sets the last key to the value.
+void applyOverride(YAML::Node root, const Override& o, const std::string& path) {
+  std::vector<std::string> parts;
+  std::string part;
+  for (char c : o.key + ".") {
+    if (c != '.') {
+      part += c;
+      continue;
+    }
+    if (part.empty()) overrideFails(o, path, "a key is dotted names, like planner.teb.invisible_human.weight");
+    parts.push_back(part);
+    part.clear();
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    overrideFails(o, path, "the value '" + o.value + "' is not valid YAML: " + e.msg);
+  }
+  YAML::Node node = root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = node[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      next = YAML::Node(YAML::NodeType::Map);
+      node[parts[i]] = next;
+    } else if (!next.IsMap()) {
+      overrideFails(o, path, "'" + parts[i] + "' is not a mapping in the scenario, so it has no keys to set");
+    }
+    node.reset(next);
+  }
+  node[parts.back()] = value;
+}
+
+bool overrideCovers(const Override& o, const std::string& key) {
+  return key == o.key || key.rfind(o.key + ".", 0) == 0 || key.rfind(o.key + "[", 0) == 0 ||
+         o.key.rfind(key + ".", 0) == 0;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) { return parseScenario(loadRoot(path), path); }
+
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
+  YAML::Node root = loadRoot(path);
+  if (!root.IsMap()) return parseScenario(root, path);
+  for (const auto& o : overrides) applyOverride(root, o, path);
+  try {
+    return parseScenario(root, path);
+  } catch (const sim::InputError& e) {
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+      if (overrideCovers(*it, e.key())) overrideFails(*it, path, e.rule());
+    }
+    throw;
+  }
 }
 
 StaticMap buildStaticMap(const Scenario& scenario) {

@@ -15,6 +15,22 @@ namespace lookout::scenarios {
 // Parses the file into a Scenario (map files are resolved, not yet loaded).
 Scenario loadScenario(const std::string& path);
 
+// One value set over the file's own: `key` is dotted from the top
+// ("planner.teb.invisible_human.weight"), `value` is YAML ("2", "[1, 2]",
+// "none"), `file` and `line` say where the override was written (a sweep
+// file, or "--grid" with line 0), for the errors it causes.
+struct Override {
+  std::string key;
+  std::string value;
+  std::string file;
+  int line = 0;
+};
+
+// The file with the overrides applied in order, then parsed and checked as
+// any scenario file: an override that breaks a rule is reported where the
+// override was written, naming the scenario.
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides);
+
 // The static world of a scenario: the grid used for sensing, clearance and
 // drawing (map file and walls together), and the parts Box2D needs.
 struct StaticMap {

@@ -64,6 +64,15 @@ simulation:
   time_limit: 60
   seed: 1
 
+# How runs vary with --seed (README, "What the seed drives"); `variation:
+# none`, or `lookout run --canonical`, runs the scene exactly as written.
+# The human's start disc is small enough (0.2 m) that the human stays behind
+# the wall, out of sight, until the doorway.
+variation:
+  robot: {start_radius: 0.1, start_yaw_deg: 5}
+  humans: {start_radius: 0.2, speed: 0.2, trigger_distance: 0.25, relaxation_time: 0.1, robot_strength: 0.5}
+  sensors: {tracker_position_noise_stddev: 0.03, lidar_dropout_probability: 0.01}
+
 render:
   width: 1200
   height: 420

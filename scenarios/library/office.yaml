@@ -38,6 +38,14 @@ simulation:
   time_limit: 90
   seed: 1
 
+# How runs vary with --seed (README, "What the seed drives"); `variation:
+# none`, or `lookout run --canonical`, runs the scene exactly as written.
+variation:
+  robot: {start_radius: 0.15, start_yaw_deg: 10}
+  humans: {start_radius: 0.3, speed: 0.2, trigger_distance: 0.4, trigger_time: 1.0, relaxation_time: 0.1,
+           robot_strength: 0.5}
+  sensors: {tracker_position_noise_stddev: 0.03, lidar_dropout_probability: 0.01}
+
 render:
   width: 960
   height: 640

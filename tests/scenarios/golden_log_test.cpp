@@ -1,4 +1,5 @@
-// Golden hashes: each built-in scenario's log.csv, run with its own planner
+// Golden hashes: each built-in scenario's log.csv, run canonically (as
+// written, without the variation drawn from the seed) with its own planner
 // and seed, hashes to a recorded value. Any change of behaviour anywhere
 // (physics, humans, perception, planning, the log format) changes the hash.
 // When a change is intended, run the test, check the new behaviour, and
@@ -37,7 +38,9 @@ TEST(Fnv1a, KnownVectors) {
 std::string logOf(const std::string& name) {
   testing::TempDir dir;
   const std::string path = (dir.path() / "log.csv").string();
-  Episode episode(loadScenario(std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml"));
+  EpisodeOptions options;
+  options.canonical = true;
+  Episode episode(loadScenario(std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml"), options);
   CsvLog log(path);
   episode.addObserver(&log);
   episode.run();

@@ -64,9 +64,11 @@ class EmergenceWatch : public EpisodeObserver {
   double speed_at_emergence = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The scenarios as written (canonical): the figures below were measured on them.
 Summary run(const Scenario& scenario, const std::string& profile, EpisodeObserver* observer = nullptr) {
   EpisodeOptions options;
   options.planner = profile;
+  options.canonical = true;
   Episode episode(scenario, options);
   if (observer != nullptr) episode.addObserver(observer);
   return episode.run();
@@ -196,6 +198,7 @@ TEST(TebScenariosTest, TheCorridorOrderingHoldsOverFiveNoisyRuns) {
       EpisodeOptions options;
       options.planner = profiles[p];
       options.seed = seed;
+      options.canonical = true;  // only the tracker noise varies
       const Summary s = Episode(scenario, options).run();
       EXPECT_TRUE(s.reached_goal) << profiles[p] << " seed " << seed;
       EXPECT_EQ(s.contacts.robot_human, 0) << profiles[p] << " seed " << seed;
