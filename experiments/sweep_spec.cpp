@@ -163,7 +163,15 @@ SweepSpec readSweepFile(const std::string& path) {
   }
   f.boolean("canonical", spec.canonical);
   f.finish();
-  checkSpec(spec, path);
+  try {
+    checkSpec(spec, path);
+  } catch (const sim::InputError& e) {
+    // The spec's rules know the key; the file knows its line.
+    if (e.line() == 0 && root.IsMap() && root[e.key()].IsDefined()) {
+      throw sim::InputError(path, scenarios::lineOf(root[e.key()]), e.key(), e.rule());
+    }
+    throw;
+  }
   return spec;
 }
 
