@@ -3,7 +3,7 @@
 // so that other work on a shared machine does not count; pin with taskset).
 //   PhysicsAndHumans: the Box2D world and the humans alone (no sensing or
 //     planning), the door scenario's map with its human walking a loop.
-//   DoorEpisode/<profile>: the whole door scenario with that planner.
+//   DoorEpisode/<profile>: the whole door scenario with that planner (canonical run).
 
 #include <benchmark/benchmark.h>
 
@@ -60,6 +60,7 @@ void DoorEpisode(benchmark::State& state, const std::string& profile) {
   const scenarios::Scenario scenario = scenarios::loadScenario(doorPath());
   scenarios::EpisodeOptions options;
   options.planner = profile;
+  options.canonical = true;  // the scenario as written, as when these figures were first taken
   double simulated = 0.0;
   double cpu = 0.0;
   for (auto _ : state) {

@@ -126,12 +126,12 @@ TEST_F(SweepCli, ShardsMergeToTheUnshardedTables) {
 }
 
 TEST_F(SweepCli, CtrlCStopsCleanlyAndTheSameCommandGoesOn) {
-  // 60 corridor runs take about 15 s; SIGINT after 2 s stops the runs under
+  // 60 corridor runs take about 15 s; SIGINT after 4 s stops the runs under
   // way at their next control step and exits 130, with no table written.
   const std::string args =
       "sweep scenarios/library/corridor.yaml --planner smb,cohan,cohan-invisible --seeds 1-20 --jobs 2 --quiet --no-plots --out " +
       out("c");
-  const Result stopped = shell("timeout --preserve-status -s INT 2 " + lookoutBinary() + " " + args);
+  const Result stopped = shell("timeout --preserve-status -s INT 4 " + lookoutBinary() + " " + args);
   ASSERT_EQ(stopped.code, 130) << stopped.output;
   EXPECT_NE(stopped.output.find("interrupted:"), std::string::npos) << stopped.output;
   EXPECT_FALSE(fs::exists(dir / "c/table.md"));
