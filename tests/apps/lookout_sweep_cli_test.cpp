@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,29 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result shell(const std::string& command) {
-  Result result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string lookoutBinary() { return std::string(LOOKOUT_BINARY_DIR) + "/lookout"; }
-Result lookout(const std::string& arguments) { return shell(lookoutBinary() + " " + arguments); }
+using lookout::testing::lookout;
+using lookout::testing::lookoutBinary;
+using lookout::testing::Result;
+using lookout::testing::shell;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
