@@ -302,6 +302,7 @@ Summary Episode::run() {
   summary.scenario = scenario.name;
   summary.planner = s.info.planner;
   summary.seed = s.options.seed.value_or(scenario.simulation.seed);
+  summary.canonical = s.options.canonical || !scenario.variation.enabled;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return summary;
 }

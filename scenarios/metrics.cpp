@@ -107,6 +107,7 @@ void writeSummaryJson(const Summary& s, const std::string& path) {
   j["scenario"] = s.scenario;
   j["planner"] = s.planner;
   j["seed"] = s.seed;
+  j["canonical"] = s.canonical;
   j["end_reason"] = endReasonName(s.end_reason);
   j["reached_goal"] = s.reached_goal;
   j["time_to_goal_s"] = number(s.time_to_goal_s);
@@ -156,8 +157,8 @@ std::string summaryLine(const Summary& s) {
                   s.min_human_distance_m, s.min_human_clearance_m);
     distance = buffer;
   }
-  std::snprintf(buffer, sizeof(buffer), "%s [%s, seed %llu]: %s, path %.2f m, %s, collisions %d human / %d static, %.0fx real time",
-                s.scenario.c_str(), s.planner.c_str(), s.seed, outcome.c_str(), s.path_length_m,
+  std::snprintf(buffer, sizeof(buffer), "%s [%s, seed %llu%s]: %s, path %.2f m, %s, collisions %d human / %d static, %.0fx real time",
+                s.scenario.c_str(), s.planner.c_str(), s.seed, s.canonical ? ", canonical" : "", outcome.c_str(), s.path_length_m,
                 distance.c_str(), s.contacts.robot_human, s.contacts.robot_wall,
                 s.wall_time_s > 0.0 ? s.sim_time_s / s.wall_time_s : 0.0);
   return buffer;

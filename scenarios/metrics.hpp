@@ -21,6 +21,7 @@ struct Summary {
   std::string scenario;
   std::string planner;
   unsigned long long seed = 0;
+  bool canonical = false;  // run as written, without the variation drawn from the seed
   EndReason end_reason = EndReason::TimeLimit;
   bool reached_goal = false;
   double time_to_goal_s = 0.0;  // meaningful only when reached_goal

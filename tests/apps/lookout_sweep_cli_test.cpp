@@ -61,6 +61,20 @@ TEST_F(SweepCli, ASweepWritesItsTablesPlotsAndRuns) {
   EXPECT_EQ(readFile(dir / "s/table.csv"), table);
 }
 
+TEST_F(SweepCli, RunPlotsAndVideosAreWrittenPerRunWhenAsked) {
+  // Two episodes drawn at once (OSMesa contexts on two threads, drawn one at a time).
+  const Result r = lookout("sweep scenarios/library/door.yaml --planner simple --seeds 1-2 --jobs 2 --run-plots "
+                           "--videos --quiet --no-plots --out " + out("v"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* seed : {"seed-1", "seed-2"}) {
+    for (const char* file : {"path.png", "speed.png", "video.mp4", "log.csv", "summary.json"}) {
+      const fs::path path = dir / "v/runs/door/simple" / seed / file;
+      EXPECT_TRUE(fs::exists(path) && fs::file_size(path) > 500) << path;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "v/min_human_distance_m.png"));  // --no-plots
+}
+
 TEST_F(SweepCli, ASweepFileRunsLikeItsFlags) {
   const fs::path spec = dir / "sweep.yaml";
   std::ofstream(spec) << "scenarios: [" << fs::absolute("scenarios/library/door.yaml").string()
