@@ -174,7 +174,8 @@ void addSweepCommand(CLI::App& app, CommandAction& action) {
                     "A swept scenario key, KEY=V1,V2,... (planner.teb.invisible_human.weight=0,2,10); repeatable, "
                     "every combination is run");
   sweep->add_flag("--canonical", args->canonical, "Run the scenarios as written: no variation drawn from the seeds");
-  sweep->add_option("--jobs,-j", args->jobs, "Episodes run at once (default: the number of cores)");
+  sweep->add_option("--jobs,-j", args->jobs, "Episodes run at once (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
   sweep->add_option("--shard", args->shard, "Run only the K-th of N slices of the runs, K/N");
   sweep->add_option("--out", args->out, "Output folder (required)");
   sweep->add_flag("--run-plots", args->run_plots, "Write path.png and speed.png in each run's folder");

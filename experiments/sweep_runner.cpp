@@ -14,7 +14,9 @@
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
 #include "scenarios/scenario_loader.hpp"
+#include "sim/distance_field.hpp"
 #include "sim/input_error.hpp"
+#include "sim/rng.hpp"
 
 namespace lookout::experiments {
 
@@ -120,6 +122,23 @@ void checkOrWritePlan(const SweepPlan& plan, const Shard& shard, const fs::path&
   writeTextFile(file.string(), planJson(plan, shard));
 }
 
+// Each seed's variation drawn once now, so that a start disc with no clear
+// place at some seed is bad input before the sweep, not a failed run in it.
+void checkVariation(const scenarios::Scenario& scenario, const std::vector<std::uint64_t>& seeds, bool canonical) {
+  if (canonical || !scenario.variation.enabled) return;
+  const scenarios::StaticMap map = scenarios::buildStaticMap(scenario);
+  const sim::DistanceField field(map.grid);
+  for (std::uint64_t seed : seeds) {
+    scenarios::Scenario varied = scenario;
+    sim::Rng rng(seed);
+    try {
+      scenarios::applyVariation(varied, field, rng);
+    } catch (const sim::InputError& e) {
+      throw sim::InputError(e.file(), e.line(), e.key(), "at seed " + std::to_string(seed) + ": " + e.rule());
+    }
+  }
+}
+
 }  // namespace
 
 LoadedSweep loadSweep(const SweepSpec& spec) {
@@ -149,6 +168,7 @@ LoadedSweep loadSweep(const SweepSpec& spec) {
         check.canonical = true;
         scenarios::Episode episode(scenario, check);
       }
+      checkVariation(scenario, spec.seeds, spec.canonical);
       at_points.push_back(std::move(scenario));
     }
     plan.scenarios.push_back(std::move(planned));

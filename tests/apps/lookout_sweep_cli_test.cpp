@@ -97,6 +97,7 @@ TEST_F(SweepCli, BadInputExitsTwoBeforeAnyRun) {
       {"scenarios/library/door.yaml --grid robot.wheels=2,4", "--grid: robot.wheels: unknown key"},
       {"scenarios/library/door.yaml --grid robot.radius=0.3,-1", "--grid: robot.radius"},
       {"scenarios/library/door.yaml --shard 3/2", "--shard"},
+      {"scenarios/library/door.yaml --jobs 0", "--jobs"},
       {"scenarios/library/nowhere.yaml", "no such scenario file"},
       {"scenarios/library/door.yaml scenarios/library/door.yaml", "given twice"},
   };
