@@ -29,17 +29,29 @@ enable_testing()
 # One library per layer, lowest first (see ../shared/DESIGN.md, "Layers").
 # lookout_layer(NAME PUBLIC deps... PRIVATE deps...) builds lookout_NAME from
 # NAME/*.cpp (main.cpp excepted); each layer's CMakeLists.txt calls it once.
+#
+# The layer rule is a build fact: headers are included as "NAME/file.hpp",
+# and each layer's target exposes only its own folder, through
+# build/include/NAME/NAME (a link to the source folder), never the project
+# root. A layer sees another's headers only by linking it, so an include of a
+# layer it does not link (one above it, or beside it) does not compile;
+# tests/layers/ checks that it does not.
 function(lookout_layer name)
   cmake_parse_arguments(arg "" "" "PUBLIC;PRIVATE" ${ARGN})
+  set(exposed ${PROJECT_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${exposed})
+  if(NOT EXISTS ${exposed}/${name})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${name} ${exposed}/${name} SYMBOLIC)
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
   if(sources)
     add_library(lookout_${name} ${sources})
-    target_include_directories(lookout_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_include_directories(lookout_${name} PUBLIC ${exposed})
     target_link_libraries(lookout_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
   else()  # a layer that has only headers so far
     add_library(lookout_${name} INTERFACE)
-    target_include_directories(lookout_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(lookout_${name} INTERFACE ${exposed})
     target_link_libraries(lookout_${name} INTERFACE ${arg_PUBLIC} ${arg_PRIVATE})
   endif()
 endfunction()
@@ -49,4 +61,5 @@ foreach(layer ${LOOKOUT_LAYERS})
   add_subdirectory(${layer})
 endforeach()
 add_subdirectory(tests)
+add_subdirectory(tests/layers)
 add_subdirectory(bench)

@@ -1,1 +1,1 @@
-lookout_layer(perception PUBLIC lookout_agents)
+lookout_layer(perception PUBLIC lookout_sim)

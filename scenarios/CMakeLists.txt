@@ -1,1 +1,1 @@
-lookout_layer(scenarios PUBLIC lookout_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+lookout_layer(scenarios PUBLIC lookout_planner lookout_agents PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "tests/planner/planner_test_maps.hpp"
+#include "planner_test_maps.hpp"
 
 namespace lookout::planner {
 namespace {
