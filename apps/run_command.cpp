@@ -12,7 +12,7 @@
 #include <string>
 
 #include "apps/new_folders.hpp"
-#include "apps/render_observer.hpp"
+#include "apps/run_rendering.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"

@@ -2,9 +2,9 @@
 // would make a floor plan tens of thousands of fixtures, and a disc sliding
 // along a wall of tiny boxes catches on their inner corners.
 
-#include <vector>
+#include "sim/merge_cells.hpp"
 
-#include "sim/world.hpp"
+#include <vector>
 
 namespace lookout::sim {
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "sim/input_error.hpp"
+#include "sim/merge_cells.hpp"
 
 namespace lookout::sim {
 

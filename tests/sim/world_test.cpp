@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/input_error.hpp"
+#include "sim/merge_cells.hpp"
 #include "sim/rng.hpp"
 #include "sim/walls.hpp"
 

@@ -1,6 +1,6 @@
-// Glue between `lookout run` and the renderer (see render_observer.hpp).
+// Glue between `lookout run` and the renderer (see run_rendering.hpp).
 
-#include "apps/render_observer.hpp"
+#include "apps/run_rendering.hpp"
 
 namespace lookout::apps {
 
