@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# What every test folder shares (tests/fixtures/): a temporary folder, a file's bytes.
+add_library(lookout_test_fixtures STATIC fixtures/temp_dir.cpp)
+target_include_directories(lookout_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # One GoogleTest binary per layer, lookout_LAYER_tests, from tests/LAYER/*_test.cpp.
 # Tests run from the source tree, so that scenario and map paths read as in the README.
 foreach(layer ${LOOKOUT_LAYERS})
@@ -9,7 +13,7 @@ foreach(layer ${LOOKOUT_LAYERS})
   endif()
   file(GLOB helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_fixture.cpp)
   add_executable(lookout_${layer}_tests ${sources} ${helpers})
-  target_link_libraries(lookout_${layer}_tests PRIVATE lookout_${layer} GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)
+  target_link_libraries(lookout_${layer}_tests PRIVATE lookout_${layer} lookout_test_fixtures GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)
   target_compile_definitions(lookout_${layer}_tests PRIVATE
     LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LOOKOUT_BINARY_DIR="${PROJECT_BINARY_DIR}"

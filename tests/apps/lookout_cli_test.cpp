@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "fixtures/temp_dir.hpp"
 
 namespace {
 
@@ -21,27 +22,12 @@ namespace fs = std::filesystem;
 using lookout::testing::lookout;
 using lookout::testing::Result;
 
-class TempFolder {
- public:
-  TempFolder() : path_(fs::temp_directory_path() / ("lookout_cli_" + std::to_string(::getpid()) + "_" +
-                                                    std::to_string(counter_++))) {
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using TempFolder = lookout::testing::TempDir;
 
 TEST(LookoutCli, HelpListsTheCommands) {
   const Result r = lookout("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* command : {"run", "validate", "detect"}) {
+  for (const char* command : {"run", "validate", "detect", "sweep"}) {
     EXPECT_NE(r.output.find(command), std::string::npos) << command;
   }
 }

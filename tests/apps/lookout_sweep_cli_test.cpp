@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "fixtures/temp_dir.hpp"
 
 namespace {
 
@@ -23,19 +24,12 @@ using lookout::testing::lookoutBinary;
 using lookout::testing::Result;
 using lookout::testing::shell;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using lookout::testing::readFile;
 
 class SweepCli : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("lookout_sweep_cli_" + std::to_string(getpid()) + "_" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
+  lookout::testing::TempDir temp;
+  const fs::path dir = temp.path();
   std::string out(const std::string& name) const { return (dir / name).string(); }
 };
 

@@ -3,6 +3,8 @@
 
 #include "experiments/sweep_plan.hpp"
 
+#include "fixtures/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -69,11 +71,8 @@ TEST(SweepPlan, FoldersNameTheRun) {
 
 TEST(SweepPlan, SweepJsonRoundTripsAndComparesWithoutFilePaths) {
   const SweepPlan plan = twoByThree();
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("lookout_plan_" + std::to_string(getpid()) + ".json");
-  std::ofstream(file) << planJson(plan, Shard{2, 3});
-  const auto [read, shard] = readPlanJson(file.string());
-  std::filesystem::remove(file);
+  const lookout::testing::TempDir temp;
+  const auto [read, shard] = readPlanJson(temp.write("sweep.json", planJson(plan, Shard{2, 3})));
   EXPECT_TRUE(samePlan(plan, read));
   EXPECT_EQ(shard.index, 2);
   EXPECT_EQ(shard.count, 3);

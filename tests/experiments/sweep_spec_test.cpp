@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "experiments/sweep_plan.hpp"
+#include "fixtures/temp_dir.hpp"
 #include "sim/input_error.hpp"
 
 namespace lookout::experiments {
@@ -52,9 +53,8 @@ TEST(SweepSpec, ShardsAreKOfN) {
 
 class SweepFile : public ::testing::Test {
  protected:
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("lookout_spec_" + std::to_string(getpid()));
-  void SetUp() override { std::filesystem::create_directories(dir); }
-  void TearDown() override { std::filesystem::remove_all(dir); }
+  lookout::testing::TempDir temp;
+  const std::filesystem::path dir = temp.path();
   std::string write(const std::string& text) {
     const std::string path = (dir / "sweep.yaml").string();
     std::ofstream(path) << text;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/run_results.hpp"
+#include "fixtures/temp_dir.hpp"
 #include "experiments/sweep_outputs.hpp"
 #include "experiments/sweep_runner.hpp"
 #include "experiments/sweep_tables.hpp"
@@ -29,19 +30,12 @@ namespace fs = std::filesystem;
 
 std::string library(const std::string& name) { return "scenarios/library/" + name + ".yaml"; }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using lookout::testing::readFile;
 
 class SweepTest : public ::testing::Test {
  protected:
-  fs::path root = fs::temp_directory_path() / ("lookout_sweep_" + std::to_string(getpid()) + "_" +
-                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  void SetUp() override { fs::create_directories(root); }
-  void TearDown() override { fs::remove_all(root); }
+  lookout::testing::TempDir temp;
+  const fs::path root = temp.path();
 
   // door and corridor x simple, smb x seeds 1-3: 12 runs.
   static SweepSpec small() {

@@ -23,12 +23,7 @@ std::string library(const std::string& name) {
   return std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml";
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::readFile;
 
 // Runs a scenario and returns its summary; the log goes to `log_path` when given.
 Summary runScenario(const Scenario& scenario, const std::string& log_path = "",

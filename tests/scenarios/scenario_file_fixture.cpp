@@ -1,28 +1,6 @@
 #include "scenario_file_fixture.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
-
 namespace lookout::scenarios::testing {
-
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  path_ = std::filesystem::temp_directory_path() /
-          ("lookout_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
-}
-
-std::string TempDir::write(const std::string& name, const std::string& text) const {
-  const std::filesystem::path file = path_ / name;
-  std::ofstream(file) << text;
-  return file.string();
-}
 
 std::string validScenario() {
   return R"(name: room

@@ -27,12 +27,7 @@ std::string library(const std::string& name) {
   return std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml";
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::readFile;
 
 // The valid 4 x 3 m room with a variation block appended; the human 'a'
 // starts at (2.0, 0.6) with a robot_within trigger of 3 m.
