@@ -58,7 +58,7 @@ struct DoorScene {
     record.time = 12.3;
     record.robot = sim::Pose2{3.6, 3.6, 0.1};
     record.twist = sim::Twist{0.3, 0.05};
-    record.mode = "pass-through";
+    record.mode = planner::PlannerMode::PassThrough;
     scenarios::HumanRecord a, b;
     a.position = {4.5, 6.0};
     a.active = a.visible = true;

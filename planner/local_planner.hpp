@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "perception/perception_result.hpp"
+#include "planner/planner_mode.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/geometry.hpp"
 
@@ -63,7 +64,7 @@ struct LocalPlannerOutput {
   Twist command;
   TimedTrajectory trajectory;
   bool ok = true;          // false: the planner failed and the command is a fallback
-  std::string mode = "normal";
+  PlannerMode mode = PlannerMode::Normal;
   std::vector<TermCost> costs;  // optimizing planners: each term's cost at the plan; else empty
 };
 

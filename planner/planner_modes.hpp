@@ -9,14 +9,10 @@
 #include <optional>
 
 #include "perception/perception_result.hpp"
+#include "planner/planner_mode.hpp"
 #include "planner/teb_config.hpp"
 
 namespace lookout::planner {
-
-enum class PlannerMode { Normal, PassThrough, ApproachingGoal };
-
-// "normal", "pass_through", "approaching_goal": the names log.csv shows.
-const char* plannerModeName(PlannerMode mode);
 
 class ModeSwitcher {
  public:

@@ -86,7 +86,7 @@ double humanSpeedScale(const RobotState& robot, const std::vector<PlannedHuman>&
 LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   const Pose2& pose = input.robot.pose;
   LocalPlannerOutput out;
-  out.mode = "normal";
+  out.mode = PlannerMode::Normal;
   // A stop: standing still for the whole horizon (no poses if the pose itself is bad).
   auto stop = [&](bool ok) {
     out.command = Twist{};

@@ -62,7 +62,7 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
     // Arrived: stop and forget the band.
     band_ = {};
     LocalPlannerOutput out = safeStop(pose, Twist{}, config_.limits, config_.control_period);
-    out.mode = plannerModeName(mode);
+    out.mode = mode;
     return out;
   }
 
@@ -127,7 +127,7 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   out.command.w = std::clamp(first.w, -scene.max_turn, scene.max_turn);
   out.trajectory = band_.trajectory();
   out.ok = true;
-  out.mode = plannerModeName(mode);
+  out.mode = mode;
   out.costs = last_result_.costs;
 
   StoredPlan stored;
@@ -175,7 +175,7 @@ LocalPlannerOutput TebPlanner::fallback(const LocalPlannerInput& input, const Tw
     out = safeStop(input.robot.pose, twist, config_.limits, config_.control_period);
   }
   out.ok = false;
-  out.mode = plannerModeName(mode);
+  out.mode = mode;
   return out;
 }
 

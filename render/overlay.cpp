@@ -15,7 +15,7 @@ std::vector<std::string> overlayLines(const scenarios::StepRecord& record, const
   lines.emplace_back(buffer);
   std::snprintf(buffer, sizeof buffer, "v = %.2f m/s   \u03c9 = %.2f rad/s", record.twist.v, record.twist.w);
   lines.emplace_back(buffer);
-  lines.push_back("mode: " + record.mode + (record.planner_ok ? "" : " (planner failed)"));
+  lines.push_back(std::string("mode: ") + planner::plannerModeName(record.mode) + (record.planner_ok ? "" : " (planner failed)"));
   lines.push_back("planner: " + planner);
   const auto& p = record.perception;
   if (!p.invisible_humans.empty() || p.passage.kind != perception::PassageKind::None) {

@@ -21,7 +21,7 @@ struct ModeChange {
 std::vector<ModeChange> modeChanges(const std::vector<scenarios::StepRecord>& steps) {
   std::vector<ModeChange> changes;
   for (std::size_t i = 1; i < steps.size(); ++i) {
-    if (steps[i].mode != steps[i - 1].mode) changes.push_back({steps[i].time, steps[i].mode});
+    if (steps[i].mode != steps[i - 1].mode) changes.push_back({steps[i].time, planner::plannerModeName(steps[i].mode)});
   }
   return changes;
 }
@@ -102,9 +102,9 @@ Image speedPlot(const std::vector<scenarios::StepRecord>& steps, const scenarios
 
   // Mode labels above the data area: the first mode at the left, then each change.
   const int label_px = std::max(9, style.font_px - 2);
-  font.draw(image, frame.min_px.x() + 3.0, frame.min_px.y() - 0.5 * fp, steps.front().mode, label_px,
+  font.draw(image, frame.min_px.x() + 3.0, frame.min_px.y() - 0.5 * fp, planner::plannerModeName(steps.front().mode), label_px,
             style.mode_line);
-  double last_right = frame.min_px.x() + 3.0 + font.measure(steps.front().mode, label_px).width;
+  double last_right = frame.min_px.x() + 3.0 + font.measure(planner::plannerModeName(steps.front().mode), label_px).width;
   int row = 0;
   for (const auto& c : changes) {
     const Vec2 top = frame.toPixel(c.time, frame.y_hi);

@@ -32,7 +32,7 @@ std::string csvRow(const StepRecord& r) {
   append(row, ",%.6f", r.twist.w);
   append(row, ",%.6f", r.command.v);
   append(row, ",%.6f", r.command.w);
-  row += "," + r.mode + (r.planner_ok ? ",1" : ",0");
+  row += std::string(",") + planner::plannerModeName(r.mode) + (r.planner_ok ? ",1" : ",0");
   row += "," + std::to_string(r.perception.visibleCount());
   row += "," + std::to_string(r.perception.invisible_humans.size());
   row += std::string(",") + perception::passageName(r.perception.passage.kind);

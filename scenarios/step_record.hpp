@@ -30,7 +30,7 @@ struct StepRecord {
   std::vector<HumanRecord> humans;
   planner::TimedTrajectory plan;  // the local plan of this step
   std::vector<sim::Vec2> global_path;
-  std::string mode = "normal";
+  planner::PlannerMode mode = planner::PlannerMode::Normal;
   bool planner_ok = true;
   double planner_ms = 0.0;
   sim::ContactCounts contacts;  // cumulative

@@ -47,7 +47,7 @@ TEST(SimpleFollowerTest, OnTheLineItDrivesStraightAtFullSpeed) {
   SimpleFollower follower;
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &straightPath()));
   EXPECT_TRUE(out.ok);
-  EXPECT_EQ(out.mode, "normal");
+  EXPECT_EQ(out.mode, PlannerMode::Normal);
   EXPECT_DOUBLE_EQ(out.command.v, 0.7);
   EXPECT_DOUBLE_EQ(out.command.w, 0.0);
   // The plan: the command held for 2 s, every 0.1 s: 21 poses, 1.4 m ahead at the end.

@@ -117,7 +117,7 @@ TEST(TebAvoidanceTest, AnInvisibleHumanAtACornerKeepsTheRobotFartherAndSlower) {
               corner.speedAtCorner(without));
   EXPECT_LT(corner.speedAtCorner(with), corner.speedAtCorner(without) - 0.05);
   // Both in "normal" mode throughout (no passage was reported).
-  for (const auto& out : with.outputs) EXPECT_NE(out.mode, "pass_through");
+  for (const auto& out : with.outputs) EXPECT_NE(out.mode, PlannerMode::PassThrough);
 }
 
 TEST(TebAvoidanceTest, TheStoppingFormulationActsFartherOutAndNeverFreezes) {
@@ -141,7 +141,7 @@ TEST(TebAvoidanceTest, TheStoppingFormulationActsFartherOutAndNeverFreezes) {
   EXPECT_GT(corner.closestToCorner(with), corner.closestToCorner(without) + 0.1);
   EXPECT_LT(corner.speedAtCorner(with), corner.speedAtCorner(without) - 0.1);
   EXPECT_LT(with.arrival_time, 1.6 * without.arrival_time);
-  for (const auto& out : with.outputs) EXPECT_NE(out.mode, "pass_through");
+  for (const auto& out : with.outputs) EXPECT_NE(out.mode, PlannerMode::PassThrough);
 }
 
 TEST(TebAvoidanceTest, PassThroughCapsTheSpeed) {
@@ -161,11 +161,11 @@ TEST(TebAvoidanceTest, PassThroughCapsTheSpeed) {
     const double t = 0.1 * static_cast<double>(i);
     const LocalPlannerOutput& out = result.outputs[i];
     if (t <= 7.9 + 1e-9) {
-      EXPECT_EQ(out.mode, "pass_through") << "t = " << t;
+      EXPECT_EQ(out.mode, PlannerMode::PassThrough) << "t = " << t;
       EXPECT_LE(out.command.v, 0.3 + 1e-12) << "t = " << t;
       fastest_capped = std::max(fastest_capped, out.command.v);
     } else {
-      EXPECT_NE(out.mode, "pass_through") << "t = " << t;
+      EXPECT_NE(out.mode, PlannerMode::PassThrough) << "t = " << t;
       fastest_after = std::max(fastest_after, out.command.v);
     }
   }

@@ -2,7 +2,7 @@
 //
 // The run: 200 records at 10 Hz (t = 0 .. 19.9 s), the robot going straight
 // along y = 4 from x = 1.0 to x = 10.5 at constant v = 0.5 m/s (w = 0),
-// mode "normal", then "pass-through" from 8 s, "normal" again from 12 s.
+// mode normal, then pass_through from 8 s, "normal" again from 12 s.
 
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ std::vector<scenarios::StepRecord> straightRun() {
     r.time = 0.1 * i;
     r.robot = sim::Pose2{1.0 + 9.5 * i / 199.0, 4.0, 0.0};
     r.twist = sim::Twist{0.5, 0.0};
-    r.mode = r.time >= 8.0 - 1e-9 && r.time < 12.0 - 1e-9 ? "pass-through" : "normal";
+    r.mode = r.time >= 8.0 - 1e-9 && r.time < 12.0 - 1e-9 ? planner::PlannerMode::PassThrough : planner::PlannerMode::Normal;
     scenarios::HumanRecord h;
     h.position = {9.0, 7.0 - 0.02 * i};
     h.active = true;
@@ -116,7 +116,7 @@ TEST_F(PlotsTest, PlotObserverKeepsWhatPlotsNeedAndWritesThem) {
   const auto& kept = observer.steps()[80];  // t = 8 s: x = 1 + 9.5 * 80 / 199 = 4.819
   EXPECT_DOUBLE_EQ(kept.time, 8.0);
   EXPECT_NEAR(kept.robot.x, 4.819, 1e-3);
-  EXPECT_EQ(kept.mode, "pass-through");
+  EXPECT_EQ(kept.mode, planner::PlannerMode::PassThrough);
   EXPECT_EQ(kept.humans.size(), 1u);
   EXPECT_TRUE(kept.perception.map_scan.ranges.empty());
   EXPECT_TRUE(kept.plan.empty());

@@ -68,7 +68,7 @@ scenarios::StepRecord doorRecord(const sim::OccupancyGrid& grid, double t) {
   r.robot = sim::Pose2{3.0 + 0.3 * t, 3.6, 0.1};
   r.twist = sim::Twist{0.3, 0.05};
   r.command = r.twist;
-  r.mode = "pass-through";
+  r.mode = planner::PlannerMode::PassThrough;
 
   scenarios::HumanRecord seen;
   seen.position = {4.5, 6.0};

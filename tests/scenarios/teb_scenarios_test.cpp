@@ -32,7 +32,7 @@ class DoorWatch : public EpisodeObserver {
     if (has_last_ && last_.x < 6.0 && r.robot.x >= 6.0) {
       crossing_y = last_.y + (r.robot.y - last_.y) * (6.0 - last_.x) / (r.robot.x - last_.x);
     }
-    if (r.mode == "pass_through") pass_through = true;
+    if (r.mode == planner::PlannerMode::PassThrough) pass_through = true;
     const double speed = std::abs(r.twist.v);
     still_for = speed < 0.02 ? still_for + 0.1 : 0.0;
     longest_still = std::max(longest_still, still_for);
@@ -55,7 +55,7 @@ class DoorWatch : public EpisodeObserver {
 class EmergenceWatch : public EpisodeObserver {
  public:
   void step(const StepRecord& r) override {
-    if (r.mode == "pass_through" && std::isnan(pass_through_x)) pass_through_x = r.robot.x;
+    if (r.mode == planner::PlannerMode::PassThrough && std::isnan(pass_through_x)) pass_through_x = r.robot.x;
     if (std::isnan(speed_at_emergence) && r.humans.at(0).position.y() < 2.6) {
       speed_at_emergence = std::abs(r.twist.v);
     }
