@@ -150,7 +150,7 @@ BENCHMARK(Cycle)->Arg(3)->Arg(6)->Iterations(2000)->Unit(benchmark::kMicrosecond
 void CycleStopping(benchmark::State& state) {
   TebConfig config;
   config.band.lookahead = 6.0;
-  config.invisible_human.formulation = "stopping";
+  config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   runCycles(state, config);
 }
 BENCHMARK(CycleStopping)->Iterations(2000)->Unit(benchmark::kMicrosecond);

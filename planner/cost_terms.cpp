@@ -38,7 +38,7 @@ CostTerms makeCostTerms(const TebConfig& config, const TebProfile& profile) {
     terms.push_back(std::make_unique<VisibilityTerm>(config.visibility));
   }
   if (profile.invisible_humans) {
-    if (config.invisible_human.formulation == "stopping") {
+    if (config.invisible_human.formulation == InvisibleHumanFormulation::Stopping) {
       terms.push_back(std::make_unique<InvisibleHumanStoppingTerm>(config.invisible_human));
     } else {
       terms.push_back(std::make_unique<InvisibleHumanTerm>(config.invisible_human));

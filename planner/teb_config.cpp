@@ -102,11 +102,23 @@ void validateTebConfig(const TebConfig& c) {
   nonNegative(c.invisible_human.threshold, "invisible_human.threshold");
   nonNegative(c.invisible_human.weight, "invisible_human.weight");
   positive(c.invisible_human.min_distance, "invisible_human.min_distance");
-  const std::string& formulation = c.invisible_human.formulation;
-  require(formulation == "paper" || formulation == "stopping", "invisible_human.formulation",
-          "unknown '" + formulation + "' (known: paper, stopping)");
   positive(c.invisible_human.braking, "invisible_human.braking");
   nonNegative(c.invisible_human.stopping_threshold, "invisible_human.stopping_threshold");
+}
+
+const char* formulationName(InvisibleHumanFormulation formulation) {
+  switch (formulation) {
+    case InvisibleHumanFormulation::Paper: return "paper";
+    case InvisibleHumanFormulation::Stopping: return "stopping";
+  }
+  return "paper";
+}
+
+std::optional<InvisibleHumanFormulation> formulationFromName(const std::string& name) {
+  for (auto f : {InvisibleHumanFormulation::Paper, InvisibleHumanFormulation::Stopping}) {
+    if (name == formulationName(f)) return f;
+  }
+  return std::nullopt;
 }
 
 }  // namespace lookout::planner

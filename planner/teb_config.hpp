@@ -9,6 +9,7 @@
 // Costs are soft penalties. A term "penalised above x with weight w" costs
 // w * max(value - x, 0)^2 per pose (the squared error g2o gives TEB's edges).
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -140,12 +141,19 @@ struct VisibilityTermConfig {
   double min_speed = 0.1;                 // m/s: a slower human's facing is unknown: no cost
 };
 
+// Which invisible-human cost: Paper, the paper's equation (6)
+// (invisible_human_term.hpp); Stopping, Lookout's clockless form
+// V (reaction_time + v_n / braking) / d, which does not reward postponing
+// (invisible_human_stopping_term.hpp).
+enum class InvisibleHumanFormulation { Paper, Stopping };
+
+// The one name table: "paper", "stopping" (the scenario key's values).
+const char* formulationName(InvisibleHumanFormulation formulation);
+std::optional<InvisibleHumanFormulation> formulationFromName(const std::string& name);
+
 // The paper's equation (6): V / d within the reaction time, max(V - a dt_n, 0) / d after.
 struct InvisibleHumanTermConfig {
-  // "paper": equation (6) (invisible_human_term.hpp); "stopping": Lookout's
-  // clockless form V (reaction_time + v_n / braking) / d, which does not
-  // reward postponing (invisible_human_stopping_term.hpp).
-  std::string formulation = "paper";
+  InvisibleHumanFormulation formulation = InvisibleHumanFormulation::Paper;
   double braking = 0.6;             // m/s^2, "stopping": tuned, not the base limit (0.3): with
                                     // threshold 1 it acts within 2.5 m at 0.7 m/s
   double stopping_threshold = 1.0;  // "stopping": penalised above (a ratio of distances)

@@ -109,7 +109,9 @@ void readTeb(FieldReader& planner_block, const std::string& file, planner::TebCo
       f.nonNegative("threshold", c.invisible_human.threshold);
       f.nonNegative("weight", c.invisible_human.weight);
       f.positive("min_distance", c.invisible_human.min_distance);
-      f.choice("formulation", c.invisible_human.formulation, {"paper", "stopping"});
+      std::string formulation = planner::formulationName(c.invisible_human.formulation);
+      f.choice("formulation", formulation, {"paper", "stopping"});
+      c.invisible_human.formulation = *planner::formulationFromName(formulation);
       f.positive("braking", c.invisible_human.braking);
       f.nonNegative("stopping_threshold", c.invisible_human.stopping_threshold);
     });

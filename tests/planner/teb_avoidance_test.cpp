@@ -129,7 +129,7 @@ TEST(TebAvoidanceTest, TheStoppingFormulationActsFartherOutAndNeverFreezes) {
   // least 0.1 m/s slower there (cohan: about 0.69 m/s), and still arrive
   // within 1.6 times cohan's time.
   TebConfig config;
-  config.invisible_human.formulation = "stopping";
+  config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   CornerRun corner;
   const LoopResult with = corner.run("cohan-invisible", config);
   const LoopResult without = corner.run("cohan");

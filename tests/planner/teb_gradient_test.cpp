@@ -68,7 +68,7 @@ CostTerms termsFor(int index) {
   TebProfile all;
   all.human_obstacles = all.human_aware = all.invisible_humans = true;
   TebConfig config;
-  if (index == 12) config.invisible_human.formulation = "stopping";
+  if (index == 12) config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   return makeCostTerms(config, all);
 }
 std::string caseName(int index) {

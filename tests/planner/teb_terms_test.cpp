@@ -82,7 +82,7 @@ TEST(InvisibleHumanTermTest, OffInPassThroughAndClampedWhenTouching) {
 
 InvisibleHumanTermConfig stoppingForm() {
   InvisibleHumanTermConfig c;
-  c.formulation = "stopping";
+  c.formulation = planner::InvisibleHumanFormulation::Stopping;
   return c;
 }
 
@@ -128,14 +128,16 @@ TEST(InvisibleHumanStoppingTermTest, WaitingBesideTheHumanCostsTheSameHoweverLon
 
 TEST(InvisibleHumanStoppingTermTest, ChosenByTheFormulationAndChecked) {
   TebConfig config;
-  config.invisible_human.formulation = "stopping";
+  config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   CostTerms terms = makeCostTerms(config, tebProfile("cohan-invisible"));
   EXPECT_NE(dynamic_cast<const InvisibleHumanStoppingTerm*>(terms.back().get()), nullptr);
   EXPECT_STREQ(terms.back()->name(), "invisible_human");
   EXPECT_NO_THROW(validateTebConfig(config));
-  config.invisible_human.formulation = "sight";
-  EXPECT_THROW(validateTebConfig(config), TebConfigError);
-  config.invisible_human.formulation = "stopping";
+  // The one name table, both ways.
+  EXPECT_STREQ(formulationName(InvisibleHumanFormulation::Stopping), "stopping");
+  EXPECT_EQ(formulationFromName("paper"), InvisibleHumanFormulation::Paper);
+  EXPECT_EQ(formulationFromName("sight"), std::nullopt);
+  config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   config.invisible_human.braking = 0.0;
   EXPECT_THROW(validateTebConfig(config), TebConfigError);
 }

@@ -86,7 +86,7 @@ Scenario stoppingWithoutPassages(const std::string& name) {
   scenario.robot.perception.passage.wall_max_distance = 0.001;
   scenario.robot.perception.passage.min_side = 0.0;
   scenario.robot.perception.passage.max_side = 0.001;
-  scenario.planner.params.teb.invisible_human.formulation = "stopping";
+  scenario.planner.params.teb.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   return scenario;
 }
 
