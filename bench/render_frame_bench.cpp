@@ -121,7 +121,7 @@ BENCHMARK(DrawAndReadBack)
 // The follow camera moves every frame, so the map is drawn every frame too.
 void DrawAndReadBackFollow(benchmark::State& state) {
   DoorScene scene;
-  scene.info.render.camera = "follow";
+  scene.info.render.camera = scenarios::CameraMode::Follow;
   SceneRenderer renderer(scene.info);
   for (auto _ : state) {
     const Image& image = renderer.render(scene.record, scene.trail);

@@ -48,13 +48,10 @@ WorldBox sceneBox(const scenarios::EpisodeInfo& info) {
 SceneRenderer::SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyle& style, Antialiasing antialiasing)
     : info_(info), style_(style) {
   const auto& settings = info.render;
-  if (settings.camera != "fit" && settings.camera != "follow") {
-    throw sim::InputError("", 0, "render.camera", "must be \"fit\" or \"follow\", got \"" + settings.camera + "\"");
-  }
   if (settings.width <= 0 || settings.height <= 0) {
     throw sim::InputError("", 0, "render.width", "image size must be positive");
   }
-  follow_ = settings.camera == "follow";
+  follow_ = settings.camera == scenarios::CameraMode::Follow;
   if (follow_ && !(settings.follow_extent > 0.0 && std::isfinite(settings.follow_extent))) {
     throw sim::InputError("", 0, "render.follow_extent", "must be a positive number of metres");
   }

@@ -26,8 +26,7 @@ WorldBox sceneBox(const scenarios::EpisodeInfo& info);
 class SceneRenderer {
  public:
   // Takes the image size, frame camera and antialiasing from info.render.
-  // Throws sim::InputError on a camera name other than "fit" or "follow" or
-  // a size that is not positive; std::runtime_error when OSMesa or the font
+  // Throws sim::InputError on a size that is not positive; std::runtime_error when OSMesa or the font
   // fails.
   explicit SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyle& style = SceneStyle{},
                          Antialiasing antialiasing = Antialiasing::Auto);

@@ -11,11 +11,16 @@
 
 namespace lookout::scenarios {
 
+// How the frames are framed, with the one table of its names: "fit" (the
+// whole map) and "follow" (the robot).
+enum class CameraMode { Fit, Follow };
+const char* cameraModeName(CameraMode mode);
+
 struct RenderSettings {
   int width = 800;           // px
   int height = 800;          // px
   double fps = 10.0;         // frames per simulated second
-  std::string camera = "fit";  // "fit" (whole map) or "follow" (the robot)
+  CameraMode camera = CameraMode::Fit;
   double follow_extent = 10.0; // m shown across the image when following
   int samples = 4;             // multisampling factor (supersampling where MSAA is unavailable)
 };

@@ -24,13 +24,23 @@ void readSimulation(const YAML::Node& node, const std::string& file, Scenario& s
   }
 }
 
+const char* cameraModeName(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::Fit: return "fit";
+    case CameraMode::Follow: return "follow";
+  }
+  return "fit";
+}
+
 void readRender(const YAML::Node& node, const std::string& file, Scenario& scenario) {
   FieldReader f(node, file, "render");
   RenderSettings& render = scenario.render;
   f.integer("width", render.width, 16, 8192);
   f.integer("height", render.height, 16, 8192);
   f.number("fps", render.fps, 0.5, 240.0);
-  f.choice("camera", render.camera, {"fit", "follow"});
+  std::string camera = cameraModeName(render.camera);
+  f.choice("camera", camera, {cameraModeName(CameraMode::Fit), cameraModeName(CameraMode::Follow)});
+  render.camera = camera == cameraModeName(CameraMode::Follow) ? CameraMode::Follow : CameraMode::Fit;
   f.positive("follow_extent", render.follow_extent);
   f.integer("samples", render.samples, 1, 8);
   f.finish();

@@ -179,7 +179,7 @@ TEST(SceneRendererTest, EveryAntialiasingModeDrawsTheSameScene) {
 
 TEST(SceneRendererTest, FollowCameraKeepsTheRobotAtTheCentre) {
   TinyScene scene;
-  scene.info.render.camera = "follow";
+  scene.info.render.camera = scenarios::CameraMode::Follow;
   scene.info.render.follow_extent = 5.0;  // 100 px / 5 m = 20 px/m
   SceneRenderer renderer(scene.info, scene.style);
   for (double x : {2.5, 6.0}) {
@@ -199,7 +199,7 @@ TEST(SceneRendererTest, CachedFollowBackgroundEqualsRedrawingIt) {
   // map's edge so that part of the frame lies outside the background.
   const sim::OccupancyGrid grid = testing::doorGrid();
   scenarios::EpisodeInfo info = testing::doorInfo(grid, 160, 120);
-  info.render.camera = "follow";
+  info.render.camera = scenarios::CameraMode::Follow;
   info.render.follow_extent = 4.0;  // 120 px / 4 m = 30 px/m
   SceneStyle cached_style, redrawn_style;
   cached_style.overlay = redrawn_style.overlay = false;
@@ -250,10 +250,10 @@ TEST(SceneRendererTest, OverlayWritesTextInTheTopLeftCorner) {
   EXPECT_EQ(changed_elsewhere, 0);
 }
 
-TEST(SceneRendererTest, RejectsAnUnknownCamera) {
-  TinyScene scene;
-  scene.info.render.camera = "orbit";
-  EXPECT_THROW(SceneRenderer(scene.info, scene.style), sim::InputError);
+TEST(SceneRendererTest, CameraModesHaveTheirScenarioNames) {
+  // The one name table the scenario key render.camera reads.
+  EXPECT_STREQ(scenarios::cameraModeName(scenarios::CameraMode::Fit), "fit");
+  EXPECT_STREQ(scenarios::cameraModeName(scenarios::CameraMode::Follow), "follow");
 }
 
 }  // namespace

@@ -68,6 +68,17 @@ TEST(ScenarioLoader, UnknownKeyNamesLineAndKey) {
   EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
 }
 
+TEST(ScenarioLoader, CameraIsOneOfItsNames) {
+  // The valid file has 15 lines; render: is line 16, its camera line 17.
+  TempDir dir;
+  const auto e = loadError(dir, validScenario() + "render:\n  camera: orbit\n");
+  EXPECT_EQ(e.line(), 17);
+  EXPECT_EQ(e.key(), "render.camera");
+  const Scenario follow = loadScenario(dir.write("follow.yaml", validScenario() + "render: {camera: follow}\n"));
+  EXPECT_EQ(follow.render.camera, CameraMode::Follow);
+  EXPECT_EQ(loadScenario(dir.write("fit.yaml", validScenario())).render.camera, CameraMode::Fit);
+}
+
 TEST(ScenarioLoader, WrongTypeNamesLineAndKey) {
   TempDir dir;
   const auto e = loadError(dir, edited("goal: [3.2, 1.5]", "goal: [3.2, north]"));
