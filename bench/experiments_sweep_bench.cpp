@@ -10,7 +10,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <time.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,15 +18,13 @@
 #include "scenarios/episode.hpp"
 #include "scenarios/scenario_loader.hpp"
 
+#include "thread_time.hpp"
+
 namespace {
 
 using namespace lookout;
 
-double threadSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
+using bench::threadSeconds;
 
 std::string library(const std::string& name) {
   return std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + name + ".yaml";

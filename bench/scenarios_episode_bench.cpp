@@ -7,7 +7,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <time.h>
 
 #include "agents/crowd.hpp"
 #include "scenarios/episode.hpp"
@@ -15,15 +14,13 @@
 #include "sim/distance_field.hpp"
 #include "sim/world.hpp"
 
+#include "thread_time.hpp"
+
 namespace {
 
 using namespace lookout;
 
-double threadSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
+using bench::threadSeconds;
 
 std::string doorPath() { return std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/door.yaml"; }
 

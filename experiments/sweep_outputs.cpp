@@ -4,7 +4,7 @@
 
 #include "experiments/sweep_plots.hpp"
 #include "experiments/sweep_tables.hpp"
-#include "experiments/text_file.hpp"
+#include "sim/text_file.hpp"
 #include "sim/input_error.hpp"
 
 namespace lookout::experiments {
@@ -16,7 +16,7 @@ OutputFiles writeSweepOutputs(const SweepPlan& plan, const std::vector<RunResult
   OutputFiles files;
   const auto write = [&](const std::string& name, const std::string& text) {
     const std::string path = (fs::path(dir) / name).string();
-    writeTextFile(path, text);
+    sim::writeTextFile(path, text);
     files.written.push_back(path);
   };
   const std::vector<GroupStats> groups = groupStats(results);
@@ -70,7 +70,7 @@ OutputFiles mergeSweeps(const std::vector<std::string>& dirs, const std::string&
   std::error_code error;
   fs::create_directories(out, error);
   if (!fs::is_directory(out)) throw sim::InputError(out, 0, "--out", "cannot create the output folder: " + error.message());
-  writeTextFile((fs::path(out) / "sweep.json").string(), planJson(plan, Shard{}));
+  sim::writeTextFile((fs::path(out) / "sweep.json").string(), planJson(plan, Shard{}));
   return writeSweepOutputs(plan, merged, out, plots);
 }
 

@@ -62,25 +62,28 @@ Shard parseShard(const std::string& text) {
   return shard;
 }
 
-std::vector<GridPoint> SweepPlan::points() const {
-  std::vector<GridPoint> points = {GridPoint{}};
-  for (const auto& axis : grid) {
-    std::vector<GridPoint> next;
-    for (const auto& point : points) {
-      for (const auto& value : axis.values) {
-        GridPoint p = point;
-        p.emplace_back(axis.key, value);
-        next.push_back(std::move(p));
-      }
-    }
-    points = std::move(next);
+GridPoint SweepPlan::point(int index) const {
+  GridPoint point(grid.size());
+  for (size_t a = grid.size(); a-- > 0;) {
+    const int count = static_cast<int>(grid[a].values.size());
+    point[a] = {grid[a].key, grid[a].values[index % count]};
+    index /= count;
   }
+  return point;
+}
+
+std::vector<GridPoint> SweepPlan::points() const {
+  size_t count = 1;
+  for (const auto& axis : grid) count *= axis.values.size();
+  std::vector<GridPoint> points;
+  for (size_t i = 0; i < count; ++i) points.push_back(point(static_cast<int>(i)));
   return points;
 }
 
 std::vector<RunKey> SweepPlan::runs() const {
   std::vector<RunKey> runs;
-  const size_t point_count = points().size();
+  size_t point_count = 1;
+  for (const auto& axis : grid) point_count *= axis.values.size();
   int index = 0;
   for (size_t s = 0; s < scenarios.size(); ++s) {
     for (size_t p = 0; p < point_count; ++p) {
@@ -108,7 +111,7 @@ std::string runFolder(const SweepPlan& plan, const RunKey& run) {
   if (!plan.grid.empty()) {
     // The point's index first: two points whose labels are made safe the
     // same way stay apart.
-    folder += "/p" + std::to_string(run.point) + "_" + safeName(pointLabel(plan.points()[run.point]));
+    folder += "/p" + std::to_string(run.point) + "_" + safeName(pointLabel(plan.point(run.point)));
   }
   return folder + "/seed-" + std::to_string(run.seed);
 }

@@ -56,6 +56,8 @@ struct SweepPlan {
   // Every combination of the axes' values, the first axis slowest; one empty
   // point when there is no grid.
   std::vector<GridPoint> points() const;
+  // points()[index] without building the others (the last axis fastest).
+  GridPoint point(int index) const;
   std::vector<RunKey> runs() const;
 };
 

@@ -8,7 +8,7 @@
 #include <set>
 #include <thread>
 
-#include "experiments/text_file.hpp"
+#include "sim/text_file.hpp"
 #include "render/plot_observer.hpp"
 #include "render/render_observer.hpp"
 #include "scenarios/csv_log.hpp"
@@ -102,7 +102,7 @@ struct Worker {
     } catch (const std::exception& e) {
       fs::remove_all(folder);
       fs::create_directories(folder);
-      writeTextFile((folder / "error.txt").string(), std::string(e.what()) + "\n");
+      sim::writeTextFile((folder / "error.txt").string(), std::string(e.what()) + "\n");
       return e.what();
     }
   }
@@ -119,7 +119,7 @@ void checkOrWritePlan(const SweepPlan& plan, const Shard& shard, const fs::path&
     }
     return;
   }
-  writeTextFile(file.string(), planJson(plan, shard));
+  sim::writeTextFile(file.string(), planJson(plan, shard));
 }
 
 // Each seed's variation drawn once now, so that a start disc with no clear

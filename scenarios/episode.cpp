@@ -251,8 +251,6 @@ void Episode::addObserver(EpisodeObserver* observer) { state_->observers.push_ba
 
 const EpisodeInfo& Episode::info() const { return state_->info; }
 
-const Scenario& Episode::scenario() const { return state_->scenario; }
-
 Summary Episode::run() {
   State& s = *state_;
   const auto wall_start = std::chrono::steady_clock::now();

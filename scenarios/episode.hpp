@@ -56,8 +56,6 @@ class Episode {
   Summary run();
 
   const EpisodeInfo& info() const;
-  // The scenario as this episode runs it: profile, limits and the drawn variation applied.
-  const Scenario& scenario() const;
 
  private:
   struct State;

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/text_file.hpp"
 
 namespace lookout::scenarios {
 
@@ -136,14 +135,7 @@ void writeSummaryJson(const Summary& s, const std::string& path) {
   j["planner_ms_median"] = s.planner_ms_median;
   j["planner_ms_p99"] = s.planner_ms_p99;
 
-  const std::string temporary = path + ".part";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw std::runtime_error("cannot write " + temporary);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + temporary);
-  }
-  std::filesystem::rename(temporary, path);
+  sim::writeTextFile(path, j.dump(2) + "\n");
 }
 
 std::string summaryLine(const Summary& s) {

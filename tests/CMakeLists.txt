@@ -1,7 +1,8 @@
 include(GoogleTest)
 
-# What every test folder shares (tests/fixtures/): a temporary folder, a file's bytes.
-add_library(lookout_test_fixtures STATIC fixtures/temp_dir.cpp)
+# What every test folder shares (tests/fixtures/): a temporary folder, a file's bytes,
+# scenario texts more than one folder needs.
+add_library(lookout_test_fixtures STATIC fixtures/temp_dir.cpp fixtures/scenario_texts.cpp)
 target_include_directories(lookout_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # One GoogleTest binary per layer, lookout_LAYER_tests, from tests/LAYER/*_test.cpp.

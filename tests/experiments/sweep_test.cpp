@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/run_results.hpp"
+#include "fixtures/scenario_texts.hpp"
 #include "fixtures/temp_dir.hpp"
 #include "experiments/sweep_outputs.hpp"
 #include "experiments/sweep_runner.hpp"
@@ -238,27 +239,9 @@ TEST_F(SweepTest, AGridSetsTheScenarioKeyAtEachPoint) {
 }
 
 TEST_F(SweepTest, AVariationWithNoClearStartAtSomeSeedIsBadInputBeforeTheSweep) {
-  // A 0.7 x 0.7 m cell, no margin: a 0.3 m person fits only around its
-  // centre, 1/7854 of the 5 m start disc (see tests/scenarios/variation_test.cpp).
+  // The human's start disc is all wall but 1/7854 of it (see the fixture).
   const fs::path file = root / "cells.yaml";
-  std::ofstream(file) << R"(map:
-  margin: 0
-  walls:
-    - box: {center: [1.45, -0.1], size: [3.3, 0.2]}
-    - box: {center: [0.35, 0.8], size: [1.1, 0.2]}
-    - box: {center: [1.9, 0.6], size: [2.2, 0.2]}
-    - box: {center: [-0.1, 0.35], size: [0.2, 0.7]}
-    - box: {center: [0.8, 0.35], size: [0.2, 0.7]}
-    - box: {center: [3.0, 0.25], size: [0.2, 0.5]}
-robot:
-  start: [1.5, 0.25, 0]
-  goal: [2.5, 0.25]
-  radius: 0.2
-humans:
-  - start: [0.35, 0.35]
-variation:
-  humans: {start_radius: 5.0}
-)";
+  std::ofstream(file) << lookout::testing::unplaceableHumanScenario();
   SweepSpec spec;
   spec.scenarios = {file.string()};
   spec.seeds = {1, 2};

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fixtures/scenario_texts.hpp"
 #include "scenario_file_fixture.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
@@ -124,31 +125,9 @@ TEST(Variation, ACrossingLineIsShiftedAlongItsNormal) {
 }
 
 TEST(Variation, NoClearStartInTheDiscIsBadInputAtTheBlocksLine) {
-  // Two closed cells and no margin around them: the human's, 0.7 x 0.7 m
-  // (x, y in [0, 0.7]), holds its 0.3 m disc only in the 0.1 x 0.1 m square
-  // around (0.35, 0.35); the robot's, 2 x 0.5 m, has clearance at most
-  // 0.25 m, too little for the human. That 0.01 m^2 is 1/7854 of the 5 m
-  // disc's 78.5 m^2, so 100 draws miss it (1.3 % chance to hit; seed 1
-  // misses, checked).
+  // The human's start disc is all wall but 1/7854 of it (see the fixture).
   TempDir dir;
-  const std::string file = dir.write("cells.yaml", R"(map:
-  margin: 0
-  walls:
-    - box: {center: [1.45, -0.1], size: [3.3, 0.2]}
-    - box: {center: [0.35, 0.8], size: [1.1, 0.2]}
-    - box: {center: [1.9, 0.6], size: [2.2, 0.2]}
-    - box: {center: [-0.1, 0.35], size: [0.2, 0.7]}
-    - box: {center: [0.8, 0.35], size: [0.2, 0.7]}
-    - box: {center: [3.0, 0.25], size: [0.2, 0.5]}
-robot:
-  start: [1.5, 0.25, 0]
-  goal: [2.5, 0.25]
-  radius: 0.2
-humans:
-  - start: [0.35, 0.35]
-variation:
-  humans: {start_radius: 5.0}
-)");
+  const std::string file = dir.write("cells.yaml", lookout::testing::unplaceableHumanScenario());
   const Scenario scenario = loadScenario(file);
   try {
     drawn(scenario, 1);

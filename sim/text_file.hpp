@@ -3,9 +3,9 @@
 
 #include <string>
 
-namespace lookout::experiments {
+namespace lookout::sim {
 
 // Throws std::runtime_error when the file cannot be written.
 void writeTextFile(const std::string& path, const std::string& text);
 
-}  // namespace lookout::experiments
+}  // namespace lookout::sim

@@ -1,11 +1,11 @@
-#include "experiments/text_file.hpp"
+#include "sim/text_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
-namespace lookout::experiments {
+namespace lookout::sim {
 
 void writeTextFile(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".part";
@@ -21,4 +21,4 @@ void writeTextFile(const std::string& path, const std::string& text) {
   std::filesystem::rename(temporary, path);
 }
 
-}  // namespace lookout::experiments
+}  // namespace lookout::sim
