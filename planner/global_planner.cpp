@@ -12,6 +12,7 @@
 #include "planner/grid_search.hpp"
 #include "planner/path_shortcut.hpp"
 #include "planner/polyline.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::planner {
 
@@ -85,14 +86,27 @@ std::vector<Vec2> turningPoints(const InflatedGrid& grid, const std::vector<int>
 
 }  // namespace
 
+const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
+  using C = GlobalPlannerConfig;
+  static const sim::FieldListOf<C> list = [] {
+    sim::FieldListOf<C> l("The global path: A* on the grid inflated by the robot's radius, with a wall cost.");
+    l.number("cost_distance", &C::cost_distance, sim::nonNegative()).unitIs("m")
+        .means("beyond this clearance a step costs no extra");
+    l.number("cost_weight", &C::cost_weight, sim::nonNegative())
+        .means("extra step-cost factor at zero clearance, falling linearly to 0 at cost_distance");
+    l.number("snap_radius", &C::snap_radius, sim::nonNegative()).unitIs("m")
+        .means("a start or goal inside the inflated walls moves this far at most to a free cell");
+    l.boolean("shortcut", &C::shortcut).means("shorten the A* path by line of sight");
+    l.number("resample_step", &C::resample_step, sim::between(0.0, 10.0)).unitIs("m")
+        .means("the largest spacing of the output points; 0: no resampling");
+    return l;
+  }();
+  return list;
+}
+
 GlobalPlanner::GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config)
     : config_(config), grid_(field, inflationOf(config)) {
-  if (!std::isfinite(config.snap_radius) || config.snap_radius < 0.0) {
-    throw std::invalid_argument("GlobalPlanner: snap_radius must be finite and >= 0");
-  }
-  if (!std::isfinite(config.resample_step)) {
-    throw std::invalid_argument("GlobalPlanner: resample_step must be finite");
-  }
+  sim::checkFields(globalPlannerFields(), config);
 }
 
 GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {

@@ -18,6 +18,7 @@
 
 #include "planner/inflated_grid.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
 
@@ -29,6 +30,9 @@ struct GlobalPlannerConfig {
   bool shortcut = true;      // shorten the A* path by line of sight
   double resample_step = 0.1;  // m, the largest spacing of the output points (<= 0: no resampling)
 };
+
+// The `planner.global` keys (all but the radius, copied from the robot).
+const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields();
 
 struct GlobalPath {
   bool found = false;

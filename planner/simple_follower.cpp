@@ -4,19 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "planner/polyline.hpp"
 #include "planner/rollout.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::planner {
 
 namespace {
-
-void require(bool ok, const char* rule) {
-  if (!ok) throw std::invalid_argument(std::string("SimpleFollowerConfig: ") + rule);
-}
 
 bool finitePose(const Pose2& pose) {
   return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.yaw);
@@ -39,29 +35,54 @@ bool chordClear(const sim::DistanceField& field, const Vec2& a, const Vec2& b, d
 
 }  // namespace
 
+const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
+  using sim::FieldSource;
+  using sim::nonNegative;
+  using sim::positive;
+  using C = SimpleFollowerConfig;
+  static const sim::FieldListOf<C> list = [] {
+    sim::FieldListOf<C> l("The simple profile: pure pursuit with turn-in-place, a goal slow-down and a stop for "
+                          "humans ahead. Its speed limits come from robot.limits.");
+    l.number("lookahead", &C::lookahead, positive()).unitIs("m")
+        .means("the carrot's distance along the path from the robot's projection onto it");
+    l.number("min_lookahead", &C::min_lookahead, positive()).unitIs("m")
+        .means("the lookahead halves down to this while the chord to the carrot passes closer than the radius "
+               "plus clearance_margin to a wall (pure pursuit cuts corners by up to lookahead / 3)");
+    l.number("clearance_margin", &C::clearance_margin, nonNegative()).unitIs("m")
+        .means("added to the robot's radius for the chord's clearance");
+    l.angle("turn_in_place_angle_deg", &C::turn_in_place_angle, sim::aboveUpTo(0.0, 180.0)).unitIs("deg")
+        .means("a carrot further off the heading turns the robot in place");
+    l.number("turn_gain", &C::turn_gain, positive()).unitIs("1/s")
+        .means("rad/s of turn per rad of heading error, turning in place");
+    l.number("goal_tolerance", &C::goal_tolerance, positive()).unitIs("m")
+        .means("this close to the path's end the robot stops");
+    l.number("goal_decel", &C::goal_decel, positive()).unitIs("m/s^2")
+        .means("speed at most sqrt(2 goal_decel distance-to-goal)");
+    l.number("slow_distance", &C::slow_distance, positive()).unitIs("m")
+        .means("a human nearer ahead, surface to surface, slows the robot");
+    l.number("stop_distance", &C::stop_distance, nonNegative()).unitIs("m")
+        .means("a human nearer ahead, surface to surface, stops the robot");
+    l.number("corridor_margin", &C::corridor_margin, nonNegative()).unitIs("m")
+        .means("added to the robot's radius on each side of the path: a human inside is ahead");
+    l.number("plan_horizon", &C::plan_horizon, positive()).unitIs("s").means("length of the reported trajectory");
+    l.number("plan_dt", &C::plan_dt, positive()).unitIs("s").means("time between the reported trajectory's poses");
+    l.relation("min_lookahead", "must not exceed lookahead", [](const C& c) { return c.min_lookahead <= c.lookahead; });
+    l.relation("stop_distance", "must be less than slow_distance",
+               [](const C& c) { return c.stop_distance < c.slow_distance; });
+    return l;
+  }();
+  return list;
+}
+
 SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config) : config_(config) {
   const SimpleFollowerConfig& c = config;
-  require(std::isfinite(c.lookahead) && c.lookahead > 0.0, "lookahead must be > 0");
-  require(std::isfinite(c.min_lookahead) && c.min_lookahead > 0.0 && c.min_lookahead <= c.lookahead,
-          "min_lookahead must be > 0 and at most lookahead");
-  require(std::isfinite(c.clearance_margin) && c.clearance_margin >= 0.0, "clearance_margin must be >= 0");
-  require(std::isfinite(c.max_forward) && c.max_forward >= 0.0, "max_forward must be >= 0");
-  require(std::isfinite(c.max_turn) && c.max_turn > 0.0, "max_turn must be > 0");
-  require(c.turn_in_place_angle > 0.0 && c.turn_in_place_angle <= sim::kPi,
-          "turn_in_place_angle must be in (0, pi]");
-  require(std::isfinite(c.turn_gain) && c.turn_gain > 0.0, "turn_gain must be > 0");
-  require(std::isfinite(c.max_angular_accel) && c.max_angular_accel > 0.0,
-          "max_angular_accel must be > 0");
-  require(std::isfinite(c.goal_tolerance) && c.goal_tolerance >= 0.0,
-          "goal_tolerance must be >= 0");
-  require(std::isfinite(c.goal_decel) && c.goal_decel > 0.0, "goal_decel must be > 0");
-  require(std::isfinite(c.stop_distance) && std::isfinite(c.slow_distance) &&
-              c.slow_distance > c.stop_distance,
-          "slow_distance must be greater than stop_distance");
-  require(std::isfinite(c.corridor_margin) && c.corridor_margin >= 0.0,
-          "corridor_margin must be >= 0");
-  require(std::isfinite(c.plan_horizon) && c.plan_horizon >= 0.0, "plan_horizon must be >= 0");
-  require(std::isfinite(c.plan_dt) && c.plan_dt > 0.0, "plan_dt must be > 0");
+  sim::checkFields(simpleFollowerFields(), c);
+  // The robot's limits, copied in by the profile (robot.limits holds their rules).
+  if (!(std::isfinite(c.max_forward) && c.max_forward >= 0.0)) throw sim::ConfigError("max_forward", "must not be negative");
+  if (!(std::isfinite(c.max_turn) && c.max_turn > 0.0)) throw sim::ConfigError("max_turn", "must be greater than 0");
+  if (!(std::isfinite(c.max_angular_accel) && c.max_angular_accel > 0.0)) {
+    throw sim::ConfigError("max_angular_accel", "must be greater than 0");
+  }
 }
 
 double humanSpeedScale(const RobotState& robot, const std::vector<PlannedHuman>& humans,

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "planner/local_planner.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
 
@@ -40,9 +41,12 @@ struct SimpleFollowerConfig {
   double plan_dt = 0.1;          // s between its poses
 };
 
+// The `planner.simple` keys (all but the limits copied from the robot).
+const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields();
+
 class SimpleFollower : public LocalPlanner {
  public:
-  // Throws std::invalid_argument on a non-positive or non-finite parameter.
+  // Throws sim::ConfigError for a parameter its field list's rules refuse.
   explicit SimpleFollower(const SimpleFollowerConfig& config = {});
 
   LocalPlannerOutput plan(const LocalPlannerInput& input) override;

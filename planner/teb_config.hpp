@@ -1,21 +1,22 @@
 #pragma once
 // The parameters of the timed-elastic-band planner (profiles smb, cohan,
 // cohan-invisible): the robot's limits, the band, the optimizer, the modes and
-// one block per cost term. Plain data with defaults; the scenario loader fills
-// it from the `planner: teb:` block. Which terms a profile uses is not here
+// one block per cost term. Plain data with defaults; each key's rule, unit,
+// source and meaning are in its field list (teb_config_fields.cpp), from
+// which the scenario reader, the validator and the reference are generated. Which terms a profile uses is not here
 // but in TebProfile (teb_profile.hpp), so that the three profiles share every
 // weight and differ only in the terms they switch on.
 //
 // Costs are soft penalties. A term "penalised above x with weight w" costs
 // w * max(value - x, 0)^2 per pose (the squared error g2o gives TEB's edges).
 
-#include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sim/diff_drive.hpp"
+#include "sim/field_checks.hpp"
 #include "sim/geometry.hpp"
+#include "sim/name_table.hpp"
 
 namespace lookout::planner {
 
@@ -148,8 +149,7 @@ struct VisibilityTermConfig {
 enum class InvisibleHumanFormulation { Paper, Stopping };
 
 // The one name table: "paper", "stopping" (the scenario key's values).
-const char* formulationName(InvisibleHumanFormulation formulation);
-std::optional<InvisibleHumanFormulation> formulationFromName(const std::string& name);
+const sim::NameTable<InvisibleHumanFormulation>& formulationNames();
 
 // The paper's equation (6): V / d within the reaction time, max(V - a dt_n, 0) / d after.
 struct InvisibleHumanTermConfig {
@@ -189,25 +189,15 @@ struct TebConfig {
   InvisibleHumanTermConfig invisible_human;
 };
 
-// What validateTebConfig throws: the field ("band.dt_min") and the rule it
-// broke, so that a scenario file can point at the key's line.
-class TebConfigError : public std::invalid_argument {
- public:
-  TebConfigError(const std::string& field, const std::string& rule)
-      : std::invalid_argument("TebConfig." + field + ": " + rule), field_(field), rule_(rule) {}
-  const std::string& field() const { return field_; }
-  const std::string& rule() const { return rule_; }
-
- private:
-  std::string field_;
-  std::string rule_;
-};
-
 // The names optimizer.algorithm accepts, the default first.
 const std::vector<std::string>& optimizerAlgorithmNames();
 
-// Throws TebConfigError for a value the planner cannot use (non-finite, a
-// non-positive limit, min_poses < 3, an unknown algorithm, ...).
+// The `planner.teb` keys (everything but the limits and the control period,
+// which come from the robot and the clock).
+const sim::FieldListOf<TebConfig>& tebConfigFields();
+
+// Throws sim::ConfigError for a value the planner cannot use: the limits'
+// and the field list's rules.
 void validateTebConfig(const TebConfig& config);
 
 }  // namespace lookout::planner

@@ -29,7 +29,7 @@ nlopt::algorithm algorithmNamed(const std::string& name) {
   for (const NamedAlgorithm& a : kAlgorithms) {
     if (name == a.name) return a.algorithm;
   }
-  throw TebConfigError("optimizer.algorithm", "unknown '" + name + "'");
+  throw sim::ConfigError("optimizer.algorithm", "unknown '" + name + "'");
 }
 
 // Variables: x, y, yaw of poses 1 .. n-2, the last pose's yaw, then dt_0 .. dt_{n-2}.

@@ -1,6 +1,7 @@
 // The `robot:` block: start, goal, footprint and the base's limits. The
 // sensors' blocks are read by the perception fields.
 
+#include "scenarios/field_yaml.hpp"
 #include "scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
@@ -16,16 +17,7 @@ void readRobot(const YAML::Node& node, const std::string& file, Scenario& scenar
   scenario.lines.robot_goal = lineOf(f.node("goal"));
   f.positive("goal_tolerance", robot.goal_tolerance);
   f.number("radius", robot.radius, 0.05, 5.0);
-  if (f.has("limits")) {
-    FieldReader l(f.node("limits"), file, "robot.limits");
-    sim::DiffDriveLimits& limits = robot.limits;
-    l.positive("max_forward", limits.max_forward);
-    l.nonNegative("max_backward", limits.max_backward);
-    l.positive("max_turn", limits.max_turn);
-    l.positive("max_linear_accel", limits.max_linear_accel);
-    l.positive("max_angular_accel", limits.max_angular_accel);
-    l.finish();
-  }
+  if (f.has("limits")) readBlock(f.node("limits"), file, "robot.limits", sim::diffDriveLimitsFields(), robot.limits);
   if (f.has("sensors")) readSensors(f.node("sensors"), file, scenario);
   f.finish();
 }

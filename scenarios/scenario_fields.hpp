@@ -14,8 +14,6 @@ void readRobot(const YAML::Node& node, const std::string& file, Scenario& scenar
 void readSensors(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readPerception(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readHumans(const YAML::Node& node, const std::string& file, Scenario& scenario);
-// The planner block's `teb:` sub-block, read by readPlanner.
-void readTeb(FieldReader& planner_block, const std::string& file, planner::TebConfig& config);
 void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readSimulation(const YAML::Node& node, const std::string& file, Scenario& scenario);
 void readVariation(const YAML::Node& node, const std::string& file, Scenario& scenario);

@@ -183,6 +183,27 @@ void FieldReader::angleDegrees(const std::string& key, double& out_radians, doub
   out_radians = degrees * sim::kPi / 180.0;
 }
 
+void FieldReader::ranged(const std::string& key, double& out, const sim::Range& range) {
+  if (!has(key)) return;
+  const YAML::Node n = node(key);
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+    failAt(n, key, n.IsScalar() ? "expected a number, got '" + n.Scalar() + "'" : "expected a number");
+  }
+  if (!std::isfinite(v) && !range.contains(v)) failAt(n, key, "must be a finite number");
+  if (!range.contains(v)) failAt(n, key, range.rule() + ", got " + describe(v));
+  out = v;
+}
+
+void FieldReader::integer(const std::string& key, int& out, const sim::Range& range) {
+  if (!has(key)) return;
+  const YAML::Node n = node(key);
+  long long v = 0;
+  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) failAt(n, key, "expected a whole number");
+  if (!range.contains(static_cast<double>(v))) failAt(n, key, range.rule() + ", got " + std::to_string(v));
+  out = static_cast<int>(v);
+}
+
 void FieldReader::finish() const {
   if (!node_.IsMap()) return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {

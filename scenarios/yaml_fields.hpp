@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/field_list.hpp"
 #include "sim/geometry.hpp"
 #include "sim/input_error.hpp"
 
@@ -41,6 +42,9 @@ class FieldReader {
   void point(const std::string& key, sim::Vec2& out);  // [x, y]
   void pose(const std::string& key, sim::Pose2& out, bool yaw_optional);  // [x, y, yaw] (yaw in radians)
   void angleDegrees(const std::string& key, double& out_radians, double min_deg, double max_deg);
+  // A number in `range`; infinity (.inf) only where the range includes it.
+  void ranged(const std::string& key, double& out, const sim::Range& range);
+  void integer(const std::string& key, int& out, const sim::Range& range);
 
   // A required key: throws when absent.
   void require(const std::string& key) const;

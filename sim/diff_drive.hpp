@@ -3,6 +3,7 @@
 // limits, then the applied twist moves towards it no faster than the
 // acceleration limits allow. The episode hands the applied twist to the world.
 
+#include "sim/field_list.hpp"
 #include "sim/geometry.hpp"
 
 namespace lookout::sim {
@@ -15,6 +16,9 @@ struct DiffDriveLimits {
   double max_linear_accel = 0.3;   // m/s^2
   double max_angular_accel = 0.4;  // rad/s^2
 };
+
+// The `robot.limits` keys.
+const FieldListOf<DiffDriveLimits>& diffDriveLimitsFields();
 
 class DiffDrive {
  public:

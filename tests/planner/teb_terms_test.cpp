@@ -134,12 +134,12 @@ TEST(InvisibleHumanStoppingTermTest, ChosenByTheFormulationAndChecked) {
   EXPECT_STREQ(terms.back()->name(), "invisible_human");
   EXPECT_NO_THROW(validateTebConfig(config));
   // The one name table, both ways.
-  EXPECT_STREQ(formulationName(InvisibleHumanFormulation::Stopping), "stopping");
-  EXPECT_EQ(formulationFromName("paper"), InvisibleHumanFormulation::Paper);
-  EXPECT_EQ(formulationFromName("sight"), std::nullopt);
+  EXPECT_STREQ(formulationNames().name(InvisibleHumanFormulation::Stopping), "stopping");
+  EXPECT_EQ(formulationNames().find("paper"), InvisibleHumanFormulation::Paper);
+  EXPECT_EQ(formulationNames().find("sight"), std::nullopt);
   config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
   config.invisible_human.braking = 0.0;
-  EXPECT_THROW(validateTebConfig(config), TebConfigError);
+  EXPECT_THROW(validateTebConfig(config), sim::ConfigError);
 }
 
 TEST(BandTermsTest, TimeVelocityAndKinematicsByHand) {

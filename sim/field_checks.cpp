@@ -1,0 +1,102 @@
+#include "sim/field_checks.hpp"
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+namespace lookout::sim {
+
+namespace {
+
+// An address inside a const struct: the accessor only computes it.
+template <class M>
+const M& member(const FieldSpec& spec, const void* owner) {
+  return *static_cast<const M*>(spec.at(const_cast<void*>(owner)));
+}
+
+std::string show(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Degrees from radians can miss a closed end by an ulp (2 pi -> 360.00000000000006).
+bool angleWithin(const Range& range, double degrees) {
+  constexpr double kSlack = 1e-9;
+  Range loose = range;
+  loose.min -= kSlack;
+  loose.max += kSlack;
+  return loose.contains(degrees);
+}
+
+void checkOne(const FieldSpec& spec, const void* owner, const std::string& key) {
+  auto fail = [&](const std::string& rule) { throw ConfigError(key, rule); };
+  switch (spec.kind) {
+    case FieldKind::Number:
+    case FieldKind::Integer: {
+      const double v = fieldNumber(spec, owner);
+      if (!spec.range.contains(v)) fail(spec.range.rule() + ", got " + show(v));
+      return;
+    }
+    case FieldKind::Angle: {
+      const double v = fieldNumber(spec, owner);
+      if (!angleWithin(spec.range, v)) fail(spec.range.rule() + " (degrees), got " + show(v));
+      return;
+    }
+    case FieldKind::OptionalNumber: {
+      const auto& v = member<std::optional<double>>(spec, owner);
+      if (v && !spec.range.contains(*v)) fail(spec.range.rule() + ", got " + show(*v));
+      return;
+    }
+    case FieldKind::Choice: {
+      const std::string name = spec.choice_name(owner);
+      for (const auto& c : spec.choices) {
+        if (c == name) return;
+      }
+      fail(unknownChoiceRule(spec, name));
+      return;
+    }
+    case FieldKind::Point:
+      if (!member<Vec2>(spec, owner).allFinite()) fail("must be a finite point");
+      return;
+    case FieldKind::Pose: {
+      const auto& p = member<Pose2>(spec, owner);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) fail("must be a finite pose");
+      return;
+    }
+    case FieldKind::Block:
+      checkFields(*spec.block, spec.at(const_cast<void*>(owner)), key + ".");
+      return;
+    case FieldKind::Boolean:
+    case FieldKind::Seed:
+    case FieldKind::Text:
+      return;
+  }
+}
+
+}  // namespace
+
+std::string unknownChoiceRule(const FieldSpec& spec, const std::string& name) {
+  std::string known;
+  for (const auto& c : spec.choices) known += (known.empty() ? "" : ", ") + c;
+  return "unknown '" + name + "' (known: " + known + ")";
+}
+
+double fieldNumber(const FieldSpec& spec, const void* owner) {
+  switch (spec.kind) {
+    case FieldKind::Number: return member<double>(spec, owner);
+    case FieldKind::Angle: return member<double>(spec, owner) * 180.0 / kPi;
+    case FieldKind::Integer: return member<int>(spec, owner);
+    case FieldKind::Boolean: return member<bool>(spec, owner) ? 1.0 : 0.0;
+    default: return std::nan("");
+  }
+}
+
+void checkFields(const FieldList& list, const void* owner, const std::string& prefix) {
+  for (const FieldSpec& spec : list.fields()) checkOne(spec, owner, prefix + spec.key);
+  for (const FieldRelation& relation : list.relations()) {
+    if (!relation.holds(owner)) throw ConfigError(prefix + relation.key, relation.rule);
+  }
+}
+
+}  // namespace lookout::sim
