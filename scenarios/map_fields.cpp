@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "scenarios/field_yaml.hpp"
+#include "scenarios/scenario_field_lists.hpp"
 #include "scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
@@ -67,9 +69,8 @@ void readMap(const YAML::Node& node, const std::string& file, Scenario& scenario
     }
     map.file = resolved.lexically_normal().string();
   }
-  f.positive("resolution", map.resolution);
+  readFields(f, mapFields(), map);
   scenario.lines.map_resolution = f.has("resolution") ? lineOf(node["resolution"]) : scenario.lines.map;
-  f.nonNegative("margin", map.margin);
   if (f.has("walls")) {
     const YAML::Node walls = f.node("walls");
     if (!walls.IsSequence()) f.fail("walls", "expected a list of walls");

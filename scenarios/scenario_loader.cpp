@@ -8,16 +8,6 @@
 
 namespace lookout::scenarios {
 
-const char* collisionRuleName(CollisionRule rule) {
-  switch (rule) {
-    case CollisionRule::Never: return "never";
-    case CollisionRule::Human: return "human";
-    case CollisionRule::Static: return "static";
-    case CollisionRule::Any: return "any";
-  }
-  return "never";
-}
-
 namespace {
 
 YAML::Node loadRoot(const std::string& path) {
