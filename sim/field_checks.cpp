@@ -20,12 +20,13 @@ std::string show(double value) {
   return out.str();
 }
 
-// Degrees from radians can miss a closed end by an ulp (2 pi -> 360.00000000000006).
+// Degrees from radians can miss a closed end by an ulp (2 pi -> 360.00000000000006):
+// closed ends get a slack, open ends none (0 stays outside (0, 360]).
 bool angleWithin(const Range& range, double degrees) {
   constexpr double kSlack = 1e-9;
   Range loose = range;
-  loose.min -= kSlack;
-  loose.max += kSlack;
+  if (!loose.min_open) loose.min -= kSlack;
+  if (!loose.max_open) loose.max += kSlack;
   return loose.contains(degrees);
 }
 
