@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # What every test folder shares (tests/fixtures/): a temporary folder, a file's bytes,
-# scenario texts more than one folder needs.
+# scenario texts more than one folder needs, and the floor plans of tests/fixtures/maps/
+# (drawn by its draw_maps.py), which tests find through LOOKOUT_TEST_MAPS_DIR.
 add_library(lookout_test_fixtures STATIC fixtures/temp_dir.cpp fixtures/scenario_texts.cpp)
 target_include_directories(lookout_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -18,7 +19,7 @@ foreach(layer ${LOOKOUT_LAYERS})
   target_compile_definitions(lookout_${layer}_tests PRIVATE
     LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LOOKOUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    LOOKOUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    LOOKOUT_TEST_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/maps")
   gtest_discover_tests(lookout_${layer}_tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60
@@ -29,6 +30,19 @@ endforeach()
 if(TARGET lookout_apps_tests)
   add_dependencies(lookout_apps_tests lookout)
 endif()
+
+# The committed test maps are exactly what tests/fixtures/maps/draw_maps.py draws,
+# so the geometry its docstring gives (and the tests' hand-worked values rely on)
+# is the geometry in the files. Without a python3 the test reports itself skipped.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fixtures.maps_match_draw_maps
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/maps/draw_maps.py --check)
+else()
+  add_test(NAME fixtures.maps_match_draw_maps
+    COMMAND sh -c "echo 'no python3: cannot compare tests/fixtures/maps with draw_maps.py'; exit 77")
+endif()
+set_tests_properties(fixtures.maps_match_draw_maps PROPERTIES SKIP_RETURN_CODE 77)
 
 # End to end on Slurm: a sweep as a job array on a throwaway one-node cluster,
 # merged, matches the same sweep run in one process. Needs root, slurm-wlm and

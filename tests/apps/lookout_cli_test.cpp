@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -139,61 +141,97 @@ TEST(LookoutCli, UnknownOptionIsBadInput) {
 
 namespace {
 
-std::string sharedMap(const std::string& name) { return std::string(LOOKOUT_SHARED_DIR) + "/maps/" + name + ".yaml"; }
+// The repository's two-rooms plan (tests/fixtures/maps, drawn by draw_maps.py):
+// 8 x 5 m, free interior [0.1, 7.9] x [0.1, 4.9], a dividing wall x in
+// [4.0, 4.1] with a 1 m door y in [2.0, 3.0].
+std::string twoRooms() { return std::string(LOOKOUT_TEST_MAPS_DIR) + "/two_rooms.yaml"; }
 
-TEST(LookoutDetect, JsonLineHasTheContractFields) {
-  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
-  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --pose 3,3,0 --json");
+// The robot at (3, 2.5) facing the door, 1 m from the wall, on the door's
+// centre line: the plan is symmetric about y = 2.5, and so is the answer.
+// Upper jamb: ray 638 (24.5 deg) meets its lower face y = 3 at
+// x = 3 + 0.5 / tan 24.5 = 4.097150 (V1); ray 637 (24.25 deg) passes the door
+// and meets the east wall at (7.9, 2.5 + 4.9 tan 24.25) = (7.9, 4.707289) (V2).
+// u = (V2 - V1) / |V2 - V1| = (0.912280, 0.409568), n = (-0.409568, 0.912280),
+// H(s) = V1 + s u + 0.45 n: at s = 0.4 H = (4.277756, 3.574353) is 0.178 from
+// the jamb's east face x = 4.1 (< 0.3); at s = 0.6 H = (4.460212, 3.656267),
+// 0.360 from it and hidden (bearing 38.37 deg, the ray there meets the jamb at
+// x = 4, y = 3.292, 1.276 m < 1.863 m). The lower jamb gives the mirror image
+// (4.460212, 1.343733). Sides 1.862571 each, base 2.312533 (in [1.6, 3]);
+// the centre ray runs through the door to x = 7.9, 4.9 m, past the bisector
+// 1.460: a door.
+TEST(LookoutDetect, JsonLineHasTheContractFieldsAndFindsTheDoor) {
+  const Result r = lookout("detect " + twoRooms() + " --pose 3,2.5,0 --json");
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output);
-  EXPECT_EQ(j["pose"], nlohmann::json::array({3.0, 3.0, 0.0}));
+  EXPECT_EQ(j["pose"], nlohmann::json::array({3.0, 2.5, 0.0}));
   ASSERT_TRUE(j["corners"].is_array());
-  for (const auto& corner : j["corners"]) EXPECT_EQ(corner.size(), 4u);
-  ASSERT_TRUE(j["invisible_humans"].is_array());
-  for (const auto& human : j["invisible_humans"]) {
-    EXPECT_TRUE(human.contains("x") && human.contains("y") && human.contains("yaw"));
+  ASSERT_EQ(j["corners"].size(), 2u);
+  for (const auto& corner : j["corners"]) {
+    ASSERT_EQ(corner.size(), 4u);
+    EXPECT_NEAR(corner[0].get<double>(), 4.097150, 1e-6);  // V1 on a jamb's door face
+    EXPECT_NEAR(corner[2].get<double>(), 7.9, 1e-9);       // V2 on the east wall
   }
-  const std::string type = j["passage"]["type"];
-  EXPECT_TRUE(type == "none" || type == "door" || type == "pillar" || type == "wall") << type;
+  ASSERT_TRUE(j["invisible_humans"].is_array());
+  ASSERT_EQ(j["invisible_humans"].size(), 2u);
+  for (const auto& human : j["invisible_humans"]) {
+    ASSERT_TRUE(human.contains("x") && human.contains("y") && human.contains("yaw"));
+    EXPECT_NEAR(human["x"].get<double>(), 4.460212, 1e-6);
+    EXPECT_NEAR(std::abs(human["y"].get<double>() - 2.5), 1.156267, 1e-6);
+  }
+  EXPECT_NEAR(j["invisible_humans"][0]["y"].get<double>() + j["invisible_humans"][1]["y"].get<double>(), 5.0, 1e-9);
+  EXPECT_EQ(j["passage"]["type"], "door");
+  EXPECT_NEAR(j["passage"]["width"].get<double>(), 2.312533, 1e-6);
+  EXPECT_EQ(j["passage"]["apex"], nlohmann::json::array({3.0, 2.5}));
   EXPECT_FALSE(j.contains("scan"));
 }
 
 TEST(LookoutDetect, ScanFlagAddsTheMapScanRanges) {
-  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
-  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --pose 3,3,0 --json --scan");
+  const Result r = lookout("detect " + twoRooms() + " --pose 3,2.5,0 --json --scan");
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output);
   // The paper's custom laser: 1081 rays over 270 degrees (0.25 degree apart), 7 m.
   ASSERT_TRUE(j.contains("scan"));
-  EXPECT_EQ(j["scan"]["ranges"].size(), 1081u);
+  const auto& ranges = j["scan"]["ranges"];
+  ASSERT_EQ(ranges.size(), 1081u);
   EXPECT_NEAR(j["scan"]["angle_increment"].get<double>(), 0.25 * M_PI / 180.0, 1e-12);
   EXPECT_DOUBLE_EQ(j["scan"]["range_max"].get<double>(), 7.0);
+  // From (3, 2.5) facing +x, ray i at -135 + 0.25 i deg:
+  //   540 (0 deg): through the door to the east wall x = 7.9, 4.9 m.
+  //   900 (90 deg) and 180 (-90 deg): the walls y = 4.9 and y = 0.1, 2.4 m.
+  //   0 (-135 deg): the south wall y = 0.1 at 2.4 / sin 45 = 3.394113 before
+  //   the west wall x = 0.1 at 2.9 / cos 45 = 4.101219; 1080 (135 deg) the
+  //   north wall, by symmetry.
+  EXPECT_NEAR(ranges[540].get<double>(), 4.9, 1e-9);
+  EXPECT_NEAR(ranges[900].get<double>(), 2.4, 1e-9);
+  EXPECT_NEAR(ranges[180].get<double>(), 2.4, 1e-9);
+  EXPECT_NEAR(ranges[0].get<double>(), 2.4 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(ranges[1080].get<double>(), 2.4 * std::sqrt(2.0), 1e-9);
 }
 
 TEST(LookoutDetect, BadPosesAreReportedAndTheRestGoOn) {
-  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
   TempFolder dir;
   const fs::path poses = dir.path() / "poses.csv";
-  // a free pose, one off the map, one inside the border wall, a free one again
-  std::ofstream(poses) << "3,3,0\n-5,-5,0\n0.02,0.02,0\n3,3,1.57\n";
-  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --poses " + poses.string() + " --json");
+  // a free pose in the west room, one off the map, one inside the outer wall
+  // (x, y in [0, 0.1]), one inside the dividing wall, a free one again
+  std::ofstream(poses) << "3,3,0\n-5,-5,0\n0.02,0.02,0\n4.05,1,0\n3,3,1.57\n";
+  const Result r = lookout("detect " + twoRooms() + " --poses " + poses.string() + " --json");
   EXPECT_EQ(r.code, 2) << r.output;
   std::istringstream lines(r.output);
   std::vector<nlohmann::json> objects;
   for (std::string line; std::getline(lines, line);) objects.push_back(nlohmann::json::parse(line));
-  ASSERT_EQ(objects.size(), 4u) << r.output;
+  ASSERT_EQ(objects.size(), 5u) << r.output;
   EXPECT_FALSE(objects[0].contains("error"));
   EXPECT_TRUE(objects[1].contains("error"));
   EXPECT_TRUE(objects[2].contains("error"));
-  EXPECT_FALSE(objects[3].contains("error"));
+  EXPECT_TRUE(objects[3].contains("error"));
+  EXPECT_FALSE(objects[4].contains("error"));
 }
 
 TEST(LookoutDetect, MalformedCsvLineNamesFileAndLine) {
-  if (!fs::exists(sharedMap("simple_rooms"))) GTEST_SKIP() << "no shared maps";
   TempFolder dir;
   const fs::path poses = dir.path() / "poses.csv";
   std::ofstream(poses) << "3,3,0\n3,abc,0\n";
-  const Result r = lookout("detect " + sharedMap("simple_rooms") + " --poses " + poses.string());
+  const Result r = lookout("detect " + twoRooms() + " --poses " + poses.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find(poses.string() + ":2:"), std::string::npos) << r.output;
 }

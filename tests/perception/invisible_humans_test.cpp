@@ -1,6 +1,6 @@
 // Algorithm 1 on worlds whose answer is worked out on paper, the code's
 // options, and its two guarantees (hidden from the robot, clear of the map)
-// over random poses on the shared floor plans.
+// over random poses on the repository's floor plans (tests/fixtures/maps).
 
 #include "perception/invisible_humans.hpp"
 
@@ -168,25 +168,23 @@ TEST(InvisibleHumansTest, RejectsConfigsItCannotUse) {
   EXPECT_THROW(InvisibleHumanDetector{config}, sim::InputError);
 }
 
-TEST(InvisibleHumansTest, OnSharedMapsEveryHumanIsHiddenAndClearOfTheMap) {
-  // 200 random poses per floor plan where a 0.34 m robot fits. Every corner
+TEST(InvisibleHumansTest, OnTheTestMapsEveryHumanIsHiddenAndClearOfTheMap) {
+  // 400 random poses per floor plan where a 0.34 m robot fits. Every corner
   // obeys the corner rules; every invisible human's disc is clear of the map
   // (clearance >= h_rad) and the robot cannot see it: not by the map scan's
   // ray nearest its bearing (the paper's test), nor by a ray cast exactly at
   // its centre.
-  const auto maps = test_worlds::sharedMapPaths();
-  if (maps.empty()) GTEST_SKIP() << "no shared maps in " << LOOKOUT_SHARED_DIR;
   const Lidar lidar(mapScanConfig());
   const InvisibleHumanDetector detector;
-  for (const auto& path : maps) {
+  for (const auto& path : test_worlds::testMapPaths()) {
     const sim::OccupancyGrid grid = sim::loadRosMap(path);
     const sim::DistanceField field(grid);
     const GridRayCaster caster(grid);
     sim::Rng rng(21);
     int humans = 0;
-    for (int poses = 0; poses < 200;) {
-      const Pose2 robot{rng.uniform(0.0, grid.widthMeters()), rng.uniform(0.0, grid.heightMeters()),
-                        rng.uniform(-sim::kPi, sim::kPi)};
+    for (int poses = 0; poses < 400;) {
+      const Vec2 at = test_worlds::randomPointOn(grid, rng);
+      const Pose2 robot{at.x(), at.y(), rng.uniform(-sim::kPi, sim::kPi)};
       if (field.clearance(robot.position()) < 0.34) continue;
       ++poses;
       PerceptionResult r;
@@ -209,7 +207,7 @@ TEST(InvisibleHumansTest, OnSharedMapsEveryHumanIsHiddenAndClearOfTheMap) {
         ASSERT_LT(h.corner, static_cast<int>(r.corners.size()));
       }
     }
-    EXPECT_GT(humans, 100) << path;  // the check is not vacuous
+    EXPECT_GT(humans, 100) << path;  // the check is not vacuous (the L corridor, fewest, has 169)
   }
 }
 

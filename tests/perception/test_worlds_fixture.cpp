@@ -3,7 +3,6 @@
 #include "test_worlds.hpp"
 
 #include <cmath>
-#include <fstream>
 
 namespace lookout::perception::test_worlds {
 
@@ -30,13 +29,18 @@ void fillRect(sim::OccupancyGrid& grid, double x0, double y0, double x1, double 
   }
 }
 
-std::vector<std::string> sharedMapPaths() {
+std::string testMapPath(const std::string& name) { return std::string(LOOKOUT_TEST_MAPS_DIR) + "/" + name + ".yaml"; }
+
+std::vector<std::string> testMapPaths() {
   std::vector<std::string> paths;
-  for (const char* name : {"autolab", "cave", "hospital_section", "simple_rooms"}) {
-    const std::string path = std::string(LOOKOUT_SHARED_DIR) + "/maps/" + name + ".yaml";
-    if (std::ifstream(path).good()) paths.push_back(path);
-  }
+  for (const char* name : {"two_rooms", "offices", "l_corridor", "pillar_hall"}) paths.push_back(testMapPath(name));
   return paths;
+}
+
+sim::Vec2 randomPointOn(const sim::OccupancyGrid& grid, sim::Rng& rng) {
+  const double x = rng.uniform(0.0, grid.widthMeters());  // x drawn first, whatever the compiler
+  const double y = rng.uniform(0.0, grid.heightMeters());
+  return grid.origin() + sim::Vec2(x, y);
 }
 
 }  // namespace lookout::perception::test_worlds

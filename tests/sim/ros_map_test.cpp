@@ -1,6 +1,7 @@
 // ROS map loading: hand-made PGMs and PNGs whose cells are worked out below,
 // the origin and resolution mapping, the row flip, each class of bad input,
-// and the shared floor plans.
+// and the repository's floor plans (tests/fixtures/maps, drawn by its
+// draw_maps.py) cell for cell where their drawing says.
 
 #include "sim/ros_map.hpp"
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/gray_image.hpp"
@@ -261,44 +263,113 @@ TEST_F(RosMapTest, OtherBadValuesAreErrors) {
   EXPECT_GE(syntax.line(), 3);
 }
 
-// The PNG header holds width and height big-endian at bytes 16..23.
-std::pair<int, int> pngSize(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[24] = {};
-  in.read(reinterpret_cast<char*>(header), 24);
-  auto be32 = [&](int at) {
-    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
-  };
-  return {be32(16), be32(20)};
-}
+// What a floor plan of tests/fixtures/maps must load as: its size, frame, the
+// cell counts where they are worked out, and cells at named points.
+struct DrawnMap {
+  const char* name;
+  int width, height;  // cells
+  double resolution;
+  Vec2 origin;
+  int occupied, free, unknown;  // -1: not counted by hand
+  std::vector<std::pair<Vec2, Cell>> points;
+};
 
-TEST_F(RosMapTest, SharedFloorPlansLoadAtTheirImageSize) {
-  const fs::path maps = fs::path(LOOKOUT_SHARED_DIR) / "maps";
-  if (!fs::is_directory(maps)) GTEST_SKIP() << "no " << maps;
-  int loaded = 0;
-  for (const auto& entry : fs::directory_iterator(maps)) {
-    if (entry.path().extension() != ".yaml") continue;
-    const OccupancyGrid grid = loadRosMap(entry.path().string());
-    fs::path image = entry.path();
-    image.replace_extension(".png");
-    const auto [w, h] = pngSize(image);
-    EXPECT_EQ(grid.width(), w) << entry.path();
-    EXPECT_EQ(grid.height(), h) << entry.path();
-    int occupied = 0, free = 0;
+TEST_F(RosMapTest, RepositoryFloorPlansLoadAsDrawn) {
+  const std::vector<DrawnMap> maps = {
+      // 8 x 5 m at 0.05 m: 160 x 100. Occupied: the outer walls, two cells
+      // thick, 2 * 2 * 160 + 2 * 2 * (100 - 4) = 1024, and the dividing wall,
+      // two columns of (2.0 - 0.1) / 0.05 + (4.9 - 3.0) / 0.05 = 76 cells, 152:
+      // 1176 in all; the other 16000 - 1176 = 14824 free.
+      {"two_rooms", 160, 100, 0.05, Vec2(0.0, 0.0), 1176, 14824, 0,
+       {{Vec2(2.0, 2.5), F},      // the west room
+        {Vec2(4.05, 1.0), O},     // the dividing wall x in [4.0, 4.1]
+        {Vec2(4.05, 2.5), F},     // its door, y in [2.0, 3.0]
+        {Vec2(4.05, 3.05), O},    // the upper jamb
+        {Vec2(0.05, 0.05), O},    // the outer wall's corner
+        {Vec2(7.95, 4.95), O}}},
+      // 13 x 8 m at 0.05 m: 260 x 160, origin (-6.5, -4.0). Unknown: all but
+      // the building's 12 x 7 m, 41600 - 240 * 140 = 8000 (205 reads
+      // p = 0.196078, just above free_thresh).
+      {"offices", 260, 160, 0.05, Vec2(-6.5, -4.0), -1, -1, 8000,
+       {{Vec2(-6.25, 0.0), U},    // the band outside the building
+        {Vec2(6.25, 3.75), U},
+        {Vec2(-5.95, 0.0), O},    // the west outer wall x in [-6.0, -5.9]
+        {Vec2(0.0, 0.0), F},      // the corridor, at the world origin
+        {Vec2(-1.2, 0.0), O},     // the pillar [-1.4, -1.0] x [-0.2, 0.2]
+        {Vec2(-1.0, 1.025), O},   // the one-cell north corridor wall y in [1.0, 1.05]
+        {Vec2(0.0, 1.025), F},    // its door x in [-0.5, 0.5]
+        {Vec2(0.0, -1.025), F},   // the south door x in [-0.45, 0.45]
+        {Vec2(-0.6, -1.025), O},  // just past it
+        {Vec2(-2.025, 2.0), O},   // the one-cell office wall x in [-2.05, -2.0]
+        {Vec2(5.6, -3.0), O}}},   // the cabinet [5.3, 5.9] x [-3.4, -2.4]
+      // 8 x 8 m at 0.04 m: 200 x 200, negate 1, thresholds 0.5 / 0.25. The
+      // walls' rectangles: 180 x 50 + 50 x 180 - 50 x 50 (shared) = 15500
+      // cells, the rest, 24500, unknown. Free: the legs, 170 x 40 + 40 x 170
+      // - 40 x 40 = 12000, less the 10 x 10 post: 11900. Occupied:
+      // 15500 - 12000 walls + 100 post = 3600.
+      {"l_corridor", 200, 200, 0.04, Vec2(0.0, 0.0), 3600, 11900, 24500,
+       {{Vec2(3.0, 1.4), F},      // floor 50: free through negate and free_thresh 0.25
+        {Vec2(3.0, 0.5), O},      // the south wall y in [0.4, 0.6]
+        {Vec2(6.8, 1.2), O},      // the post 150: occupied through occupied_thresh 0.5
+        {Vec2(6.6, 5.0), F},      // the leg along y
+        {Vec2(3.0, 5.0), U},      // outside the L
+        {Vec2(0.2, 0.2), U}}},
+      // 7.5 x 5 m at 0.025 m: 300 x 200.
+      {"pillar_hall", 300, 200, 0.025, Vec2(0.0, 0.0), -1, -1, 0,
+       {{Vec2(2.5, 2.5), F},
+        {Vec2(1.75, 3.5), O},     // a square pillar's centre
+        {Vec2(3.75, 1.5), O},     // a round pillar's centre
+        // cell (159, 60), centre (3.9875, 1.5125): 0.2378 m from (3.75, 1.5), in the disc
+        {Vec2(3.99, 1.5), O},
+        // cell (158, 68), centre (3.9625, 1.7125): 0.3005 m away, outside it
+        {Vec2(3.95, 1.7), F},
+        {Vec2(6.4125, 4.8875), O},  // the screen's first cell (256, 195)
+        {Vec2(7.3875, 3.9125), O},  // and its last, (295, 156)
+        {Vec2(6.4375, 4.8875), F},  // (257, 195): the closed-off triangle
+        {Vec2(6.3875, 4.8625), F}}},  // (255, 194): the hall's side
+  };
+  for (const DrawnMap& m : maps) {
+    SCOPED_TRACE(m.name);
+    const OccupancyGrid grid = loadRosMap(std::string(LOOKOUT_TEST_MAPS_DIR) + "/" + m.name + ".yaml");
+    EXPECT_EQ(grid.width(), m.width);
+    EXPECT_EQ(grid.height(), m.height);
+    EXPECT_DOUBLE_EQ(grid.resolution(), m.resolution);
+    EXPECT_TRUE(grid.origin().isApprox(m.origin));
+    int occupied = 0, free = 0, unknown = 0;
     for (Cell c : grid.cells()) {
       occupied += c == Cell::Occupied;
       free += c == Cell::Free;
+      unknown += c == Cell::Unknown;
     }
-    EXPECT_GT(occupied, 0) << entry.path();
-    EXPECT_GT(free, 0) << entry.path();
-    if (entry.path().stem() == "autolab") {
-      EXPECT_EQ(grid.width(), 809);
-      EXPECT_EQ(grid.height(), 689);
-      EXPECT_DOUBLE_EQ(grid.resolution(), 0.025);
+    EXPECT_GT(occupied, 0);
+    EXPECT_GT(free, 0);
+    if (m.occupied >= 0) {
+      EXPECT_EQ(occupied, m.occupied);
     }
-    ++loaded;
+    if (m.free >= 0) {
+      EXPECT_EQ(free, m.free);
+    }
+    EXPECT_EQ(unknown, m.unknown);
+    for (const auto& [p, cell] : m.points) {
+      const CellIndex c = grid.cellOf(p);
+      ASSERT_TRUE(grid.inBounds(c.x(), c.y())) << p.transpose();
+      EXPECT_EQ(grid.at(c.x(), c.y()), cell) << "at (" << p.x() << ", " << p.y() << ")";
+    }
   }
-  EXPECT_GE(loaded, 4);
+}
+
+// The origin offset: offices' image starts at (-6.5, -4.0), so the world
+// origin is 6.5 / 0.05 = 130 cells right and 4.0 / 0.05 = 80 up, and the
+// image's bottom-left cell is the band of unknown.
+TEST_F(RosMapTest, OriginOffsetOfTheOfficesPlan) {
+  const OccupancyGrid grid = loadRosMap(std::string(LOOKOUT_TEST_MAPS_DIR) + "/offices.yaml");
+  EXPECT_EQ(grid.cellOf(Vec2(0.01, 0.01)), CellIndex(130, 80));
+  EXPECT_EQ(grid.cellOf(Vec2(-6.49, -3.99)), CellIndex(0, 0));
+  EXPECT_EQ(grid.at(0, 0), U);
+  EXPECT_TRUE(grid.cellCenter(130, 80).isApprox(Vec2(0.025, 0.025)));
+  EXPECT_FALSE(grid.contains(Vec2(-6.51, 0.0)));
+  EXPECT_TRUE(grid.contains(Vec2(6.49, 3.99)));
+  EXPECT_FALSE(grid.contains(Vec2(6.51, 0.0)));
 }
 
 }  // namespace
