@@ -8,15 +8,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/input_error.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::perception {
 
 namespace {
-
-void require(bool ok, const char* key, const char* rule) {
-  if (!ok) throw sim::InputError("", 0, std::string("tracker.") + key, rule);
-}
 
 // Times are sums of control periods: a track unseen for "exactly" the forget
 // time must not be dropped by a rounding error.
@@ -37,17 +33,33 @@ bool humanVisible(const Scan& full_scan, const HumanCircle& human, int index, in
   return beams >= min_beams;
 }
 
+const sim::FieldListOf<TrackerConfig>& trackerFields() {
+  using sim::FieldSource;
+  using C = TrackerConfig;
+  static const sim::FieldListOf<C> list = [] {
+    sim::FieldListOf<C> l("The visible-human tracker: which humans the full scan sees, and what the planner may know "
+                          "of them (identity given, position observed, velocity from successive observations).");
+    l.integer("min_beams", &C::min_beams, sim::between(1, 100000))
+        .means("full-scan rays that must hit a human (whose centre is inside the field of view and range) for it "
+               "to be visible");
+    l.number("forget_time", &C::forget_time, sim::nonNegative()).unitIs("s")
+        .means("a track unseen for longer is dropped; until then it is reported with its last estimate; 0: only "
+               "the humans in sight");
+    l.number("position_noise_stddev", &C::position_noise_stddev, sim::nonNegative()).unitIs("m")
+        .means("Gaussian noise on each observed coordinate");
+    l.number("velocity_smoothing", &C::velocity_smoothing, sim::aboveUpTo(0.0, 1.0))
+        .means("weight of the newest finite difference in the velocity estimate (1: no smoothing)");
+    l.number("prediction_horizon", &C::prediction_horizon, sim::nonNegative()).unitIs("s")
+        .means("length of each track's constant-velocity prediction for the planner; 0: the current pose only");
+    l.number("prediction_dt", &C::prediction_dt, sim::positive()).unitIs("s")
+        .means("time between the predicted poses");
+    return l;
+  }();
+  return list;
+}
+
 HumanTracker::HumanTracker(const TrackerConfig& config) : config_(config) {
-  require(config.min_beams >= 1, "min_beams", "must be at least 1");
-  require(std::isfinite(config.forget_time) && config.forget_time >= 0.0, "forget_time", "must be a number >= 0");
-  require(std::isfinite(config.position_noise_stddev) && config.position_noise_stddev >= 0.0,
-          "position_noise_stddev", "must be a number >= 0");
-  require(config.velocity_smoothing > 0.0 && config.velocity_smoothing <= 1.0, "velocity_smoothing",
-          "must be in (0, 1]");
-  require(std::isfinite(config.prediction_horizon) && config.prediction_horizon >= 0.0, "prediction_horizon",
-          "must be a number >= 0");
-  require(std::isfinite(config.prediction_dt) && config.prediction_dt > 0.0, "prediction_dt",
-          "must be a positive number");
+  sim::checkFields(trackerFields(), config, "tracker.");
 }
 
 std::vector<TrackedHuman> HumanTracker::update(double time, const Scan& full_scan,

@@ -10,18 +10,23 @@
 
 #include "perception/lidar.hpp"
 #include "perception/perception_result.hpp"
+#include "sim/field_list.hpp"
 #include "sim/rng.hpp"
 
 namespace lookout::perception {
 
+// Each field's rule, unit, source and meaning are in trackerFields().
 struct TrackerConfig {
-  int min_beams = 3;                   // full-scan rays that must hit a human for it to be visible
-  double forget_time = 2.0;            // s, a track unseen for longer is dropped
-  double position_noise_stddev = 0.0;  // m, Gaussian noise on each observed coordinate
-  double velocity_smoothing = 0.5;     // weight of the newest finite difference (1: no smoothing)
-  double prediction_horizon = 3.0;     // s, constant-velocity prediction for the planner
-  double prediction_dt = 0.1;          // s between predicted poses
+  int min_beams = 3;                   // rays
+  double forget_time = 2.0;            // s
+  double position_noise_stddev = 0.0;  // m
+  double velocity_smoothing = 0.5;     // weight, (0, 1]
+  double prediction_horizon = 3.0;     // s
+  double prediction_dt = 0.1;          // s
 };
+
+// The keys of `perception.tracker`.
+const sim::FieldListOf<TrackerConfig>& trackerFields();
 
 // True when human `index` of the scanned list is inside the scan's field of
 // view and range (by its centre) and at least min_beams rays hit it.
@@ -29,7 +34,8 @@ bool humanVisible(const Scan& full_scan, const HumanCircle& human, int index, in
 
 class HumanTracker {
  public:
-  // Throws sim::InputError (key "tracker.<field>") for a config it cannot use.
+  // Throws sim::ConfigError (field "tracker.<key>") for a config its field
+  // list refuses.
   explicit HumanTracker(const TrackerConfig& config = {});
 
   // One control step at `time`: `full_scan` was taken among `humans`

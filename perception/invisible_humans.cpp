@@ -17,29 +17,49 @@
 #include <cmath>
 
 #include "perception/lidar.hpp"
-#include "sim/input_error.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::perception {
 
-namespace {
-
-void require(bool ok, const char* key, const char* rule) {
-  if (!ok) throw sim::InputError("", 0, std::string("invisible_humans.") + key, rule);
+const sim::FieldListOf<InvisibleHumanConfig>& invisibleHumanFields() {
+  using sim::FieldSource;
+  using C = InvisibleHumanConfig;
+  static const sim::FieldListOf<C> list = [] {
+    sim::FieldListOf<C> l("The invisible-human detector (paper section II, Algorithm 1): corners from gaps in the "
+                          "map scan, then from each a disc of a human's size slid along the gap until it is hidden "
+                          "from the robot and clear of the map.");
+    l.angle("front_half_angle_deg", &C::front_half_angle, sim::aboveUpTo(0.0, 180.0)).unitIs("deg")
+        .means("both rays of a corner pair must have |angle| (robot frame) below this")
+        .from(FieldSource::Paper, "\"in front of the robot\", the front half (DESIGN.md); reference code 1.3 rad");
+    l.number("detection_radius", &C::detection_radius, sim::positive()).unitIs("m")
+        .means("the corner (the nearer end point of a pair) must be this close")
+        .from(FieldSource::Paper, "5 m, as the reference code");
+    l.number("gap_threshold", &C::gap_threshold, sim::positive()).unitIs("m")
+        .means("consecutive end points of the map scan farther apart than this form a pair (V1 the nearer, V2 "
+               "the farther)")
+        .from(FieldSource::Paper, "0.5 m, taken as the Euclidean distance (DESIGN.md)");
+    l.boolean("code_gap_test", &C::code_gap_test)
+        .means("the reference code's gap test instead: |dx| >= gap or |dy| >= gap (end points in the sensor "
+               "frame), and more than 0.15 m apart")
+        .from(FieldSource::Paper, "off: the paper's Euclidean distance; on: the reference code's test");
+    l.number("alpha", &C::alpha, sim::positive()).unitIs("m")
+        .means("alpha, the step of P along V1V2")
+        .from(FieldSource::Paper, "0.2 m (section IV), as the reference code");
+    l.number("human_radius", &C::human_radius, sim::positive()).unitIs("m")
+        .means("h_rad, the hidden human's radius").from(FieldSource::Paper, "0.3 m, as the reference code");
+    l.number("epsilon", &C::epsilon, sim::nonNegative()).unitIs("m")
+        .means("eps, the offset on the radius: H sits d = h_rad + eps from V1V2, on the hidden side")
+        .from(FieldSource::Paper, "h_rad / 2; reference code 0 (d = h_rad)");
+    l.number("walk_start", &C::walk_start, sim::nonNegative()).unitIs("m")
+        .means("where P starts, measured from V1 towards V2")
+        .from(FieldSource::Paper, "at V1 (0); reference code h_rad");
+    return l;
+  }();
+  return list;
 }
 
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
-
-}  // namespace
-
 InvisibleHumanDetector::InvisibleHumanDetector(const InvisibleHumanConfig& config) : config_(config) {
-  require(positiveFinite(config.front_half_angle) && config.front_half_angle <= sim::kPi, "front_half_angle",
-          "must be in (0, pi] radians");
-  require(positiveFinite(config.detection_radius), "detection_radius", "must be a positive number");
-  require(positiveFinite(config.gap_threshold), "gap_threshold", "must be a positive number");
-  require(positiveFinite(config.alpha), "alpha", "must be a positive number");
-  require(positiveFinite(config.human_radius), "human_radius", "must be a positive number");
-  require(std::isfinite(config.epsilon) && config.epsilon >= 0.0, "epsilon", "must be a number >= 0");
-  require(std::isfinite(config.walk_start) && config.walk_start >= 0.0, "walk_start", "must be a number >= 0");
+  sim::checkFields(invisibleHumanFields(), config, "invisible_humans.");
 }
 
 bool hiddenInScan(const Scan& scan, const Vec2& p) {

@@ -5,49 +5,41 @@
 // gap until it is both hidden from the robot and clear of the map.
 //
 // Every parameter is in InvisibleHumanConfig with the paper's value as the
-// default; where the reference code differs, its value is an option.
+// default; where the reference code differs, its value is an option. Each
+// field's rule, unit, source and meaning are in invisibleHumanFields().
 
 #include <optional>
 #include <vector>
 
 #include "perception/perception_result.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::perception {
 
 struct InvisibleHumanConfig {
   // Corner detection (section II-A).
-  // rad; both rays of a pair must have |angle| below this. DESIGN.md: the
-  // front half (90 deg); paper: "in front of the robot"; code: 1.3 rad.
-  double front_half_angle = 0.5 * sim::kPi;
-  // m; the corner (the nearer end) must be this close. Paper and code: 5 m.
-  double detection_radius = 5.0;
-  // m; consecutive end points farther apart than this form a pair. Paper:
-  // 0.5 m, taken as the Euclidean distance (DESIGN.md).
-  double gap_threshold = 0.5;
-  // Code option: its test instead, |dx| >= gap or |dy| >= gap (end points in
-  // the sensor frame), and more than 0.15 m apart.
-  bool code_gap_test = false;
+  double front_half_angle = 0.5 * sim::kPi;  // rad
+  double detection_radius = 5.0;             // m
+  double gap_threshold = 0.5;                // m
+  bool code_gap_test = false;                // off: the paper's Euclidean gap
 
-  // Locating a human (section II-B, Algorithm 1).
-  // m; the step of P along V1V2. Paper (section IV): alpha = 0.2; code: 0.2.
-  double alpha = 0.2;
-  // m; h_rad, the human's radius. Paper and code: 0.3.
-  double human_radius = 0.3;
-  // m; the offset on the radius, so that H sits d = h_rad + eps from V1V2.
-  // Paper: h_rad / 2; code: 0 (d = h_rad).
-  double epsilon = 0.15;
-  // m; where P starts, measured from V1 towards V2. Paper: at V1 (0); code:
-  // h_rad.
-  double walk_start = 0.0;
-  // The overlap test is the exact one (distance-field clearance of H at least
-  // h_rad, the whole disc); the paper samples k = 10 points on each side.
+  // Locating a human (section II-B, Algorithm 1). The overlap test is the
+  // exact one (distance-field clearance of H at least h_rad, the whole disc);
+  // the paper samples k = 10 points on each side.
+  double alpha = 0.2;         // m
+  double human_radius = 0.3;  // m
+  double epsilon = 0.15;      // m
+  double walk_start = 0.0;    // m
 };
+
+// The keys of `perception.invisible_humans`.
+const sim::FieldListOf<InvisibleHumanConfig>& invisibleHumanFields();
 
 class InvisibleHumanDetector {
  public:
-  // Throws sim::InputError (key "invisible_humans.<field>") for a config it
-  // cannot use.
+  // Throws sim::ConfigError (field "invisible_humans.<key>") for a config its
+  // field list refuses.
   explicit InvisibleHumanDetector(const InvisibleHumanConfig& config = {});
 
   // The corner pairs of a map scan (angles in the robot frame: the map scan is

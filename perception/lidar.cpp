@@ -7,17 +7,41 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/input_error.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::perception {
 
-namespace {
-
-void require(bool ok, const char* key, const char* rule) {
-  if (!ok) throw sim::InputError("", 0, std::string("lidar.") + key, rule);
+const sim::FieldListOf<LidarConfig>& lidarFields() {
+  using sim::FieldSource;
+  using C = LidarConfig;
+  static const sim::FieldListOf<C> list = [] {
+    sim::FieldListOf<C> l("A simulated 2D lidar: the full scan (walls and humans, with noise and dropout) or the map "
+                          "scan (the static map only, noise-free: the paper's custom laser). Walls come from the "
+                          "exact grid caster, humans are exact ray-circle hits.");
+    l.integer("rays", &C::rays, sim::between(1, 100000))
+        .means("rays spread evenly over the field of view, both ends included (a full circle: n equal steps; "
+               "1: a single ray straight ahead)")
+        .from(FieldSource::Lookout, "the full scan's 721 over 270 deg; the map scan's 1081 (0.25 deg apart) is "
+                                    "the reference code's");
+    l.angle("fov_deg", &C::fov, sim::aboveUpTo(0.0, 360.0)).unitIs("deg")
+        .means("full angle, centred on the sensor's heading")
+        .from(FieldSource::ReferenceCode, "the custom laser's 270 deg; the full scan the same");
+    l.number("range_max", &C::range_max, sim::positive()).unitIs("m")
+        .means("a ray that hits nothing reads this")
+        .from(FieldSource::Lookout, "the full scan's 10 m; the map scan's 7 m is the reference code's");
+    l.pose("mount", &C::mount, true).unitIs("m, m, rad")
+        .means("the sensor's pose in the robot frame")
+        .from(FieldSource::Lookout, "on the base");
+    l.number("range_noise_stddev", &C::range_noise_stddev, sim::nonNegative()).unitIs("m")
+        .means("Gaussian noise on every hit of the full scan (the map scan has none); noisy ranges are clamped "
+               "to [0, range_max]")
+        .from(FieldSource::Lookout, "the full scan's 0.01; the map scan's 0");
+    l.number("dropout_probability", &C::dropout_probability, sim::between(0.0, 1.0))
+        .means("the chance that a ray of the full scan returns nothing (reads range_max)");
+    return l;
+  }();
+  return list;
 }
-
-}  // namespace
 
 LidarConfig mapScanConfig() {
   LidarConfig config;
@@ -31,16 +55,7 @@ LidarConfig mapScanConfig() {
 }
 
 Lidar::Lidar(const LidarConfig& config) : config_(config) {
-  require(config.rays >= 1, "rays", "must be at least 1");
-  require(std::isfinite(config.fov) && config.fov > 0.0 && config.fov <= 2.0 * sim::kPi + 1e-12, "fov",
-          "must be in (0, 2 pi] radians");
-  require(std::isfinite(config.range_max) && config.range_max > 0.0, "range_max", "must be a positive number");
-  require(std::isfinite(config.mount.x) && std::isfinite(config.mount.y) && std::isfinite(config.mount.yaw),
-          "mount", "must be finite");
-  require(std::isfinite(config.range_noise_stddev) && config.range_noise_stddev >= 0.0, "range_noise_stddev",
-          "must be a number >= 0");
-  require(config.dropout_probability >= 0.0 && config.dropout_probability <= 1.0, "dropout_probability",
-          "must be in [0, 1]");
+  sim::checkFields(lidarFields(), config, "lidar.");
 
   // A full circle has no second end: n rays split it into n equal steps.
   full_circle_ = config.fov >= 2.0 * sim::kPi - 1e-9;

@@ -10,19 +10,23 @@
 
 #include "perception/grid_ray_caster.hpp"
 #include "perception/perception_result.hpp"
+#include "sim/field_list.hpp"
 #include "sim/rng.hpp"
 
 namespace lookout::perception {
 
+// Each field's rule, unit, source and meaning are in lidarFields().
 struct LidarConfig {
-  int rays = 721;                          // spread evenly over the field of view, both ends included
-                                           // (721 over 270 deg: 0.375 deg apart, ray 360 straight ahead)
-  double fov = 270.0 * sim::kPi / 180.0;   // rad, full angle, centred on the sensor's heading
-  double range_max = 10.0;                 // m; a ray that hits nothing reads this
-  Pose2 mount;                             // sensor pose in the robot frame
-  double range_noise_stddev = 0.01;        // m, Gaussian noise on every hit
-  double dropout_probability = 0.0;        // chance that a ray returns nothing (reads range_max)
+  int rays = 721;                          // 0.375 deg apart over 270 deg, ray 360 straight ahead
+  double fov = 270.0 * sim::kPi / 180.0;   // rad, full angle
+  double range_max = 10.0;                 // m
+  Pose2 mount;                             // m, m, rad, in the robot frame
+  double range_noise_stddev = 0.01;        // m
+  double dropout_probability = 0.0;        // per ray
 };
+
+// The keys of `robot.sensors.lidar` and `robot.sensors.map_scan`.
+const sim::FieldListOf<LidarConfig>& lidarFields();
 
 // The paper's custom laser (reference code: 1081 rays over 270 degrees, an
 // angle increment of 0.25 degrees, 7 m), noise-free, on the robot's base.
@@ -37,7 +41,8 @@ struct HumanCircle {
 
 class Lidar {
  public:
-  // Throws sim::InputError (key "lidar.<field>") for a config it cannot use.
+  // Throws sim::ConfigError (field "lidar.<key>") for a config its field
+  // list refuses.
   explicit Lidar(const LidarConfig& config);
 
   const LidarConfig& config() const { return config_; }

@@ -7,29 +7,57 @@
 #include <numeric>
 
 #include "perception/lidar.hpp"
-#include "sim/input_error.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::perception {
 
-namespace {
-
-void require(bool ok, const char* key, const char* rule) {
-  if (!ok) throw sim::InputError("", 0, std::string("passage.") + key, rule);
+const sim::FieldListOf<PassageConfig>& passageFields() {
+  using sim::FieldSource;
+  using C = PassageConfig;
+  static const sim::FieldListOf<C> list = [] {
+    sim::FieldListOf<C> l("The passage detector (paper section III-B): two invisible humans that make an isosceles "
+                          "triangle with the robot at the apex mean a door, or a pillar when the map scan's centre "
+                          "ray stops short of the base; one invisible human with a wall at about the same distance "
+                          "on the mirrored side means a wall passage.");
+    l.number("side_tolerance", &C::side_tolerance, sim::nonNegative()).unitIs("m")
+        .means("the triangle's equal sides (robot to each of the two nearest invisible humans) may differ by less "
+               "than this")
+        .from(FieldSource::ReferenceCode, "0.1 m; paper: \"approximately equal\", no value");
+    l.number("min_base", &C::min_base, sim::nonNegative()).unitIs("m")
+        .means("the triangle's base (between the two humans) at least this")
+        .from(FieldSource::Paper, "1.6 m: a 0.3 m human and a 0.5 m robot side by side; reference code: no lower "
+                                  "limit (0)");
+    l.number("max_base", &C::max_base, sim::positive()).unitIs("m")
+        .means("the triangle's base at most this").from(FieldSource::Paper, "3 m; reference code: below 3 m");
+    l.number("min_side", &C::min_side, sim::nonNegative()).unitIs("m")
+        .means("the equal sides at least this").from(FieldSource::Paper, "0.8 m; reference code: no lower limit (0)");
+    l.number("max_side", &C::max_side, sim::positive()).unitIs("m")
+        .means("the equal sides at most this")
+        .from(FieldSource::Paper, "2 m; reference code: the nearer human within 2 m");
+    l.boolean("code_door_test", &C::code_door_test)
+        .means("door or pillar by the reference code's test: a door when the map scan's centre ray is longer than "
+               "door_centre_range; off: the paper's, a pillar when the centre ray is shorter than the triangle's "
+               "perpendicular bisector (apex to base midpoint)")
+        .from(FieldSource::Paper, "off: the paper's test; on: the reference code's");
+    l.number("door_centre_range", &C::door_centre_range, sim::nonNegative()).unitIs("m")
+        .means("with code_door_test: a door when the centre ray is longer than this")
+        .from(FieldSource::ReferenceCode, "1.33 m");
+    l.number("wall_range_tolerance", &C::wall_range_tolerance, sim::nonNegative()).unitIs("m")
+        .means("wall passage: the mirrored ray's range and the invisible human's distance differ by less than this")
+        .from(FieldSource::Paper, "1 m, as the reference code");
+    l.number("wall_max_distance", &C::wall_max_distance, sim::upToInfinity(0.0)).unitIs("m")
+        .means("wall passage: only an invisible human this close counts; .inf: no limit (set it, to max_side say, "
+               "to keep wall passages near the robot)")
+        .from(FieldSource::Paper, "no limit");
+    l.relation("min_base", "must not exceed max_base", [](const C& c) { return c.min_base <= c.max_base; });
+    l.relation("min_side", "must not exceed max_side", [](const C& c) { return c.min_side <= c.max_side; });
+    return l;
+  }();
+  return list;
 }
 
-bool nonNegative(double v) { return !std::isnan(v) && v >= 0.0; }
-
-}  // namespace
-
 PassageDetector::PassageDetector(const PassageConfig& config) : config_(config) {
-  require(nonNegative(config.side_tolerance), "side_tolerance", "must be a number >= 0");
-  require(nonNegative(config.min_base) && config.max_base >= config.min_base, "min_base",
-          "must be >= 0 and at most max_base");
-  require(nonNegative(config.min_side) && config.max_side >= config.min_side, "min_side",
-          "must be >= 0 and at most max_side");
-  require(nonNegative(config.door_centre_range), "door_centre_range", "must be a number >= 0");
-  require(nonNegative(config.wall_range_tolerance), "wall_range_tolerance", "must be a number >= 0");
-  require(nonNegative(config.wall_max_distance), "wall_max_distance", "must be a number >= 0");
+  sim::checkFields(passageFields(), config, "passages.");
 }
 
 Passage PassageDetector::detect(const PerceptionResult& result) const {

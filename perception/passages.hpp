@@ -9,40 +9,34 @@
 #include <limits>
 
 #include "perception/perception_result.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::perception {
 
+// The isosceles triangle: robot at the apex, the two nearest invisible
+// humans at the base ends. Each field's rule, unit, source and meaning are
+// in passageFields().
 struct PassageConfig {
-  // The isosceles triangle: robot at the apex, the two nearest invisible
-  // humans at the base ends.
-  // m; the equal sides may differ by less than this. Paper: "approximately
-  // equal", no value; code: 0.1 m.
-  double side_tolerance = 0.1;
-  // m; the base. Paper: 1.6 m (a 0.3 m human and a 0.5 m robot side by side)
-  // to 3 m; code: below 3 m only (set min_base = 0).
-  double min_base = 1.6;
-  double max_base = 3.0;
-  // m; the equal sides. Paper: 0.8 m to 2 m; code: the nearer human within
-  // 2 m only (set min_side = 0).
-  double min_side = 0.8;
-  double max_side = 2.0;
-  // Door or pillar. Paper: a pillar when the map scan's centre ray is shorter
-  // than the perpendicular bisector of the base (apex to base midpoint).
-  // Code option: a door when the centre ray is longer than door_centre_range.
-  bool code_door_test = false;
-  double door_centre_range = 1.33;  // m, code value
+  double side_tolerance = 0.1;      // m
+  double min_base = 1.6;            // m
+  double max_base = 3.0;            // m
+  double min_side = 0.8;            // m
+  double max_side = 2.0;            // m
+  bool code_door_test = false;      // off: the paper's door-or-pillar test
+  double door_centre_range = 1.33;  // m
 
-  // Wall passage. Paper (and code): the mirrored ray's range and the
-  // invisible human's distance differ by less than 1 m.
-  double wall_range_tolerance = 1.0;
-  // m; only an invisible human this close counts. Paper: no limit (infinity);
-  // set it (to max_side, say) to keep wall passages near the robot.
-  double wall_max_distance = std::numeric_limits<double>::infinity();
+  // Wall passage.
+  double wall_range_tolerance = 1.0;                                   // m
+  double wall_max_distance = std::numeric_limits<double>::infinity();  // m, infinity: no limit
 };
+
+// The keys of `perception.passages`.
+const sim::FieldListOf<PassageConfig>& passageFields();
 
 class PassageDetector {
  public:
-  // Throws sim::InputError (key "passage.<field>") for a config it cannot use.
+  // Throws sim::ConfigError (field "passages.<key>") for a config its field
+  // list refuses.
   explicit PassageDetector(const PassageConfig& config = {});
 
   // From result.invisible_humans, result.corners and result.map_scan (taken

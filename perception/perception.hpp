@@ -14,6 +14,7 @@
 #include "perception/passages.hpp"
 #include "perception/perception_result.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/field_list.hpp"
 #include "sim/rng.hpp"
 
 namespace lookout::perception {
@@ -24,8 +25,14 @@ struct PerceptionConfig {
   TrackerConfig tracker;
   InvisibleHumanConfig invisible;
   PassageConfig passage;
-  bool enable_invisible = true;           // off: no corners, invisible humans or passages
+  bool enable_invisible = true;
 };
+
+// The keys of `robot.sensors`: the blocks lidar and map_scan.
+const sim::FieldListOf<PerceptionConfig>& sensorFields();
+// The keys of `perception:`: enable_invisible and the blocks tracker,
+// invisible_humans and passages.
+const sim::FieldListOf<PerceptionConfig>& perceptionFields();
 
 // The map scan and both detectors at one robot pose.
 PerceptionResult detectStatic(const Lidar& map_lidar, const GridRayCaster& map, const sim::DistanceField& field,
@@ -35,7 +42,9 @@ PerceptionResult detectStatic(const Lidar& map_lidar, const GridRayCaster& map, 
 class Perception {
  public:
   // Builds the grid caster from field.grid(); `field` must outlive this
-  // object. Throws sim::InputError for a config it cannot use.
+  // object. Throws sim::ConfigError for a config the field lists refuse,
+  // its field named as in sensorFields() or perceptionFields()
+  // ("map_scan.rays", "tracker.min_beams").
   Perception(const PerceptionConfig& config, const sim::DistanceField& field);
 
   // One control step at `time` (s) with the robot at `robot` and the humans

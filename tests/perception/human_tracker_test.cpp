@@ -8,7 +8,6 @@
 
 #include <cmath>
 
-#include "sim/input_error.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {
@@ -133,12 +132,48 @@ TEST(HumanTrackerTest, NeedsMinBeamsRaysOnTheHuman) {
 }
 
 TEST(HumanTrackerTest, RejectsConfigsItCannotUse) {
+  auto refused = [](const TrackerConfig& config) { return test_worlds::refusedField<HumanTracker>(config); };
+  EXPECT_EQ(refused(TrackerConfig{}), "");
   TrackerConfig config;
   config.min_beams = 0;
-  EXPECT_THROW(HumanTracker{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "tracker.min_beams");
   config = TrackerConfig{};
   config.prediction_dt = 0.0;
-  EXPECT_THROW(HumanTracker{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "tracker.prediction_dt");
+  config = TrackerConfig{};
+  config.velocity_smoothing = 0.0;  // the estimate would never move from the first difference
+  EXPECT_EQ(refused(config), "tracker.velocity_smoothing");
+  config.velocity_smoothing = 1.0;
+  EXPECT_EQ(refused(config), "");
+  config = TrackerConfig{};
+  config.position_noise_stddev = -1.0;
+  EXPECT_EQ(refused(config), "tracker.position_noise_stddev");
+  // Zero is a use: forget a human as soon as it is out of sight, predict only its current pose.
+  config = TrackerConfig{};
+  config.forget_time = 0.0;
+  config.prediction_horizon = 0.0;
+  EXPECT_EQ(refused(config), "");
+}
+
+TEST(HumanTrackerTest, ZeroForgetTimeAndHorizonReportOnlyWhatIsInSight) {
+  const GridRayCaster map(test_worlds::walledGrid(10.0, 10.0));
+  LidarConfig lidar_config;
+  lidar_config.range_noise_stddev = 0.0;
+  const Lidar lidar(lidar_config);
+  TrackerConfig config;
+  config.forget_time = 0.0;
+  config.prediction_horizon = 0.0;
+  HumanTracker tracker(config);
+  sim::Rng rng(1);
+  const Pose2 robot{2.0, 5.0, 0.0};
+  const std::vector<HumanCircle> seen = {{Vec2(5.0, 5.0), 0.3, 7}};
+  auto tracks = tracker.update(0.0, lidar.fullScan(map, robot, seen, rng), seen, rng);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].prediction.size(), 1u);  // the current pose only
+  // Out of sight (behind the robot, outside 270 deg) one step later: dropped at once.
+  const std::vector<HumanCircle> behind = {{Vec2(0.5, 5.0), 0.3, 7}};
+  tracks = tracker.update(kDt, lidar.fullScan(map, robot, behind, rng), behind, rng);
+  EXPECT_TRUE(tracks.empty());
 }
 
 }  // namespace

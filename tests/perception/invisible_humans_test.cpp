@@ -9,7 +9,6 @@
 #include <cmath>
 
 #include "perception/lidar.hpp"
-#include "sim/input_error.hpp"
 #include "sim/ros_map.hpp"
 #include "test_worlds.hpp"
 
@@ -160,12 +159,27 @@ TEST(InvisibleHumansTest, GapsAreEuclideanByDefaultAndPerAxisInTheCodesTest) {
 }
 
 TEST(InvisibleHumansTest, RejectsConfigsItCannotUse) {
+  auto refused = [](const InvisibleHumanConfig& config) {
+    return test_worlds::refusedField<InvisibleHumanDetector>(config);
+  };
+  EXPECT_EQ(refused(InvisibleHumanConfig{}), "");
   InvisibleHumanConfig config;
   config.alpha = 0.0;
-  EXPECT_THROW(InvisibleHumanDetector{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "invisible_humans.alpha");
   config = InvisibleHumanConfig{};
   config.human_radius = -0.3;
-  EXPECT_THROW(InvisibleHumanDetector{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "invisible_humans.human_radius");
+  config = InvisibleHumanConfig{};
+  config.front_half_angle = 1.01 * sim::kPi;  // more than the whole half circle
+  EXPECT_EQ(refused(config), "invisible_humans.front_half_angle_deg");
+  config.front_half_angle = 1.3;  // the reference code's
+  EXPECT_EQ(refused(config), "");
+  config = InvisibleHumanConfig{};
+  config.epsilon = 0.0;  // the reference code's d = h_rad
+  config.walk_start = config.human_radius;
+  EXPECT_EQ(refused(config), "");
+  config.walk_start = -0.1;
+  EXPECT_EQ(refused(config), "invisible_humans.walk_start");
 }
 
 TEST(InvisibleHumansTest, OnSharedMapsEveryHumanIsHiddenAndClearOfTheMap) {

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/input_error.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {
@@ -185,15 +184,39 @@ TEST(LidarTest, NearestRayAndBearing) {
 }
 
 TEST(LidarTest, RejectsConfigsItCannotUse) {
+  // The lidar's field list is its validator: the field and its rule.
+  auto refused = [](const LidarConfig& config) { return test_worlds::refusedField<Lidar>(config); };
+  EXPECT_EQ(refused(LidarConfig{}), "");
+  EXPECT_EQ(refused(mapScanConfig()), "");
   LidarConfig config;
   config.rays = 0;
-  EXPECT_THROW(Lidar{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "lidar.rays");
+  config.rays = 1;  // a single ray straight ahead is a layout the lidar handles
+  EXPECT_EQ(refused(config), "");
+  config.rays = 100001;
+  EXPECT_EQ(refused(config), "lidar.rays");
   config = LidarConfig{};
   config.dropout_probability = 1.5;
-  EXPECT_THROW(Lidar{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "lidar.dropout_probability");
   config = LidarConfig{};
   config.range_max = std::nan("");
-  EXPECT_THROW(Lidar{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "lidar.range_max");
+  config = LidarConfig{};
+  config.fov = 2.0 * sim::kPi;  // a full circle, from radians: within the rule's (0, 360] degrees
+  EXPECT_EQ(refused(config), "");
+  config.fov = 2.1 * sim::kPi;
+  EXPECT_EQ(refused(config), "lidar.fov_deg");
+  config = LidarConfig{};
+  config.mount.yaw = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refused(config), "lidar.mount");
+  try {
+    config = LidarConfig{};
+    config.range_noise_stddev = -0.01;
+    Lidar lidar(config);
+    FAIL() << "no error";
+  } catch (const sim::ConfigError& e) {
+    EXPECT_EQ(e.rule(), "must not be negative, got -0.01");
+  }
 }
 
 }  // namespace

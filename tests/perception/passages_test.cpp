@@ -9,7 +9,6 @@
 
 #include "perception/invisible_humans.hpp"
 #include "perception/lidar.hpp"
-#include "sim/input_error.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {
@@ -176,9 +175,33 @@ TEST(PassagesTest, WallPassageNeedsAWallAtAboutTheHumansDistance) {
 }
 
 TEST(PassagesTest, RejectsConfigsItCannotUse) {
+  auto refused = [](const PassageConfig& config) { return test_worlds::refusedField<PassageDetector>(config); };
+  EXPECT_EQ(refused(PassageConfig{}), "");  // wall_max_distance infinity: no limit
   PassageConfig config;
   config.min_base = 4.0;  // above max_base
-  EXPECT_THROW(PassageDetector{config}, sim::InputError);
+  EXPECT_EQ(refused(config), "passages.min_base");
+  config = PassageConfig{};
+  config.min_side = 2.5;  // above max_side
+  EXPECT_EQ(refused(config), "passages.min_side");
+  config = PassageConfig{};
+  config.wall_max_distance = 0.0;  // would rule out every wall passage: switch them off another way
+  EXPECT_EQ(refused(config), "passages.wall_max_distance");
+  config = PassageConfig{};
+  config.side_tolerance = std::nan("");
+  EXPECT_EQ(refused(config), "passages.side_tolerance");
+  config = PassageConfig{};
+  config.code_door_test = true;
+  config.door_centre_range = 0.0;  // every centre ray that reaches past the sensor means a door
+  EXPECT_EQ(refused(config), "");
+  try {
+    config = PassageConfig{};
+    config.min_base = 4.0;
+    PassageDetector detector(config);
+    FAIL() << "no error";
+  } catch (const sim::ConfigError& e) {
+    EXPECT_EQ(e.rule(), "must not exceed max_base");
+    EXPECT_STREQ(e.what(), "passages.min_base: must not exceed max_base");
+  }
 }
 
 }  // namespace

@@ -85,5 +85,30 @@ TEST(PerceptionTest, InvisibleHumansCanBeSwitchedOff) {
   EXPECT_EQ(r.passage.kind, PassageKind::None);
 }
 
+TEST(PerceptionTest, RefusesAConfigNamingTheBlock) {
+  const sim::DistanceField field(corridor());
+  auto refused = [&](const PerceptionConfig& config) -> std::string {
+    try {
+      const Perception perception(config, field);
+    } catch (const sim::ConfigError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  EXPECT_EQ(refused(PerceptionConfig{}), "");
+  PerceptionConfig config;
+  config.map_scan.rays = 0;
+  EXPECT_EQ(refused(config), "map_scan.rays");
+  config = PerceptionConfig{};
+  config.lidar.range_max = -1.0;
+  EXPECT_EQ(refused(config), "lidar.range_max");
+  config = PerceptionConfig{};
+  config.passage.max_side = 0.5;  // below min_side
+  EXPECT_EQ(refused(config), "passages.min_side");
+  config = PerceptionConfig{};
+  config.invisible.gap_threshold = 0.0;
+  EXPECT_EQ(refused(config), "invisible_humans.gap_threshold");
+}
+
 }  // namespace
 }  // namespace lookout::perception

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/config_error.hpp"
 #include "sim/occupancy_grid.hpp"
 
 namespace lookout::perception::test_worlds {
@@ -20,5 +21,17 @@ void fillRect(sim::OccupancyGrid& grid, double x0, double y0, double x1, double 
 
 // The four shared floor-plan maps (../shared/maps/*.yaml) that exist.
 std::vector<std::string> sharedMapPaths();
+
+// The field of the sim::ConfigError that building a Detector from `config`
+// throws ("lidar.rays"), "" when it accepts the config.
+template <class Detector, class Config>
+std::string refusedField(const Config& config) {
+  try {
+    const Detector built(config);
+  } catch (const sim::ConfigError& e) {
+    return e.field();
+  }
+  return "";
+}
 
 }  // namespace lookout::perception::test_worlds
