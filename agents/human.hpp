@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/field_list.hpp"
 #include "sim/geometry.hpp"
 
 namespace lookout::agents {
@@ -31,23 +32,24 @@ struct StartTrigger {
 };
 
 // Helbing and Molnar's social force model; defaults from Helbing and Molnar
-// (1995) and Moussaid et al. (2009), scaled for 0.3 m discs.
+// (1995) and Moussaid et al. (2009), scaled for 0.3 m discs. Each field's
+// rule, unit, source and meaning are in socialForceFields().
 struct SocialForceParams {
-  double relaxation_time = 0.5;  // s, tau: how fast the desired velocity is reached
-  double human_strength = 2.1;   // m/s^2, A for other humans
-  double human_range = 0.3;      // m, B for other humans
-  double robot_strength = 3.0;   // m/s^2, A for the robot (only once seen)
-  double robot_range = 0.4;      // m, B for the robot
-  double wall_strength = 25.0;   // m/s^2, A for walls: Helbing et al. (2000), 2000 N / 80 kg
-  double wall_range = 0.08;      // m, B for walls, same source: short, so that two humans
-                                 // still pass each other in a 2 m corridor
-  double anisotropy = 0.5;       // lambda: weight of forces from behind
-  double step_time = 1.0;        // s, Delta t of Helbing and Molnar's elliptical potential, here
-                                 // on the relative velocity (Johansson et al. 2007); 0 = circular
-  double evasion = 0.5;          // sideways share of a disc's repulsion, to pass it on the right:
-                                 // breaks the head-on standstill of the pure model (not in HM95)
-  double max_speed_factor = 1.3; // speed never exceeds this times the preferred speed
+  double relaxation_time = 0.5;   // s, tau
+  double human_strength = 2.1;    // m/s^2, A for other humans
+  double human_range = 0.3;       // m, B for other humans
+  double robot_strength = 3.0;    // m/s^2, A for the robot
+  double robot_range = 0.4;       // m, B for the robot
+  double wall_strength = 25.0;    // m/s^2, A for walls
+  double wall_range = 0.08;       // m, B for walls
+  double anisotropy = 0.5;        // lambda, in [0, 1]
+  double step_time = 1.0;         // s, Delta t
+  double evasion = 0.5;           // sideways share of a disc's repulsion
+  double max_speed_factor = 1.3;  // times the preferred speed
 };
+
+// The social-force keys (written flat in a human's `reaction:` block).
+const sim::FieldListOf<SocialForceParams>& socialForceFields();
 
 // How a human follows its route.
 struct RouteParams {
@@ -57,6 +59,8 @@ struct RouteParams {
   double stop_deceleration = 1.0;  // m/s^2, braking before a waypoint where the human stops
 };
 
+// The scalar fields and the reaction are in humanFields() with their rules,
+// units and meanings; the route and the trigger are read by hand.
 struct HumanConfig {
   std::string name;
   Vec2 start = Vec2::Zero();
@@ -65,11 +69,18 @@ struct HumanConfig {
   std::vector<Waypoint> route;   // walked in order after the start
   bool loop = false;             // after the last waypoint, back to the first
   StartTrigger trigger;
-  double field_of_view = sim::kPi;  // rad, full angle; the robot is seen inside it
+  double field_of_view = sim::kPi;  // rad, full angle
   double sight_range = 20.0;        // m
   SocialForceParams social;
   RouteParams route_params;
 };
+
+// The keys of `reaction:`: field_of_view_deg, sight_range and the social
+// force's keys, flat.
+const sim::FieldListOf<HumanConfig>& humanReactionFields();
+// The keys of one `humans:` item that the list describes: name, start,
+// radius, speed, loop and the reaction block (not route or trigger).
+const sim::FieldListOf<HumanConfig>& humanFields();
 
 struct HumanState {
   Vec2 position = Vec2::Zero();

@@ -1,10 +1,12 @@
-// Checks of a human's configuration; each broken rule names its key.
+// Checks of a human's configuration; each broken rule names its key. The
+// keys humanFields() declares are checked by its rules, the rest by hand.
 
 #include "agents/human_checks.hpp"
 
 #include <cmath>
 #include <string>
 
+#include "sim/field_checks.hpp"
 #include "sim/input_error.hpp"
 
 namespace lookout::agents {
@@ -14,6 +16,8 @@ namespace {
 class Checker {
  public:
   explicit Checker(int index) : prefix_("humans[" + std::to_string(index) + "].") {}
+
+  const std::string& prefix() const { return prefix_; }
 
   void require(bool ok, const std::string& key, const std::string& rule) const {
     if (!ok) throw sim::InputError("", 0, prefix_ + key, rule);
@@ -44,28 +48,11 @@ class Checker {
 
 void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& field) {
   const Checker c(index);
-  c.positive(human.radius, "radius");
-  c.nonNegative(human.preferred_speed, "speed");
-  c.finite(human.start, "start");
-  c.require(std::isfinite(human.field_of_view) && human.field_of_view > 0.0 &&
-                human.field_of_view <= 2.0 * sim::kPi + 1e-12,
-            "reaction.field_of_view", "must lie in (0, 360] degrees");
-  c.positive(human.sight_range, "reaction.sight_range");
+  // The keys the field list declares (the reaction and its social force too).
+  sim::checkFields(humanFields(), human, c.prefix());
 
-  const SocialForceParams& s = human.social;
-  c.positive(s.relaxation_time, "reaction.relaxation_time");
-  c.nonNegative(s.human_strength, "reaction.human_strength");
-  c.positive(s.human_range, "reaction.human_range");
-  c.nonNegative(s.robot_strength, "reaction.robot_strength");
-  c.positive(s.robot_range, "reaction.robot_range");
-  c.nonNegative(s.wall_strength, "reaction.wall_strength");
-  c.positive(s.wall_range, "reaction.wall_range");
-  c.require(std::isfinite(s.anisotropy) && s.anisotropy >= 0.0 && s.anisotropy <= 1.0,
-            "reaction.anisotropy", "must lie in [0, 1]");
-  c.positive(s.max_speed_factor, "reaction.max_speed_factor");
-  c.nonNegative(s.step_time, "reaction.step_time");
-  c.nonNegative(s.evasion, "reaction.evasion");
-
+  // What the list does not declare: the route's following, the trigger, the
+  // waypoints, and where the disc stands on the map.
   const RouteParams& r = human.route_params;
   c.positive(r.arrival_radius, "route_params.arrival_radius");
   c.nonNegative(r.pass_radius, "route_params.pass_radius");
@@ -73,7 +60,8 @@ void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& f
 
   const StartTrigger& t = human.trigger;
   c.nonNegative(t.time_s, "trigger.at_time");
-  c.nonNegative(t.distance_m, "trigger.robot_within");
+  // Positive as the reader has it: the robot's centre cannot reach the human's.
+  c.positive(t.distance_m, "trigger.robot_within");
   c.finite(t.line.a, "trigger.robot_crosses");
   c.finite(t.line.b, "trigger.robot_crosses");
 

@@ -1,5 +1,8 @@
 // The `humans:` list: each human's body, route, start trigger and reaction.
+// The body and the reaction are read from agents::humanFields(); the route
+// and the trigger by hand.
 
+#include "scenarios/field_yaml.hpp"
 #include "scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
@@ -39,26 +42,6 @@ void readTrigger(const YAML::Node& node, const std::string& file, const std::str
   f.finish();
 }
 
-void readReaction(const YAML::Node& node, const std::string& file, const std::string& key,
-                  agents::HumanConfig& human) {
-  FieldReader f(node, file, key);
-  f.angleDegrees("field_of_view_deg", human.field_of_view, 1.0, 360.0);
-  f.positive("sight_range", human.sight_range);
-  agents::SocialForceParams& s = human.social;
-  f.positive("relaxation_time", s.relaxation_time);
-  f.nonNegative("human_strength", s.human_strength);
-  f.positive("human_range", s.human_range);
-  f.nonNegative("robot_strength", s.robot_strength);
-  f.positive("robot_range", s.robot_range);
-  f.nonNegative("wall_strength", s.wall_strength);
-  f.positive("wall_range", s.wall_range);
-  f.number("anisotropy", s.anisotropy, 0.0, 1.0);
-  f.number("max_speed_factor", s.max_speed_factor, 1.0, 3.0);
-  f.nonNegative("step_time", s.step_time);
-  f.nonNegative("evasion", s.evasion);
-  f.finish();
-}
-
 void readRoute(const YAML::Node& node, const std::string& file, const std::string& key,
                agents::HumanConfig& human, std::vector<int>& lines) {
   if (!node.IsSequence()) throw sim::InputError(file, lineOf(node), key, "expected a list of waypoints");
@@ -90,17 +73,14 @@ void readHumans(const YAML::Node& node, const std::string& file, Scenario& scena
     FieldReader f(node[i], file, key);
     agents::HumanConfig human;
     human.name = "h" + std::to_string(i);
-    f.text("name", human.name);
     f.require("start");
-    f.point("start", human.start);
-    f.number("radius", human.radius, 0.05, 2.0);
-    f.number("speed", human.preferred_speed, 0.0, 5.0);
+    // name, start, radius, speed, loop and the reaction block.
+    readFields(f, agents::humanFields(), human);
     std::vector<int> route_lines;
     if (f.has("route")) readRoute(f.node("route"), file, key + ".route", human, route_lines);
-    f.boolean("loop", human.loop);
     if (f.has("trigger")) readTrigger(f.node("trigger"), file, key + ".trigger", human.trigger);
-    if (f.has("reaction")) readReaction(f.node("reaction"), file, key + ".reaction", human);
     f.finish();
+    checkRelations(f, agents::humanFields(), human);
     if (human.loop && human.route.size() < 2) f.fail("loop", "a looping route needs at least 2 waypoints");
     for (const auto& other : scenario.humans) {
       if (other.name == human.name) f.fail("name", "two humans are named '" + human.name + "'");

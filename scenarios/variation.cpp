@@ -54,9 +54,11 @@ void varyHuman(Scenario& scenario, agents::HumanConfig& human, const sim::Distan
   const HumanVariation& v = scenario.variation.humans;
   human.start = clearPointInDisc(rng, human.start, v.start_radius, human.radius, field, scenario,
                                  "human '" + human.name + "'");
-  // A person who stands still in the file stays still.
+  // A person who stands still in the file stays still; the others stay
+  // within the speed rule of the human's field list (at most 5 m/s).
   if (human.preferred_speed > 0.0) {
-    human.preferred_speed = std::max(0.1, human.preferred_speed + around(rng, v.speed));
+    const double max_speed = agents::humanFields().find("speed")->range.max;
+    human.preferred_speed = std::clamp(human.preferred_speed + around(rng, v.speed), 0.1, max_speed);
   }
   agents::StartTrigger& trigger = human.trigger;
   const double distance = around(rng, v.trigger_distance);

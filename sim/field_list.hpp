@@ -207,6 +207,46 @@ class FieldListOf : public FieldList {
     spec.block = &list;
     return spec;
   }
+  // A block whose fields are members of T itself: a file's sub-block that
+  // groups some of the struct's own fields (`humans[i].reaction`).
+  FieldSpec& block(const std::string& key, const FieldListOf<T>& list) {
+    FieldSpec spec;
+    spec.key = key;
+    spec.kind = FieldKind::Block;
+    spec.block = &list;
+    spec.at = [](void* owner) { return owner; };
+    fields_.push_back(std::move(spec));
+    return fields_.back();
+  }
+
+  // Every field and relation of the nested struct's list, written flat in
+  // this struct's block and reached through `m` (the social-force keys sit
+  // directly in `reaction:` beside the human's own field of view).
+  template <class S>
+  void fieldsOf(S T::*m, const FieldListOf<S>& list) {
+    auto inner = [m](void* owner) -> void* { return &(static_cast<T*>(owner)->*m); };
+    auto inner_const = [m](const void* owner) -> const void* { return &(static_cast<const T*>(owner)->*m); };
+    for (const FieldSpec& nested : list.fields()) {
+      FieldSpec spec = nested;
+      spec.at = [inner, at = nested.at](void* owner) { return at(inner(owner)); };
+      if (nested.choice_name) {
+        spec.choice_name = [inner_const, name = nested.choice_name](const void* owner) {
+          return name(inner_const(owner));
+        };
+      }
+      if (nested.set_choice) {
+        spec.set_choice = [inner, set = nested.set_choice](void* owner, const std::string& name) {
+          return set(inner(owner), name);
+        };
+      }
+      fields_.push_back(std::move(spec));
+    }
+    for (const FieldRelation& nested : list.relations()) {
+      relations_.push_back({nested.key, nested.rule, [inner_const, holds = nested.holds](const void* owner) {
+                              return holds(inner_const(owner));
+                            }});
+    }
+  }
 
   void relation(const std::string& key, const std::string& rule, std::function<bool(const T&)> holds) {
     relations_.push_back({key, rule, [holds](const void* owner) { return holds(*static_cast<const T*>(owner)); }});

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "scenario_file_fixture.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/field_text.hpp"
 #include "sim/input_error.hpp"
 
 namespace lookout::scenarios {
@@ -217,6 +220,108 @@ TEST(ScenarioLoader, BandRulesAcrossKeysPointAtTheKeysLine) {
   EXPECT_EQ(a.line(), 23);
   EXPECT_EQ(a.key(), "planner.teb.optimizer.algorithm");
   EXPECT_NE(a.rule().find("unknown 'newton' (known: lbfgs,"), std::string::npos) << a.rule();
+}
+
+TEST(ScenarioLoader, PerceptionValuesAreRefusedAtTheirLine) {
+  // The sensors and perception blocks are read from the perception layer's
+  // field lists: the file, the line and the dotted key, the list's rule.
+  TempDir dir;
+  auto e = loadError(dir, edited("  goal: [3.2, 1.5]\n", "  goal: [3.2, 1.5]\n  sensors:\n    lidar: {rays: 0}\n"));
+  EXPECT_EQ(e.line(), 13);
+  EXPECT_EQ(e.key(), "robot.sensors.lidar.rays");
+  EXPECT_EQ(e.rule(), "must be between 1 and 100000, got 0");
+  e = loadError(dir, edited("  goal: [3.2, 1.5]\n",
+                            "  goal: [3.2, 1.5]\n  sensors:\n    map_scan:\n      fov_deg: 400\n"));
+  EXPECT_EQ(e.line(), 14);
+  EXPECT_EQ(e.key(), "robot.sensors.map_scan.fov_deg");
+  EXPECT_EQ(e.rule(), "must be in (0, 360], got 400");
+  e = loadError(dir, validScenario() + "perception:\n  tracker:\n    velocity_smoothing: 0\n");
+  EXPECT_EQ(e.line(), 18);  // the file has 15 lines, then perception: and tracker:
+  EXPECT_EQ(e.key(), "perception.tracker.velocity_smoothing");
+  EXPECT_EQ(e.rule(), "must be in (0, 1], got 0");
+  // A rule between two keys, at the line of the key that sets it.
+  e = loadError(dir, validScenario() + "perception:\n  passages:\n    max_base: 2.5\n    min_base: 2.6\n");
+  EXPECT_EQ(e.line(), 19);
+  EXPECT_EQ(e.key(), "perception.passages.min_base");
+  EXPECT_EQ(e.rule(), "must not exceed max_base");
+  e = loadError(dir, validScenario() + "perception:\n  invisible_humans: {front_half_angel_deg: 80}\n");
+  EXPECT_EQ(e.line(), 17);
+  EXPECT_EQ(e.key(), "perception.invisible_humans.front_half_angel_deg");
+  EXPECT_NE(e.rule().find("unknown key"), std::string::npos);
+
+  // .inf is the default of wall_max_distance (no limit), so a file may write it.
+  const Scenario s = loadScenario(dir.write("inf.yaml", validScenario() +
+                                                            "perception:\n"
+                                                            "  passages: {wall_max_distance: .inf}\n"
+                                                            "  tracker: {forget_time: 0}\n"));
+  EXPECT_TRUE(std::isinf(s.robot.perception.passage.wall_max_distance));
+  EXPECT_EQ(s.robot.perception.tracker.forget_time, 0.0);
+  e = loadError(dir, validScenario() + "perception:\n  passages: {wall_max_distance: 0}\n");
+  EXPECT_EQ(e.key(), "perception.passages.wall_max_distance");
+  EXPECT_EQ(e.rule(), "must be in (0, inf], got 0");
+}
+
+TEST(ScenarioLoader, ReactionValuesAreRefusedAtTheirLine) {
+  // reaction: holds the human's field of view and sight range and, flat
+  // beside them, the social force's keys: one field list for both.
+  TempDir dir;
+  const std::string route = "    route: [[2.0, 2.4]]\n";
+  auto e = loadError(dir, edited(route, route + "    reaction:\n      sight_range: 8\n      anisotropy: 1.5\n"));
+  EXPECT_EQ(e.line(), 18);
+  EXPECT_EQ(e.key(), "humans[0].reaction.anisotropy");
+  EXPECT_EQ(e.rule(), "must be between 0 and 1, got 1.5");
+  e = loadError(dir, edited(route, route + "    reaction: {field_of_view_deg: 0}\n"));
+  EXPECT_EQ(e.line(), 16);
+  EXPECT_EQ(e.key(), "humans[0].reaction.field_of_view_deg");
+  EXPECT_EQ(e.rule(), "must be in (0, 360], got 0");
+  e = loadError(dir, edited(route, route + "    reaction: {max_speed_factor: 0.9}\n"));
+  EXPECT_EQ(e.key(), "humans[0].reaction.max_speed_factor");
+  e = loadError(dir, edited(route, route + "    reaction: {wall_strenght: 20}\n"));
+  EXPECT_EQ(e.key(), "humans[0].reaction.wall_strenght");
+  EXPECT_NE(e.rule().find("unknown key"), std::string::npos);
+  e = loadError(dir, edited(route, route + "    speed: 5.5\n"));
+  EXPECT_EQ(e.line(), 16);
+  EXPECT_EQ(e.key(), "humans[0].speed");
+
+  const Scenario s = loadScenario(dir.write(
+      "reaction.yaml",
+      edited(route, route + "    loop: false\n"
+                            "    reaction: {field_of_view_deg: 90, step_time: 0, wall_range: 0.1}\n")));
+  const agents::HumanConfig& h = s.humans[0];
+  EXPECT_DOUBLE_EQ(h.field_of_view, 0.5 * sim::kPi);
+  EXPECT_EQ(h.social.step_time, 0.0);
+  EXPECT_EQ(h.social.wall_range, 0.1);
+  EXPECT_EQ(h.social.human_range, agents::SocialForceParams{}.human_range);  // untouched
+  EXPECT_EQ(h.sight_range, 20.0);
+}
+
+TEST(ScenarioLoader, PrintedPerceptionAndHumanDefaultsReadBack) {
+  // What the lists' YAML writer prints for the defaults (infinity as .inf,
+  // angles in degrees) reads back to the same values.
+  const perception::PerceptionConfig p;
+  const agents::HumanConfig h;
+  const std::string route = "    route: [[2.0, 2.4]]\n";
+  std::string text = edited("  goal: [3.2, 1.5]\n", "  goal: [3.2, 1.5]\n  sensors:\n" +
+                                                      sim::writeFieldsYaml(perception::sensorFields(), &p, 4));
+  text.replace(text.find(route), route.size(),
+               route + "    reaction:\n" + sim::writeFieldsYaml(agents::humanReactionFields(), &h, 6));
+  text += "perception:\n" + sim::writeFieldsYaml(perception::perceptionFields(), &p, 2);
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("printed.yaml", text));
+  const perception::PerceptionConfig& q = s.robot.perception;
+  EXPECT_EQ(q.lidar.rays, p.lidar.rays);
+  EXPECT_DOUBLE_EQ(q.lidar.fov, p.lidar.fov);
+  EXPECT_EQ(q.map_scan.rays, 1081);
+  EXPECT_EQ(q.map_scan.range_max, 7.0);
+  EXPECT_EQ(q.tracker.velocity_smoothing, p.tracker.velocity_smoothing);
+  EXPECT_DOUBLE_EQ(q.invisible.front_half_angle, p.invisible.front_half_angle);
+  EXPECT_EQ(q.invisible.epsilon, p.invisible.epsilon);
+  EXPECT_TRUE(std::isinf(q.passage.wall_max_distance));
+  EXPECT_EQ(q.enable_invisible, p.enable_invisible);
+  const agents::HumanConfig& r = s.humans[0];
+  EXPECT_DOUBLE_EQ(r.field_of_view, h.field_of_view);
+  EXPECT_EQ(r.social.wall_strength, h.social.wall_strength);
+  EXPECT_EQ(r.social.max_speed_factor, h.social.max_speed_factor);
 }
 
 TEST(ScenarioLoader, AnyFiniteYawIsWrappedIntoPlusMinusPi) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "agents/human_checks.hpp"
 #include "fixtures/scenario_texts.hpp"
 #include "scenario_file_fixture.hpp"
 #include "scenarios/csv_log.hpp"
@@ -93,6 +94,25 @@ TEST(Variation, DrawsStayInTheirRangesAndClearOfWalls) {
     moved = moved || (h.start - written.start).norm() > 0.05;
   }
   EXPECT_TRUE(moved);
+}
+
+TEST(Variation, AVariedSpeedStaysWithinTheSpeedRule) {
+  // 4.9 m/s +- 2: the draw is clamped to the human field list's 5 m/s, so
+  // the crowd's check (the same rule) accepts every varied human.
+  TempDir dir;
+  std::string text = validScenario();
+  text.replace(text.find("    route: [[2.0, 2.4]]\n"), 24, "    route: [[2.0, 2.4]]\n    speed: 4.9\n");
+  const Scenario scenario = loadScenario(dir.write("fast.yaml", text + "variation: {humans: {speed: 2.0}}\n"));
+  bool capped = false;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Placed p = drawn(scenario, seed);
+    const double speed = p.scenario.humans[0].preferred_speed;
+    EXPECT_GE(speed, 2.9 - 1e-12);
+    EXPECT_LE(speed, 5.0);
+    capped = capped || speed == 5.0;
+    EXPECT_NO_THROW(agents::checkHuman(p.scenario.humans[0], 0, p.field));
+  }
+  EXPECT_TRUE(capped);  // about half the draws land above 5
 }
 
 TEST(Variation, TheSameSeedDrawsTheSameAndAnotherSeedOther) {
