@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/config_error.hpp"
 #include "sim/occupancy_grid.hpp"
 #include "sim/rng.hpp"
 
@@ -31,5 +32,17 @@ std::vector<std::string> testMapPaths();
 
 // A point drawn uniformly over the grid's extent (which starts at its origin).
 sim::Vec2 randomPointOn(const sim::OccupancyGrid& grid, sim::Rng& rng);
+
+// The field of the sim::ConfigError that building a Detector from `config`
+// throws ("lidar.rays"), "" when it accepts the config.
+template <class Detector, class Config>
+std::string refusedField(const Config& config) {
+  try {
+    const Detector built(config);
+  } catch (const sim::ConfigError& e) {
+    return e.field();
+  }
+  return "";
+}
 
 }  // namespace lookout::perception::test_worlds
