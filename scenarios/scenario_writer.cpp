@@ -1,0 +1,148 @@
+#include "scenarios/scenario_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "scenarios/scenario_field_lists.hpp"
+#include "sim/field_text.hpp"
+
+namespace lookout::scenarios {
+
+namespace {
+
+std::string number(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string point(const sim::Vec2& p) { return "[" + number(p.x()) + ", " + number(p.y()) + "]"; }
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? std::string("\\n") : std::string(1, c);
+  }
+  return out + "\"";
+}
+
+template <class T>
+std::string fields(const sim::FieldListOf<T>& list, const T& value, int indent) {
+  return sim::writeFieldsYaml(list, &value, indent);
+}
+
+std::string walls(const sim::Walls& w) {
+  std::string out;
+  for (const auto& s : w.segments) {
+    out += "    - segment: {from: " + point(s.a) + ", to: " + point(s.b) + ", thickness: " + number(s.thickness) + "}\n";
+  }
+  for (const auto& b : w.boxes) {
+    out += "    - box: {center: " + point(b.center) + ", size: " + point(b.size) + ", yaw: " + number(b.yaw) + "}\n";
+  }
+  for (const auto& p : w.polygons) {
+    std::string points;
+    for (const auto& v : p.points) points += (points.empty() ? "" : ", ") + point(v);
+    out += "    - polygon: [" + points + "]\n";
+  }
+  return out;
+}
+
+std::string map(const MapSpec& m) {
+  std::string out = "map:\n";
+  if (!m.file.empty()) out += "  file: " + quoted(m.file) + "\n";
+  out += fields(mapFields(), m, 2);
+  if (!m.walls.empty()) out += "  walls:\n" + walls(m.walls);
+  return out;
+}
+
+std::string trigger(const agents::StartTrigger& t) {
+  switch (t.kind) {
+    case agents::TriggerKind::Immediately: return "immediately";
+    case agents::TriggerKind::AtTime: return "{at_time: " + number(t.time_s) + "}";
+    case agents::TriggerKind::RobotWithin: return "{robot_within: " + number(t.distance_m) + "}";
+    case agents::TriggerKind::RobotCrossesLine:
+      return "{robot_crosses: [" + point(t.line.a) + ", " + point(t.line.b) + "]}";
+  }
+  return "immediately";
+}
+
+// One `humans:` item: the listed keys (name, start, radius, speed, loop,
+// reaction), then the route and the trigger.
+std::string human(const agents::HumanConfig& h) {
+  std::string out = fields(agents::humanFields(), h, 4);
+  out.replace(0, 4, "  - ");
+  if (!h.route.empty()) {
+    out += "    route:\n";
+    for (const auto& w : h.route) out += "      - {at: " + point(w.position) + ", wait: " + number(w.wait_s) + "}\n";
+  }
+  out += "    trigger: " + trigger(h.trigger) + "\n";
+  return out;
+}
+
+std::string planner(const PlannerSpec& p) {
+  std::string out = "planner:\n";
+  out += "  profile: " + p.params.profile + "\n";
+  out += "  replan_period: " + number(p.replan_period) + "\n";
+  out += "  global:\n" + fields(planner::globalPlannerFields(), p.params.global, 4);
+  out += "  simple:\n" + fields(planner::simpleFollowerFields(), p.params.simple, 4);
+  out += "  teb:\n" + fields(planner::tebConfigFields(), p.params.teb, 4);
+  return out;
+}
+
+}  // namespace
+
+std::string writeScenarioYaml(const Scenario& s) {
+  std::string out;
+  out += "name: " + quoted(s.name) + "\n";
+  if (!s.description.empty()) out += "description: " + quoted(s.description) + "\n";
+  out += map(s.map);
+  out += "robot:\n" + fields(robotFields(), s.robot, 2);
+  out += "  sensors:\n" + fields(perception::sensorFields(), s.robot.perception, 4);
+  out += "perception:\n" + fields(perception::perceptionFields(), s.robot.perception, 2);
+  if (!s.humans.empty()) {
+    out += "humans:\n";
+    for (const auto& h : s.humans) out += human(h);
+  }
+  out += planner(s.planner);
+  out += "simulation:\n" + fields(simulationFields(), s.simulation, 2);
+  out += s.variation.enabled ? "variation:\n" + fields(variationFields(), s.variation, 2) : "variation: none\n";
+  out += "render:\n" + fields(renderFields(), s.render, 2);
+  return out;
+}
+
+namespace {
+
+template <class T>
+std::string section(const std::string& title, const std::string& prefix, const sim::FieldListOf<T>& list) {
+  return "## `" + title + "`\n\n" + list.meaning() + "\n\n" + sim::referenceHeader() +
+         sim::writeFieldsReference(list, prefix) + "\n";
+}
+
+}  // namespace
+
+std::string writeScenarioReference() {
+  std::string out =
+      "# Scenario file reference\n\n"
+      "Generated from the field lists (`lookout config --reference`); do not edit by hand: "
+      "`tests/scenarios/scenario_writer_test.cpp` fails when this file and the lists differ. "
+      "Every key is optional unless its meaning says required. A rule names what a file may write; "
+      "`--set KEY=VALUE` and sweep grids are checked by the same rules. Angles are written in degrees "
+      "(keys ending in `_deg`), poses as `[x, y, yaw]` with yaw in radians.\n\n"
+      "Blocks read by hand (lists and alternatives) are described in README.md: `map.file`, `map.walls`, "
+      "`humans[].route`, `humans[].trigger`, `planner.profile`, `planner.replan_period`, `variation: none`.\n\n";
+  out += section("map", "map.", mapFields());
+  out += section("robot", "robot.", robotFields());
+  out += section("robot.sensors", "robot.sensors.", perception::sensorFields());
+  out += section("perception", "perception.", perception::perceptionFields());
+  out += section("humans[]", "humans[].", agents::humanFields());
+  out += section("planner.global", "planner.global.", planner::globalPlannerFields());
+  out += section("planner.simple", "planner.simple.", planner::simpleFollowerFields());
+  out += section("planner.teb", "planner.teb.", planner::tebConfigFields());
+  out += section("simulation", "simulation.", simulationFields());
+  out += section("variation", "variation.", variationFields());
+  out += section("render", "render.", renderFields());
+  return out;
+}
+
+}  // namespace lookout::scenarios

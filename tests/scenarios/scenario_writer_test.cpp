@@ -1,0 +1,68 @@
+// `lookout config --print` and the reference: the resolved scenario written
+// from the field lists reads back to the same scenario, and the committed
+// scenarios/REFERENCE.md is what the lists generate.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenario_file_fixture.hpp"
+#include "scenarios/scenario_loader.hpp"
+#include "scenarios/scenario_writer.hpp"
+
+namespace lookout::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+class LibraryScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LibraryScenario, WrittenResolvedItReadsBackToTheSameScenario) {
+  const std::string path = std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + GetParam() + ".yaml";
+  const Scenario original = loadScenario(path);
+  const std::string text = writeScenarioYaml(original);
+  TempDir dir;
+  const Scenario again = loadScenario(dir.write("resolved.yaml", text));
+  // The text is a fixed point: every value read back is the value written
+  // (numbers in their shortest exact form, angles in degrees).
+  EXPECT_EQ(writeScenarioYaml(again), text);
+  EXPECT_EQ(again.map.file, original.map.file);
+  ASSERT_EQ(again.humans.size(), original.humans.size());
+  for (size_t i = 0; i < original.humans.size(); ++i) {
+    EXPECT_EQ(again.humans[i].route.size(), original.humans[i].route.size());
+    EXPECT_EQ(again.humans[i].trigger.kind, original.humans[i].trigger.kind);
+  }
+  EXPECT_EQ(again.robot.perception.lidar.fov, original.robot.perception.lidar.fov);
+  EXPECT_EQ(again.variation.enabled, original.variation.enabled);
+  EXPECT_EQ(again.variation.humans.speed, original.variation.humans.speed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, LibraryScenario, ::testing::Values("door", "corridor", "office"));
+
+TEST(ScenarioWriter, OverridesAndDefaultsAreWrittenAsResolved) {
+  // The fixture's room sets no planner block: the defaults are written, and
+  // an override shows in the text.
+  TempDir dir;
+  const std::string file = dir.write("room.yaml", testing::validScenario());
+  const std::string text =
+      writeScenarioYaml(loadScenario(file, {{"planner.teb.invisible_human.weight", "7.5", "--set", 0}}));
+  EXPECT_NE(text.find("  teb:\n    band:\n      lookahead: 3\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("    invisible_human:\n      formulation: paper\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("      weight: 7.5\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("variation: none\n"), std::string::npos) << text;
+}
+
+TEST(ScenarioWriter, TheCommittedReferenceIsWhatTheListsGenerate) {
+  std::ifstream in(std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/REFERENCE.md");
+  ASSERT_TRUE(in) << "scenarios/REFERENCE.md is missing";
+  std::stringstream committed;
+  committed << in.rdbuf();
+  EXPECT_EQ(committed.str(), writeScenarioReference())
+      << "regenerate it: build/lookout config --reference > scenarios/REFERENCE.md";
+}
+
+}  // namespace
+}  // namespace lookout::scenarios
