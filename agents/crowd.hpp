@@ -7,6 +7,7 @@
 #include "agents/human.hpp"
 #include "agents/social_force.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/robot_description.hpp"
 #include "sim/world.hpp"
 
 namespace lookout::agents {
@@ -15,7 +16,7 @@ namespace lookout::agents {
 struct RobotView {
   sim::Pose2 pose;
   Vec2 velocity = Vec2::Zero();
-  double radius = 0.34;
+  double radius = sim::RobotDescription{}.radius;  // m, the robot's footprint
 };
 
 class Crowd {

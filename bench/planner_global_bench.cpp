@@ -23,14 +23,14 @@ const lookout::sim::DistanceField& hospitalField() {
 }
 
 const GlobalPlanner& hospitalPlanner() {
-  static const GlobalPlanner planner(hospitalField());
+  static const GlobalPlanner planner(hospitalField(), {}, lookout::sim::RobotDescription{});
   return planner;
 }
 
 void BM_InflatedGridBuild(benchmark::State& state) {
   const lookout::sim::DistanceField& field = hospitalField();
   for (auto _ : state) {
-    GlobalPlanner planner(field);
+    GlobalPlanner planner(field, {}, lookout::sim::RobotDescription{});
     benchmark::DoNotOptimize(&planner);
   }
 }

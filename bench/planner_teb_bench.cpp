@@ -88,7 +88,7 @@ void runCycles(benchmark::State& state, const TebConfig& config) {
   Pose2 pose;
   double time = 0.0;
   auto restart = [&] {
-    planner = std::make_unique<TebPlanner>(config, tebProfile("cohan-invisible"));
+    planner = std::make_unique<TebPlanner>(config, tebProfile("cohan-invisible"), sim::RobotDescription{});
     drive = sim::DiffDrive();
     pose = {0.5, 2.0, 0.0};
     time = 0.0;
@@ -100,7 +100,7 @@ void runCycles(benchmark::State& state, const TebConfig& config) {
     // The scene at this time.
     LocalPlannerInput input;
     input.time = time;
-    input.robot = {pose, drive.applied(), 0.34};
+    input.robot = {pose, drive.applied()};
     input.goal = {13.0, 2.0, 0.0};
     const std::vector<Vec2> path = ahead(scene.path, pose.position());
     input.global_path = &path;

@@ -26,8 +26,8 @@ double AccelerationTerm::evaluate(const PlanningScene& scene, const Band& band,
   const int intervals = band.size() - 1;
   if (intervals < 1) return 0.0;
   const double w = config_.weight;
-  const double linear = scene.max_linear_accel - config_.margin;
-  const double angular = scene.max_angular_accel - config_.margin;
+  const double linear = scene.limits.max_linear_accel - config_.margin;
+  const double angular = scene.limits.max_angular_accel - config_.margin;
 
   std::vector<SegmentVelocity> s(intervals);
   for (int k = 0; k < intervals; ++k) s[k] = segmentVelocity(band, k);

@@ -15,20 +15,16 @@
 #include "planner/band.hpp"
 #include "planner/human_motion.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::planner {
 
 // Everything the terms know in one cycle.
 struct PlanningScene {
-  double robot_radius = 0.34;
+  double robot_radius = sim::RobotDescription{}.radius;  // the planner's robot's
   Twist start_twist;         // the robot's twist at the first pose
   bool end_at_rest = false;  // the band ends at the goal itself: arrive standing
-  // Limits in force (the mode may lower the speeds).
-  double max_forward = 0.7;
-  double max_backward = 0.4;
-  double max_turn = 1.2;
-  double max_linear_accel = 0.3;
-  double max_angular_accel = 0.4;
+  sim::DiffDriveLimits limits;  // in force: the robot's, the mode may lower the speeds
   const sim::DistanceField* field = nullptr;  // none: no static obstacles
   std::vector<Vec2> local_path;               // the global path up to the local goal
   std::vector<HumanMotion> humans;            // visible

@@ -24,9 +24,13 @@ std::string describe(const char* what, const Vec2& p) {
   return text;
 }
 
-InflationConfig inflationOf(const GlobalPlannerConfig& config) {
+// The inflation of a checked config and robot: the checks run before the
+// grid is built, whose own checks are then preconditions.
+InflationConfig inflationOf(const GlobalPlannerConfig& config, const sim::RobotDescription& robot) {
+  sim::checkFields(globalPlannerFields(), config);
+  sim::checkRobotDescription(robot);
   InflationConfig inflation;
-  inflation.robot_radius = config.robot_radius;
+  inflation.robot_radius = robot.radius;
   inflation.cost_distance = config.cost_distance;
   inflation.cost_weight = config.cost_weight;
   return inflation;
@@ -56,14 +60,14 @@ int snapCell(const InflatedGrid& grid, const Vec2& p, double snap_radius, bool* 
   return best;
 }
 
-std::string noCellReason(const InflatedGrid& grid, const char* what, const Vec2& p,
+std::string noCellReason(const InflatedGrid& grid, const char* what, const Vec2& p, double robot_radius,
                          const GlobalPlannerConfig& config) {
   if (!grid.grid().contains(p)) return describe(what, p) + " is outside the map";
   char text[160];
   std::snprintf(text, sizeof(text),
                 " is inside the walls inflated by the robot radius %.2f m, and no free cell "
                 "lies within %.2f m",
-                config.robot_radius, config.snap_radius);
+                robot_radius, config.snap_radius);
   return describe(what, p) + text;
 }
 
@@ -104,10 +108,9 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
   return list;
 }
 
-GlobalPlanner::GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config)
-    : config_(config), grid_(field, inflationOf(config)) {
-  sim::checkFields(globalPlannerFields(), config);
-}
+GlobalPlanner::GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config,
+                             const sim::RobotDescription& robot)
+    : config_(config), robot_(robot), grid_(field, inflationOf(config, robot)) {}
 
 GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
   GlobalPath path;
@@ -123,12 +126,12 @@ GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
   // Both ends onto traversable cells.
   const int start_cell = snapCell(grid_, start, config_.snap_radius, &path.start_snapped);
   if (start_cell < 0) {
-    path.reason = noCellReason(grid_, "start", start, config_);
+    path.reason = noCellReason(grid_, "start", start, robot_.radius, config_);
     return path;
   }
   const int goal_cell = snapCell(grid_, goal, config_.snap_radius, &path.goal_snapped);
   if (goal_cell < 0) {
-    path.reason = noCellReason(grid_, "goal", goal, config_);
+    path.reason = noCellReason(grid_, "goal", goal, robot_.radius, config_);
     return path;
   }
   const int width = grid_.width();

@@ -4,7 +4,7 @@
 // resampled. The local planners follow (simple) or track (the optimizer) it.
 //
 // Traversable cell: the clearance of its centre (distance field, and the grid's
-// edge) is at least InflatedGrid::safeClearance(), a hair above robot_radius.
+// edge) is at least InflatedGrid::safeClearance(), a hair above the robot's radius.
 // Step cost: the step's length (resolution, or sqrt(2) * resolution diagonally)
 // times the mean of the two cells' factors 1 + cost_weight * max(0,
 // cost_distance - clearance) / cost_distance. A diagonal step needs both cells it
@@ -19,11 +19,11 @@
 #include "planner/inflated_grid.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/field_list.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::planner {
 
 struct GlobalPlannerConfig {
-  double robot_radius = 0.34;  // m, the grid is inflated by it
   double cost_distance = 1.0;  // m: beyond this clearance no extra cost
   double cost_weight = 2.0;    // extra step-cost factor at zero clearance
   double snap_radius = 0.5;  // m: a start or goal inside the inflated walls moves this far at most
@@ -31,7 +31,7 @@ struct GlobalPlannerConfig {
   double resample_step = 0.1;  // m, the largest spacing of the output points (<= 0: no resampling)
 };
 
-// The `planner.global` keys (all but the radius, copied from the robot).
+// The `planner.global` keys.
 const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields();
 
 struct GlobalPath {
@@ -54,17 +54,22 @@ struct GlobalPath {
 
 class GlobalPlanner {
  public:
-  // The field must outlive the planner. Throws std::invalid_argument on a
-  // negative or non-finite parameter.
-  GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config = {});
+  // The grid is inflated by the robot's radius. The field must outlive the
+  // planner. Throws sim::ConfigError (a std::invalid_argument) for a
+  // parameter its field list refuses, or a robot sim::checkRobotDescription
+  // refuses.
+  GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config,
+                const sim::RobotDescription& robot);
 
   GlobalPath plan(const Vec2& start, const Vec2& goal) const;
 
   const InflatedGrid& inflatedGrid() const { return grid_; }
   const GlobalPlannerConfig& config() const { return config_; }
+  const sim::RobotDescription& robot() const { return robot_; }
 
  private:
   GlobalPlannerConfig config_;
+  sim::RobotDescription robot_;
   InflatedGrid grid_;
 };
 

@@ -6,35 +6,30 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
+
+#include "sim/programmer_error.hpp"
 
 namespace lookout::planner {
 
 namespace {
 
-void requireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("InflatedGrid: ") + name +
-                                " must be finite and >= 0, got " + std::to_string(value));
-  }
-}
+bool finiteNonNegative(double value) { return std::isfinite(value) && value >= 0.0; }
 
 }  // namespace
 
 InflatedGrid::InflatedGrid(const sim::DistanceField& field, const InflationConfig& config)
     : field_(&field), config_(config) {
-  requireNonNegative(config.robot_radius, "robot_radius");
-  requireNonNegative(config.cost_distance, "cost_distance");
-  requireNonNegative(config.cost_weight, "cost_weight");
+  LOOKOUT_CHECK(finiteNonNegative(config.robot_radius), "the robot radius, " + std::to_string(config.robot_radius));
+  LOOKOUT_CHECK(finiteNonNegative(config.cost_distance), "cost_distance, " + std::to_string(config.cost_distance));
+  LOOKOUT_CHECK(finiteNonNegative(config.cost_weight), "cost_weight, " + std::to_string(config.cost_weight));
 
   const sim::OccupancyGrid& grid = field.grid();
   width_ = grid.width();
   height_ = grid.height();
   resolution_ = grid.resolution();
-  if (width_ > 0 && height_ > 0 && !(std::isfinite(resolution_) && resolution_ > 0.0)) {
-    throw std::invalid_argument("InflatedGrid: the grid's resolution must be > 0");
-  }
+  LOOKOUT_CHECK(width_ <= 0 || height_ <= 0 || (std::isfinite(resolution_) && resolution_ > 0.0),
+                "the grid's resolution must be > 0");
   const double r = config.robot_radius;
   safe_clearance_ = std::sqrt(r * r + 0.5 * resolution_ * resolution_);
 

@@ -31,15 +31,16 @@ namespace lookout::planner {
 using sim::Vec2;
 
 struct InflationConfig {
-  double robot_radius = 0.34;  // m
+  double robot_radius = 0.0;   // m, the robot's (sim::RobotDescription)
   double cost_distance = 1.0;  // m of clearance beyond which a step costs no extra
   double cost_weight = 2.0;    // extra cost factor at zero clearance
 };
 
 class InflatedGrid {
  public:
-  // The field must outlive this object. Throws std::invalid_argument on a
-  // negative or non-finite parameter.
+  // The field must outlive this object. The config is checked by its owner
+  // (GlobalPlanner): a negative or non-finite parameter, or a grid without a
+  // positive resolution, is a broken precondition (sim::ProgrammerError).
   InflatedGrid(const sim::DistanceField& field, const InflationConfig& config);
 
   int width() const { return width_; }

@@ -24,10 +24,11 @@ struct TimedPose {
 };
 using TimedTrajectory = std::vector<TimedPose>;
 
+// The robot now; what it is (its footprint and limits) the planner was given
+// when it was built (sim::RobotDescription).
 struct RobotState {
   Pose2 pose;
   Twist twist;
-  double radius = 0.34;
 };
 
 // A human as the planner knows it (from perception): where it is, how it moves,

@@ -21,16 +21,19 @@ bool isPlannerProfile(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params) {
-  if (params.profile == "simple") return std::make_unique<SimpleFollower>(params.simple);
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params, const sim::RobotDescription& robot) {
+  if (params.profile == "simple") return std::make_unique<SimpleFollower>(params.simple, robot);
   for (const std::string& name : tebProfileNames()) {
-    if (params.profile == name) return std::make_unique<TebPlanner>(params.teb, tebProfile(name));
+    if (params.profile == name) return std::make_unique<TebPlanner>(params.teb, tebProfile(name), robot);
   }
 
+  throw std::invalid_argument(unknownPlannerProfileRule(params.profile));
+}
+
+std::string unknownPlannerProfileRule(const std::string& name) {
   std::string known;
-  for (const std::string& name : plannerProfileNames()) known += (known.empty() ? "" : ", ") + name;
-  throw std::invalid_argument("unknown planner profile '" + params.profile + "' (known: " + known +
-                              ")");
+  for (const std::string& n : plannerProfileNames()) known += (known.empty() ? "" : ", ") + n;
+  return "unknown planner profile '" + name + "' (known: " + known + ")";
 }
 
 }  // namespace lookout::planner

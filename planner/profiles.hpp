@@ -10,6 +10,7 @@
 #include "planner/local_planner.hpp"
 #include "planner/simple_follower.hpp"
 #include "planner/teb_config.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::planner {
 
@@ -29,9 +30,13 @@ std::vector<std::string> plannerProfileNames();
 
 bool isPlannerProfile(const std::string& name);
 
-// Throws std::invalid_argument naming the known profiles when params.profile
-// is not one of them (and whatever the profile's constructor throws on bad
-// parameters).
-std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params);
+// What is said of a name isPlannerProfile refuses: "unknown planner profile
+// 'x' (known: simple, smb, ...)".
+std::string unknownPlannerProfileRule(const std::string& name);
+
+// The profile's local planner for this robot. Throws std::invalid_argument
+// naming the known profiles when params.profile is not one of them (and
+// whatever the profile's constructor throws on bad parameters).
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const PlannerParams& params, const sim::RobotDescription& robot);
 
 }  // namespace lookout::planner

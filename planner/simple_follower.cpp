@@ -74,29 +74,24 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
   return list;
 }
 
-SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config) : config_(config) {
-  const SimpleFollowerConfig& c = config;
-  sim::checkFields(simpleFollowerFields(), c);
-  // The robot's limits, copied in by the profile (robot.limits holds their rules).
-  if (!(std::isfinite(c.max_forward) && c.max_forward >= 0.0)) throw sim::ConfigError("max_forward", "must not be negative");
-  if (!(std::isfinite(c.max_turn) && c.max_turn > 0.0)) throw sim::ConfigError("max_turn", "must be greater than 0");
-  if (!(std::isfinite(c.max_angular_accel) && c.max_angular_accel > 0.0)) {
-    throw sim::ConfigError("max_angular_accel", "must be greater than 0");
-  }
+SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config, const sim::RobotDescription& robot)
+    : config_(config), robot_(robot) {
+  sim::checkFields(simpleFollowerFields(), config);
+  sim::checkRobotDescription(robot);
 }
 
-double humanSpeedScale(const RobotState& robot, const std::vector<PlannedHuman>& humans,
+double humanSpeedScale(const Pose2& pose, double robot_radius, const std::vector<PlannedHuman>& humans,
                        const SimpleFollowerConfig& config) {
-  const Vec2 heading(std::cos(robot.pose.yaw), std::sin(robot.pose.yaw));
+  const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
   const Vec2 left(-heading.y(), heading.x());
   double scale = 1.0;
   for (const PlannedHuman& human : humans) {
     if (!human.position.allFinite() || !std::isfinite(human.radius)) continue;
     // In the corridor: ahead of the robot's centre, the disc overlapping its width plus margin.
-    const Vec2 offset = human.position - robot.pose.position();
-    const double half_width = robot.radius + config.corridor_margin + human.radius;
+    const Vec2 offset = human.position - pose.position();
+    const double half_width = robot_radius + config.corridor_margin + human.radius;
     if (offset.dot(heading) <= 0.0 || std::abs(offset.dot(left)) >= half_width) continue;
-    const double gap = offset.norm() - robot.radius - human.radius;
+    const double gap = offset.norm() - robot_radius - human.radius;
     const double factor =
         (gap - config.stop_distance) / (config.slow_distance - config.stop_distance);
     scale = std::min(scale, std::clamp(factor, 0.0, 1.0));
@@ -115,7 +110,7 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
     out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
     return out;
   };
-  if (!finitePose(pose) || !std::isfinite(input.robot.radius)) return stop(false);
+  if (!finitePose(pose)) return stop(false);
   if (input.global_path == nullptr || input.global_path->empty() ||
       !finitePath(*input.global_path)) {
     return stop(false);
@@ -133,7 +128,7 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   double lookahead = config_.lookahead;
   Vec2 carrot = pointAtArcLength(path, projection.arc_length + lookahead);
   if (input.field != nullptr) {
-    const double clearance = input.robot.radius + config_.clearance_margin;
+    const double clearance = robot_.radius + config_.clearance_margin;
     while (lookahead > config_.min_lookahead && !chordClear(*input.field, robot, carrot, clearance)) {
       lookahead = std::max(config_.min_lookahead, 0.5 * lookahead);
       carrot = pointAtArcLength(path, projection.arc_length + lookahead);
@@ -146,8 +141,9 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
 
   // Turn no faster than the base can stop at the carrot's bearing: a
   // slow-turning base would otherwise overshoot and weave.
-  const double stoppable = std::sqrt(2.0 * config_.max_angular_accel * std::abs(heading_error));
-  const double max_turn = std::min(config_.max_turn, stoppable);
+  const sim::DiffDriveLimits& limits = robot_.limits;
+  const double stoppable = std::sqrt(2.0 * limits.max_angular_accel * std::abs(heading_error));
+  const double max_turn = std::min(limits.max_turn, stoppable);
 
   Twist command;
   if (std::abs(heading_error) > config_.turn_in_place_angle) {
@@ -155,8 +151,8 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
     command.w = std::clamp(config_.turn_gain * heading_error, -max_turn, max_turn);
   } else {
     // Speed: the limit, the goal ramp, the humans ahead; then the arc through the carrot.
-    double v = std::min(config_.max_forward, std::sqrt(2.0 * config_.goal_decel * remaining));
-    v *= humanSpeedScale(input.robot, input.humans, config_);
+    double v = std::min(limits.max_forward, std::sqrt(2.0 * config_.goal_decel * remaining));
+    v *= humanSpeedScale(pose, robot_.radius, input.humans, config_);
     const double curvature = 2.0 * std::sin(heading_error) / carrot_distance;
     if (std::abs(curvature) * v > max_turn) v = max_turn / std::abs(curvature);
     command.v = v;

@@ -13,6 +13,7 @@
 
 #include "planner/local_planner.hpp"
 #include "sim/field_list.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::planner {
 
@@ -24,14 +25,8 @@ struct SimpleFollowerConfig {
   // door does not leave room for.
   double min_lookahead = 0.2;   // m
   double clearance_margin = 0.05;  // m
-  double max_forward = 0.7;  // m/s
-  double max_turn = 1.2;     // rad/s, magnitude
   double turn_in_place_angle = 60.0 * sim::kPi / 180.0;  // rad: carrot further off turns in place
   double turn_gain = 2.0;        // rad/s per rad of heading error, turning in place
-  // rad/s^2, the base's angular acceleration: the turn rate is kept low enough
-  // to stop at the carrot's bearing (|w| <= sqrt(2 accel |heading error|)),
-  // so that a slow-turning base does not overshoot and weave.
-  double max_angular_accel = 0.4;
   double goal_tolerance = 0.1;   // m: this close to the path's end, stop
   double goal_decel = 0.25;      // m/s^2: speed <= sqrt(2 goal_decel distance-to-goal)
   double slow_distance = 2.0;    // m, surface to surface: a human nearer ahead slows the robot
@@ -41,25 +36,33 @@ struct SimpleFollowerConfig {
   double plan_dt = 0.1;          // s between its poses
 };
 
-// The `planner.simple` keys (all but the limits copied from the robot).
+// The `planner.simple` keys.
 const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields();
 
 class SimpleFollower : public LocalPlanner {
  public:
-  // Throws sim::ConfigError for a parameter its field list's rules refuse.
-  explicit SimpleFollower(const SimpleFollowerConfig& config = {});
+  // Drives within the robot's limits: its speed and turn rate, and its
+  // angular acceleration, below which the turn rate is kept low enough to
+  // stop at the carrot's bearing (|w| <= sqrt(2 accel |heading error|)), so
+  // that a slow-turning base does not overshoot and weave. Throws
+  // sim::ConfigError for a parameter its field list's rules refuse, or a
+  // robot sim::checkRobotDescription refuses.
+  SimpleFollower(const SimpleFollowerConfig& config, const sim::RobotDescription& robot);
 
   LocalPlannerOutput plan(const LocalPlannerInput& input) override;
   std::string name() const override { return "simple"; }
 
   const SimpleFollowerConfig& config() const { return config_; }
+  const sim::RobotDescription& robot() const { return robot_; }
 
  private:
   SimpleFollowerConfig config_;
+  sim::RobotDescription robot_;
 };
 
-// The speed factor in [0, 1] for the visible humans ahead (see the top of the file).
-double humanSpeedScale(const RobotState& robot, const std::vector<PlannedHuman>& humans,
+// The speed factor in [0, 1] for the visible humans ahead of a robot of this
+// radius at this pose (see the top of the file).
+double humanSpeedScale(const Pose2& pose, double robot_radius, const std::vector<PlannedHuman>& humans,
                        const SimpleFollowerConfig& config);
 
 }  // namespace lookout::planner

@@ -1,7 +1,7 @@
 #pragma once
 // The parameters of the timed-elastic-band planner (profiles smb, cohan,
-// cohan-invisible): the robot's limits, the band, the optimizer, the modes and
-// one block per cost term. Plain data with defaults; each key's rule, unit,
+// cohan-invisible): the band, the optimizer, the modes and one block per cost
+// term. Plain data with defaults; each key's rule, unit,
 // source and meaning are in its field list (teb_config_fields.cpp), from
 // which the scenario reader, the validator and the reference are generated. Which terms a profile uses is not here
 // but in TebProfile (teb_profile.hpp), so that the three profiles share every
@@ -165,10 +165,12 @@ struct InvisibleHumanTermConfig {
   double min_distance = 0.05;   // m, d clamped from below
 };
 
+// The robot's radius and limits are not here: the planner is given the
+// robot's description (sim::RobotDescription) when it is built.
 struct TebConfig {
-  // The robot's limits (the lead copies the scenario's robot limits in).
-  sim::DiffDriveLimits limits;
-  double control_period = 0.1;  // s, for the safe stop's deceleration
+  // s, the control loop's period (the episode's clock), for the safe stop's
+  // deceleration.
+  double control_period = 0.1;
 
   BandConfig band;
   OptimizerConfig optimizer;
@@ -192,12 +194,12 @@ struct TebConfig {
 // The names optimizer.algorithm accepts, the default first.
 const std::vector<std::string>& optimizerAlgorithmNames();
 
-// The `planner.teb` keys (everything but the limits and the control period,
-// which come from the robot and the clock).
+// The `planner.teb` keys (everything but the control period, which comes from
+// the clock).
 const sim::FieldListOf<TebConfig>& tebConfigFields();
 
-// Throws sim::ConfigError for a value the planner cannot use: the limits'
-// and the field list's rules.
+// Throws sim::ConfigError for a value the planner cannot use: the control
+// period's and the field list's rules.
 void validateTebConfig(const TebConfig& config);
 
 }  // namespace lookout::planner

@@ -314,7 +314,6 @@ const sim::FieldListOf<TebConfig>& tebConfigFields() {
 }
 
 void validateTebConfig(const TebConfig& config) {
-  sim::checkFields(sim::diffDriveLimitsFields(), config.limits, "limits.");
   if (!(std::isfinite(config.control_period) && config.control_period > 0.0)) {
     throw sim::ConfigError("control_period", "must be greater than 0");
   }

@@ -32,14 +32,21 @@ TebConfig validated(const TebConfig& config) {
   return config;
 }
 
+sim::RobotDescription validated(const sim::RobotDescription& robot) {
+  sim::checkRobotDescription(robot);
+  return robot;
+}
+
 }  // namespace
 
-TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile)
-    : TebPlanner(config, profile, makeCostTerms(config, profile)) {}
+TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, const sim::RobotDescription& robot)
+    : TebPlanner(config, profile, robot, makeCostTerms(config, profile)) {}
 
-TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, CostTerms terms)
+TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, const sim::RobotDescription& robot,
+                       CostTerms terms)
     : config_(validated(config)),
       profile_(profile),
+      robot_(validated(robot)),
       optimizer_(config.optimizer, std::move(terms)),
       modes_(config.modes) {}
 
@@ -47,7 +54,6 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   const Pose2& pose = input.robot.pose;
   const Twist twist{std::isfinite(input.robot.twist.v) ? input.robot.twist.v : 0.0,
                     std::isfinite(input.robot.twist.w) ? input.robot.twist.w : 0.0};
-  const double radius = std::isfinite(input.robot.radius) ? input.robot.radius : 0.34;
   const Vec2 goal = input.goal.position().allFinite()
                         ? input.goal.position()
                         : (usablePath(input.global_path) ? input.global_path->back() : pose.position());
@@ -61,25 +67,21 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   if (to_goal <= config_.band.goal_tolerance) {
     // Arrived: stop and forget the band.
     band_ = {};
-    LocalPlannerOutput out = safeStop(pose, Twist{}, config_.limits, config_.control_period);
+    LocalPlannerOutput out = safeStop(pose, Twist{}, robot_.limits, config_.control_period);
     out.mode = mode;
     return out;
   }
 
   // The scene: limits in force, the robot, the map, the humans.
-  const sim::DiffDriveLimits& limits = config_.limits;
   PlanningScene scene;
-  scene.robot_radius = radius;
+  scene.robot_radius = robot_.radius;
   scene.start_twist = twist;
-  scene.max_forward = limits.max_forward;
-  scene.max_backward = limits.max_backward;
+  scene.limits = robot_.limits;
+  sim::DiffDriveLimits& limits = scene.limits;
   if (mode == PlannerMode::PassThrough) {
-    scene.max_forward = std::min(scene.max_forward, config_.modes.pass_through_speed);
-    scene.max_backward = std::min(scene.max_backward, config_.modes.pass_through_speed);
+    limits.max_forward = std::min(limits.max_forward, config_.modes.pass_through_speed);
+    limits.max_backward = std::min(limits.max_backward, config_.modes.pass_through_speed);
   }
-  scene.max_turn = limits.max_turn;
-  scene.max_linear_accel = limits.max_linear_accel;
-  scene.max_angular_accel = limits.max_angular_accel;
   scene.field = input.field;
   for (const PlannedHuman& human : input.humans) {
     if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
@@ -95,7 +97,7 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   const LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);
   scene.local_path = local.path;
   scene.end_at_rest = local.is_path_end;
-  const BandMotion motion{scene.max_forward, scene.max_turn, scene.max_linear_accel, twist.v,
+  const BandMotion motion{limits.max_forward, limits.max_turn, limits.max_linear_accel, twist.v,
                           scene.end_at_rest};
   cycle_evaluations_ = 0;
   const bool warm = warmStartBand(band_, pose, local.goal, config_.band);
@@ -115,7 +117,7 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
       solved = true;
     }
   }
-  if (!solved || !band_.finite() || !feasible(input.field, radius)) {
+  if (!solved || !band_.finite() || !feasible(input.field)) {
     band_ = {};
     return fallback(input, twist, mode);
   }
@@ -123,8 +125,8 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   // The command: the first interval's twist, within the limits in force.
   const SegmentVelocity first = segmentVelocity(band_, 0);
   LocalPlannerOutput out;
-  out.command.v = std::clamp(first.v, -scene.max_backward, scene.max_forward);
-  out.command.w = std::clamp(first.w, -scene.max_turn, scene.max_turn);
+  out.command.v = std::clamp(first.v, -limits.max_backward, limits.max_forward);
+  out.command.w = std::clamp(first.w, -limits.max_turn, limits.max_turn);
   out.trajectory = band_.trajectory();
   out.ok = true;
   out.mode = mode;
@@ -135,8 +137,8 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   stored.trajectory = out.trajectory;
   for (int k = 0; k + 1 < band_.size(); ++k) {
     const SegmentVelocity s = segmentVelocity(band_, k);
-    stored.twists.push_back({std::clamp(s.v, -scene.max_backward, scene.max_forward),
-                             std::clamp(s.w, -scene.max_turn, scene.max_turn)});
+    stored.twists.push_back({std::clamp(s.v, -limits.max_backward, limits.max_forward),
+                             std::clamp(s.w, -limits.max_turn, limits.max_turn)});
   }
   last_good_ = std::move(stored);
   return out;
@@ -153,11 +155,11 @@ bool TebPlanner::solve(const PlanningScene& scene, Band& band, OptimizerResult& 
   return true;
 }
 
-bool TebPlanner::feasible(const sim::DistanceField* field, double radius) const {
+bool TebPlanner::feasible(const sim::DistanceField* field) const {
   if (field == nullptr) return true;
   const int last = std::min(band_.size() - 1, config_.fallback.check_poses);
   for (int k = 1; k <= last; ++k) {
-    if (field->clearance(band_.poses[k].position()) + 1e-3 < radius) return false;
+    if (field->clearance(band_.poses[k].position()) + 1e-3 < robot_.radius) return false;
   }
   return true;
 }
@@ -172,7 +174,7 @@ LocalPlannerOutput TebPlanner::fallback(const LocalPlannerInput& input, const Tw
   if (shifted) {
     out = *shifted;
   } else {
-    out = safeStop(input.robot.pose, twist, config_.limits, config_.control_period);
+    out = safeStop(input.robot.pose, twist, robot_.limits, config_.control_period);
   }
   out.ok = false;
   out.mode = mode;

@@ -18,21 +18,27 @@
 #include "planner/teb_fallback.hpp"
 #include "planner/teb_optimizer.hpp"
 #include "planner/teb_profile.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::planner {
 
 class TebPlanner : public LocalPlanner {
  public:
-  // Throws std::invalid_argument for a config validateTebConfig rejects.
-  TebPlanner(const TebConfig& config, const TebProfile& profile);
+  // Plans for this robot: its footprint, and its limits as those in force
+  // (Pass Through lowers the speeds). Throws sim::ConfigError (a
+  // std::invalid_argument) for a config validateTebConfig rejects, or a
+  // robot sim::checkRobotDescription rejects.
+  TebPlanner(const TebConfig& config, const TebProfile& profile, const sim::RobotDescription& robot);
   // With a term list of one's own (tests).
-  TebPlanner(const TebConfig& config, const TebProfile& profile, CostTerms terms);
+  TebPlanner(const TebConfig& config, const TebProfile& profile, const sim::RobotDescription& robot,
+             CostTerms terms);
 
   LocalPlannerOutput plan(const LocalPlannerInput& input) override;
   std::string name() const override { return profile_.name; }
 
   const TebConfig& config() const { return config_; }
   const TebProfile& profile() const { return profile_; }
+  const sim::RobotDescription& robot() const { return robot_; }
   // The last cycle's solve and band (for tests and benchmarks).
   const OptimizerResult& lastResult() const { return last_result_; }
   int lastCycleEvaluations() const { return cycle_evaluations_; }  // all solves of the last cycle
@@ -41,10 +47,11 @@ class TebPlanner : public LocalPlanner {
  private:
   LocalPlannerOutput fallback(const LocalPlannerInput& input, const Twist& twist, PlannerMode mode);
   bool solve(const PlanningScene& scene, Band& band, OptimizerResult& result, int outer);
-  bool feasible(const sim::DistanceField* field, double radius) const;
+  bool feasible(const sim::DistanceField* field) const;
 
   TebConfig config_;
   TebProfile profile_;
+  sim::RobotDescription robot_;
   TebOptimizer optimizer_;
   ModeSwitcher modes_;
   Band band_;

@@ -11,9 +11,9 @@ namespace lookout::planner {
 double VelocityTerm::evaluate(const PlanningScene& scene, const Band& band,
                               BandGradient& grad) const {
   const double w = config_.weight;
-  const double forward = scene.max_forward - config_.margin;
-  const double backward = scene.max_backward - config_.margin;
-  const double turn = scene.max_turn - config_.margin;
+  const double forward = scene.limits.max_forward - config_.margin;
+  const double backward = scene.limits.max_backward - config_.margin;
+  const double turn = scene.limits.max_turn - config_.margin;
   double cost = 0.0;
   for (int k = 0; k + 1 < band.size(); ++k) {
     const SegmentVelocity s = segmentVelocity(band, k);

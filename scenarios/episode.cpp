@@ -84,15 +84,9 @@ struct Episode::State {
         drive(s.robot.limits),
         crowd(s.humans, world, field),
         perception(s.robot.perception, field),
-        global_planner(field, globalConfig(s)),
+        global_planner(field, s.planner.params.global, s.robot.description()),
         metrics(humanNames(s), s.robot.radius, humanRadii(s)),
         options(o) {}
-
-  static planner::GlobalPlannerConfig globalConfig(const Scenario& s) {
-    planner::GlobalPlannerConfig config = s.planner.params.global;
-    config.robot_radius = s.robot.radius;
-    return config;
-  }
 
   sim::Pose2 robotPose() const { return world.pose(robot); }
 
@@ -129,7 +123,7 @@ struct Episode::State {
     replanIfDue(time, record.robot);
     planner::LocalPlannerInput input;
     input.time = time;
-    input.robot = {record.robot, record.twist, scenario.robot.radius};
+    input.robot = {record.robot, record.twist};
     input.goal = scenario.robot.goal;
     const std::vector<sim::Vec2> ahead = pathAhead(global_path, record.robot.position());
     input.global_path = &ahead;
@@ -215,18 +209,16 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   sim::Rng rng(options.seed.value_or(scenario.simulation.seed));
   if (!options.canonical) applyVariation(effective, field, rng);
   if (options.planner) effective.planner.params.profile = *options.planner;
-  // The planners plan within the robot's own limits.
-  effective.planner.params.simple.max_forward = effective.robot.limits.max_forward;
-  effective.planner.params.simple.max_turn = effective.robot.limits.max_turn;
-  effective.planner.params.simple.max_angular_accel = effective.robot.limits.max_angular_accel;
-  effective.planner.params.teb.limits = effective.robot.limits;
+  // The band planner's safe stop brakes over one control period of the clock.
   effective.planner.params.teb.control_period = 1.0 / effective.simulation.control_rate;
-  std::unique_ptr<planner::LocalPlanner> local;
-  try {
-    local = planner::makeLocalPlanner(effective.planner.params);
-  } catch (const std::invalid_argument& e) {
-    throw sim::InputError(scenario.path, 0, "planner.profile", e.what());
+  // An unknown profile (from --planner or a sweep) is bad input; a planner
+  // that refuses its checked parameters or robot is an internal error.
+  const std::string& profile = effective.planner.params.profile;
+  if (!planner::isPlannerProfile(profile)) {
+    throw sim::InputError(scenario.path, 0, "planner.profile", planner::unknownPlannerProfileRule(profile));
   }
+  std::unique_ptr<planner::LocalPlanner> local =
+      planner::makeLocalPlanner(effective.planner.params, effective.robot.description());
 
   state_ = std::make_unique<State>(effective, options, std::move(map), std::move(field), rng);
   State& s = *state_;

@@ -8,6 +8,7 @@
 
 #include "scenarios/step_record.hpp"
 #include "sim/occupancy_grid.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::scenarios {
 
@@ -31,7 +32,7 @@ struct EpisodeInfo {
   std::string planner;               // profile name
   const sim::OccupancyGrid* grid = nullptr;  // the static map, walls rasterized in
   std::vector<sim::Polygon> walls;   // exact scenario walls, for drawing
-  double robot_radius = 0.34;
+  double robot_radius = sim::RobotDescription{}.radius;  // m, the robot's footprint
   sim::Pose2 start;
   sim::Pose2 goal;
   double control_period = 0.1;       // s between recorded steps

@@ -12,6 +12,7 @@
 #include "scenarios/episode_observer.hpp"
 #include "scenarios/variation.hpp"
 #include "sim/diff_drive.hpp"
+#include "sim/robot_description.hpp"
 #include "sim/walls.hpp"
 
 namespace lookout::scenarios {
@@ -27,9 +28,12 @@ struct RobotSpec {
   sim::Pose2 start;
   sim::Pose2 goal;
   double goal_tolerance = 0.3;  // m, centre to goal
-  double radius = 0.34;         // m, circular footprint (the paper's PR2)
+  double radius = sim::RobotDescription{}.radius;  // m, circular footprint (the paper's PR2)
   sim::DiffDriveLimits limits;
   perception::PerceptionConfig perception;  // the robot's sensors and detectors
+
+  // The robot as the planners see it: the footprint and the limits above.
+  sim::RobotDescription description() const { return {radius, limits}; }
 };
 
 enum class CollisionRule { Never, Human, Static, Any };

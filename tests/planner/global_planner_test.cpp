@@ -27,10 +27,15 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 // the edge cells themselves are blocked.
 GlobalPlannerConfig lengthOnly() {
   GlobalPlannerConfig config;
-  config.robot_radius = 0.1;
   config.cost_weight = 0.0;
   return config;
 }
+sim::RobotDescription small() {
+  sim::RobotDescription robot;
+  robot.radius = 0.1;
+  return robot;
+}
+const sim::RobotDescription kPr2;  // radius 0.34 m
 
 void expectSpacingAtMost(const std::vector<Vec2>& points, double step) {
   for (std::size_t i = 1; i < points.size(); ++i) {
@@ -46,7 +51,7 @@ TEST(GlobalPlannerTest, OpenGridRawPathHasTheOctileLength) {
   // sqrt(1.5^2 + 0.8^2) = 1.7 m and stays 0.25 m from the edge, so the
   // shortcut keeps only the two ends, cut into 17 pieces of exactly 0.1 m.
   const sim::DistanceField field(freeGrid(20, 20, 0.1));
-  const GlobalPlanner planner(field, lengthOnly());
+  const GlobalPlanner planner(field, lengthOnly(), small());
   const GlobalPath path = planner.plan({0.25, 0.25}, {1.75, 1.05});
 
   ASSERT_TRUE(path.found) << path.reason;
@@ -68,7 +73,7 @@ TEST(GlobalPlannerTest, OpenGridRawPathHasTheOctileLength) {
 TEST(GlobalPlannerTest, StraightRunHasItsLengthAndTwoTurningPoints) {
   // Cell (2, 5) to cell (15, 5): 13 straight steps, 1.3 m, before and after.
   const sim::DistanceField field(freeGrid(20, 20, 0.1));
-  const GlobalPath path = GlobalPlanner(field, lengthOnly()).plan({0.25, 0.55}, {1.55, 0.55});
+  const GlobalPath path = GlobalPlanner(field, lengthOnly(), small()).plan({0.25, 0.55}, {1.55, 0.55});
   ASSERT_TRUE(path.found) << path.reason;
   EXPECT_NEAR(path.raw_length, 1.3, 1e-9);
   EXPECT_EQ(path.raw_points.size(), 2u);
@@ -93,7 +98,7 @@ TEST(GlobalPlannerTest, WallWithOneGapForcesTheHandComputedDetour) {
   occupy(grid, 0, 15, 4, 15);
   occupy(grid, 10, 15, 29, 15);
   const sim::DistanceField field(grid);
-  const GlobalPlanner planner(field, lengthOnly());
+  const GlobalPlanner planner(field, lengthOnly(), small());
   const Vec2 start(2.05, 0.55);
   const Vec2 goal(2.05, 2.55);
   const GlobalPath path = planner.plan(start, goal);
@@ -113,7 +118,7 @@ TEST(GlobalPlannerTest, WallWithOneGapForcesTheHandComputedDetour) {
   // Without the shortcut the output is the raw path, resampled.
   GlobalPlannerConfig raw_only = lengthOnly();
   raw_only.shortcut = false;
-  const GlobalPath unshortened = GlobalPlanner(field, raw_only).plan(start, goal);
+  const GlobalPath unshortened = GlobalPlanner(field, raw_only, small()).plan(start, goal);
   ASSERT_TRUE(unshortened.found);
   EXPECT_NEAR(unshortened.length, (16 * kSqrt2 + 12) * 0.1, 1e-9);
   EXPECT_GE(minClearanceAlong(unshortened.points, field), 0.1);
@@ -131,7 +136,7 @@ TEST(GlobalPlannerTest, DiagonalStepsDoNotCutBlockedCorners) {
   sim::OccupancyGrid grid = freeGrid(14, 14, 0.1);
   for (int cx = 1; cx <= 13; cx += 3) grid.set(cx, 13 - cx, sim::Cell::Occupied);
   const sim::DistanceField field(grid);
-  const GlobalPlanner planner(field, lengthOnly());
+  const GlobalPlanner planner(field, lengthOnly(), small());
   EXPECT_TRUE(planner.inflatedGrid().traversable(5, 7));
   EXPECT_TRUE(planner.inflatedGrid().traversable(6, 8));
   EXPECT_FALSE(planner.inflatedGrid().traversable(6, 7));
@@ -154,17 +159,17 @@ TEST(GlobalPlannerTest, NoPathThroughAGapNarrowerThanTheRobot) {
     occupy(grid, last_free + 1, 40, 79, 40);
     return grid;
   };
-  GlobalPlannerConfig config;  // robot_radius 0.34
+  GlobalPlannerConfig config;  // for the PR2, radius 0.34
   const Vec2 start(2.0, 0.8);
   const Vec2 goal(2.0, 3.2);
 
   const sim::DistanceField narrow(wallWithGap(34, 45));
-  const GlobalPath blocked = GlobalPlanner(narrow, config).plan(start, goal);
+  const GlobalPath blocked = GlobalPlanner(narrow, config, kPr2).plan(start, goal);
   EXPECT_FALSE(blocked.found);
   EXPECT_FALSE(blocked.reason.empty());
 
   const sim::DistanceField wide(wallWithGap(32, 47));
-  const GlobalPath open = GlobalPlanner(wide, config).plan(start, goal);
+  const GlobalPath open = GlobalPlanner(wide, config, kPr2).plan(start, goal);
   ASSERT_TRUE(open.found) << open.reason;
   EXPECT_GE(minClearanceAlong(open.points, wide), 0.34);
   // Through the gap: 2.4 m straight up, the gap centred on x = 2.0.
@@ -182,7 +187,7 @@ TEST(GlobalPlannerTest, EnclosedGoalGivesNoPathWithAReason) {
   const Vec2 start(0.6, 0.6);
   const Vec2 goal(2.025, 2.025);
   const sim::DistanceField closed(grid);
-  const GlobalPath none = GlobalPlanner(closed).plan(start, goal);
+  const GlobalPath none = GlobalPlanner(closed, {}, kPr2).plan(start, goal);
   EXPECT_FALSE(none.found);
   EXPECT_NE(none.reason.find("goal"), std::string::npos) << none.reason;
   EXPECT_NE(none.reason.find("cannot be reached"), std::string::npos) << none.reason;
@@ -191,7 +196,7 @@ TEST(GlobalPlannerTest, EnclosedGoalGivesNoPathWithAReason) {
   // Control: open the top side over 0.8 m (cells 33..48) and the goal is reached.
   for (int cx = 33; cx <= 48; ++cx) grid.set(cx, 50, sim::Cell::Free);
   const sim::DistanceField opened(grid);
-  const GlobalPath path = GlobalPlanner(opened).plan(start, goal);
+  const GlobalPath path = GlobalPlanner(opened, {}, kPr2).plan(start, goal);
   ASSERT_TRUE(path.found) << path.reason;
   EXPECT_GE(minClearanceAlong(path.points, opened), 0.34);
 }
@@ -203,7 +208,7 @@ TEST(GlobalPlannerTest, StartInsideTheInflatedWallSnapsToTheNearestFreeCell) {
   sim::OccupancyGrid grid = freeGrid(80, 80, 0.05);
   occupy(grid, 0, 0, 3, 79);
   const sim::DistanceField field(grid);
-  const GlobalPath path = GlobalPlanner(field).plan({0.4, 1.99}, {3.0, 2.0});
+  const GlobalPath path = GlobalPlanner(field, {}, kPr2).plan({0.4, 1.99}, {3.0, 2.0});
   ASSERT_TRUE(path.found) << path.reason;
   EXPECT_TRUE(path.start_snapped);
   EXPECT_FALSE(path.goal_snapped);
@@ -219,7 +224,7 @@ TEST(GlobalPlannerTest, StartTooDeepInAWallOrOffTheMapGivesAReason) {
   sim::OccupancyGrid grid = freeGrid(80, 80, 0.05);
   occupy(grid, 0, 0, 30, 79);
   const sim::DistanceField field(grid);
-  const GlobalPlanner planner(field);
+  const GlobalPlanner planner(field, {}, kPr2);
 
   const GlobalPath inside = planner.plan({0.5, 2.0}, {3.0, 2.0});
   EXPECT_FALSE(inside.found);
@@ -254,11 +259,11 @@ TEST(GlobalPlannerTest, WallCostKeepsThePathInTheMiddleOfACorridor) {
 
   GlobalPlannerConfig no_cost;
   no_cost.cost_weight = 0.0;
-  const GlobalPath straight = GlobalPlanner(field, no_cost).plan(start, goal);
+  const GlobalPath straight = GlobalPlanner(field, no_cost, kPr2).plan(start, goal);
   ASSERT_TRUE(straight.found) << straight.reason;
   EXPECT_NEAR(yAtX(straight.points, 5.2), 0.55, 1e-9);
 
-  const GlobalPath middle = GlobalPlanner(field).plan(start, goal);  // cost_weight 2, distance 1
+  const GlobalPath middle = GlobalPlanner(field, {}, kPr2).plan(start, goal);  // cost_weight 2, distance 1
   ASSERT_TRUE(middle.found) << middle.reason;
   EXPECT_NEAR(yAtX(middle.points, 5.2), 1.1, 0.05);
   EXPECT_NEAR(field.clearance({5.2, yAtX(middle.points, 5.2)}), 1.0, 0.05);
@@ -268,12 +273,12 @@ TEST(GlobalPlannerTest, WallCostKeepsThePathInTheMiddleOfACorridor) {
 
 TEST(GlobalPlannerTest, BadConfigurationIsRejected) {
   const sim::DistanceField field(freeGrid(10, 10, 0.1));
-  GlobalPlannerConfig negative;
-  negative.robot_radius = -0.1;
-  EXPECT_THROW(GlobalPlanner(field, negative), std::invalid_argument);
+  sim::RobotDescription negative;
+  negative.radius = -0.1;
+  EXPECT_THROW(GlobalPlanner(field, {}, negative), std::invalid_argument);
   GlobalPlannerConfig nan_cost;
   nan_cost.cost_weight = std::nan("");
-  EXPECT_THROW(GlobalPlanner(field, nan_cost), std::invalid_argument);
+  EXPECT_THROW(GlobalPlanner(field, nan_cost, kPr2), std::invalid_argument);
 }
 
 }  // namespace

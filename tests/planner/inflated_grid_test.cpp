@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "planner_test_maps.hpp"
+#include "sim/programmer_error.hpp"
 
 namespace lookout::planner {
 namespace {
@@ -61,6 +62,15 @@ TEST(InflatedGridTest, SegmentCostAndSafety) {
   EXPECT_FALSE(grid.segmentIsSafe({0.2, 0.55}, {0.8, 0.55}));
   // Grazing it: at y = 0.7 the centre line passes 0.1 m from the square, under 0.1225.
   EXPECT_FALSE(grid.segmentIsSafe({0.2, 0.7}, {0.8, 0.7}));
+}
+
+// Its owner (GlobalPlanner) checks the radius and the costs first: a bad one
+// reaching the grid is a broken precondition, not bad input.
+TEST(InflatedGridTest, AnUncheckedParameterIsAProgrammersError) {
+  const sim::DistanceField field(oneObstacle());
+  EXPECT_THROW(InflatedGrid(field, {-0.1, 1.0, 2.0}), sim::ProgrammerError);
+  EXPECT_THROW(InflatedGrid(field, {0.1, std::nan(""), 2.0}), sim::ProgrammerError);
+  EXPECT_THROW(InflatedGrid(field, {0.1, 1.0, -2.0}), sim::ProgrammerError);
 }
 
 }  // namespace

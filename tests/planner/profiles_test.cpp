@@ -7,6 +7,8 @@
 namespace lookout::planner {
 namespace {
 
+const sim::RobotDescription robot;  // the paper's PR2
+
 TEST(ProfilesTest, SimpleIsKnownAndBuilt) {
   const std::vector<std::string> names = plannerProfileNames();
   ASSERT_FALSE(names.empty());
@@ -15,7 +17,7 @@ TEST(ProfilesTest, SimpleIsKnownAndBuilt) {
   EXPECT_FALSE(isPlannerProfile("Simple"));
 
   PlannerParams params;  // profile "simple" by default
-  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params);
+  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params, robot);
   ASSERT_NE(planner, nullptr);
   EXPECT_EQ(planner->name(), "simple");
 }
@@ -26,19 +28,20 @@ TEST(ProfilesTest, TheOptimizingProfilesAreKnownAndBuilt) {
   for (const char* name : {"smb", "cohan", "cohan-invisible"}) {
     PlannerParams params;
     params.profile = name;
-    const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params);
+    const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params, robot);
     ASSERT_NE(planner, nullptr);
     EXPECT_EQ(planner->name(), name);
   }
 }
 
-TEST(ProfilesTest, TheOptimizingProfilesGetTheTebParameters) {
-  // teb.limits.max_forward 0.3: far from the goal, after a few cycles from
+TEST(ProfilesTest, TheOptimizingProfilesGetTheTebParametersAndTheRobot) {
+  // The robot's max_forward 0.3: far from the goal, after a few cycles from
   // 0.3 m/s, the command is at most 0.3 m/s.
   PlannerParams params;
   params.profile = "cohan";
-  params.teb.limits.max_forward = 0.3;
-  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params);
+  sim::RobotDescription slow;
+  slow.limits.max_forward = 0.3;
+  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params, slow);
   const std::vector<Vec2> path{{0.0, 0.0}, {10.0, 0.0}};
   LocalPlannerInput input;
   input.global_path = &path;
@@ -49,14 +52,15 @@ TEST(ProfilesTest, TheOptimizingProfilesGetTheTebParameters) {
   EXPECT_LE(out.command.v, 0.3);
   EXPECT_GT(out.command.v, 0.25);
   params.teb.band.dt_ref = -1.0;
-  EXPECT_THROW(makeLocalPlanner(params), std::invalid_argument);
+  EXPECT_THROW(makeLocalPlanner(params, robot), std::invalid_argument);
 }
 
-TEST(ProfilesTest, TheProfileGetsItsParameters) {
-  // max_forward 0.3: on a straight path far from the goal the command is 0.3 m/s.
+TEST(ProfilesTest, TheSimpleProfileGetsTheRobot) {
+  // The robot's max_forward 0.3: on a straight path far from the goal the command is 0.3 m/s.
   PlannerParams params;
-  params.simple.max_forward = 0.3;
-  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params);
+  sim::RobotDescription slow;
+  slow.limits.max_forward = 0.3;
+  const std::unique_ptr<LocalPlanner> planner = makeLocalPlanner(params, slow);
   const std::vector<Vec2> path{{0.0, 0.0}, {10.0, 0.0}};
   LocalPlannerInput input;
   input.global_path = &path;
@@ -67,7 +71,7 @@ TEST(ProfilesTest, UnknownProfileThrowsNamingTheKnownOnes) {
   PlannerParams params;
   params.profile = "teb";
   try {
-    makeLocalPlanner(params);
+    makeLocalPlanner(params, robot);
     FAIL() << "no exception for an unknown profile";
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();

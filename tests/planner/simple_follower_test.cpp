@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "planner/polyline.hpp"
+#include "sim/config_error.hpp"
 
 namespace lookout::planner {
 namespace {
@@ -19,10 +20,20 @@ namespace {
 // 60 degrees, goal_decel 0.25, slow 2.0 / stop 0.8 m surface to surface,
 // corridor half-width robot radius 0.34 + margin 0.1 (+ the human's 0.3).
 
+// The paper's PR2: radius 0.34 m, 0.7 m/s, 1.2 rad/s, 0.4 rad/s^2.
+const sim::RobotDescription kPr2;
+
+// The PR2 on a base that turns up fast (100 rad/s^2), so that only the turn
+// rate limit binds.
+sim::RobotDescription quickTurning() {
+  sim::RobotDescription robot;
+  robot.limits.max_angular_accel = 100.0;
+  return robot;
+}
+
 LocalPlannerInput inputAt(const Pose2& pose, const std::vector<Vec2>* path) {
   LocalPlannerInput input;
   input.robot.pose = pose;
-  input.robot.radius = 0.34;
   input.global_path = path;
   if (path != nullptr && !path->empty())
     input.goal = Pose2{path->back().x(), path->back().y(), 0.0};
@@ -44,7 +55,7 @@ const std::vector<Vec2>& straightPath() {  // (0, 0) to (10, 0), every 0.1 m
 
 TEST(SimpleFollowerTest, OnTheLineItDrivesStraightAtFullSpeed) {
   // Carrot (0.8, 0) dead ahead; the goal ramp sqrt(2 * 0.25 * 10) = 2.24 does not bind.
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &straightPath()));
   EXPECT_TRUE(out.ok);
   EXPECT_EQ(out.mode, PlannerMode::Normal);
@@ -64,9 +75,7 @@ TEST(SimpleFollowerTest, OffsetPathGivesThePurePursuitArc) {
   // so w = 0.7 * 1.0 = 0.7 rad/s.
   // (On a base that turns up fast; the slow base's cap is tested below.)
   const std::vector<Vec2> path = resamplePolyline({{0.0, 0.4}, {10.0, 0.4}}, 0.1);
-  SimpleFollowerConfig quick;
-  quick.max_angular_accel = 100.0;
-  SimpleFollower follower(quick);
+  SimpleFollower follower({}, quickTurning());
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &path));
   EXPECT_NEAR(out.command.v, 0.7, 1e-12);
   EXPECT_NEAR(out.command.w, 0.7, 1e-12);
@@ -79,9 +88,7 @@ TEST(SimpleFollowerTest, TightArcIsSlowedToTheTurnLimit) {
   // 1.54 rad/s > 1.2: v = 1.2 / 3.333 = 0.36 m/s, w = 1.2 rad/s.
   // (A base that turns up fast, so that only the 1.2 rad/s limit binds.)
   const std::vector<Vec2> path{{0.0, 0.0}, {0.3, 0.3}};
-  SimpleFollowerConfig quick;
-  quick.max_angular_accel = 100.0;
-  SimpleFollower follower(quick);
+  SimpleFollower follower({}, quickTurning());
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, 0.0}, &path));
   EXPECT_NEAR(out.command.v, 0.36, 1e-12);
   EXPECT_NEAR(out.command.w, 1.2, 1e-12);
@@ -91,9 +98,7 @@ TEST(SimpleFollowerTest, NinetyDegreesOffTurnsInPlace) {
   // Facing -y with the carrot at (0.8, 0): 90 degrees to the left. Turn in
   // place at 2.0 * pi/2 = 3.14 rad/s, clipped to 1.2 (on a base that turns up
   // fast, so that only the 1.2 rad/s limit binds).
-  SimpleFollowerConfig quick;
-  quick.max_angular_accel = 100.0;
-  SimpleFollower follower(quick);
+  SimpleFollower follower({}, quickTurning());
   const LocalPlannerOutput left =
       follower.plan(inputAt({0.0, 0.0, -sim::kPi / 2}, &straightPath()));
   EXPECT_EQ(left.command.v, 0.0);
@@ -112,7 +117,7 @@ TEST(SimpleFollowerTest, NinetyDegreesOffTurnsInPlace) {
 
 TEST(SimpleFollowerTest, SlowsDownTowardsTheGoalAndStopsThere) {
   // 0.5 m before the end: v = sqrt(2 * 0.25 * 0.5) = 0.5 m/s.
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   const LocalPlannerOutput near = follower.plan(inputAt({9.5, 0.0, 0.0}, &straightPath()));
   EXPECT_NEAR(near.command.v, 0.5, 1e-12);
   // Within the 0.1 m tolerance: a stop, and that is a success.
@@ -128,7 +133,7 @@ TEST(SimpleFollowerTest, HumanAheadSlowsThenStopsTheRobot) {
   // Gap surface to surface = centre distance - 0.34 - 0.3.
   // Gap 1.0 m (human at x = 1.64): v = 0.7 * (1.0 - 0.8) / (2.0 - 0.8) = 0.1167.
   // Gap 0.5 m (x = 1.14): under the stop distance, v = 0.
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   LocalPlannerInput input = inputAt({0.0, 0.0, 0.0}, &straightPath());
   const double free_v = follower.plan(input).command.v;
 
@@ -150,7 +155,7 @@ TEST(SimpleFollowerTest, HumanAheadSlowsThenStopsTheRobot) {
 
 TEST(SimpleFollowerTest, HumanBesideOrBehindDoesNotSlowTheRobot) {
   // The corridor's half-width for a 0.3 m human is 0.34 + 0.1 + 0.3 = 0.74 m.
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   LocalPlannerInput input = inputAt({0.0, 0.0, 0.0}, &straightPath());
 
   input.humans = {humanAt(1.5, 0.9)};  // 0.9 m to the side: outside
@@ -168,7 +173,7 @@ TEST(SimpleFollowerTest, HumanBesideOrBehindDoesNotSlowTheRobot) {
 TEST(SimpleFollowerTest, CommandsStayWithinTheLimitsEverywhere) {
   // A sweep of poses round an L-shaped path, with and without a human near it.
   const std::vector<Vec2> path = resamplePolyline({{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}}, 0.1);
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   int checked = 0;
   for (double x = -1.0; x <= 5.0; x += 0.5) {
     for (double y = -1.0; y <= 5.0; y += 0.5) {
@@ -189,7 +194,7 @@ TEST(SimpleFollowerTest, CommandsStayWithinTheLimitsEverywhere) {
 }
 
 TEST(SimpleFollowerTest, MissingPathOrBadPoseGivesAStopNotANaN) {
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   const LocalPlannerOutput no_path = follower.plan(inputAt({1.0, 2.0, 0.0}, nullptr));
   EXPECT_FALSE(no_path.ok);
   EXPECT_EQ(no_path.command.v, 0.0);
@@ -224,7 +229,7 @@ struct LoopResult {
 };
 
 LoopResult driveClosedLoop(const std::vector<Vec2>& path, Pose2 pose, int max_steps) {
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   LoopResult result;
   const double dt = 0.1;
   for (result.steps = 0; result.steps < max_steps; ++result.steps) {
@@ -272,7 +277,7 @@ TEST(SimpleFollowerTest, TurnInPlaceRateIsKeptStoppableAtTheCarrotsBearing) {
   // 90 degrees off on the PR2's base (0.4 rad/s^2): the fastest turn from which
   // it can still stop at the bearing is sqrt(2 * 0.4 * pi/2) = 1.1210 rad/s,
   // under the 1.2 rad/s limit.
-  SimpleFollower follower;
+  SimpleFollower follower({}, kPr2);
   const LocalPlannerOutput out = follower.plan(inputAt({0.0, 0.0, -sim::kPi / 2}, &straightPath()));
   EXPECT_EQ(out.command.v, 0.0);
   EXPECT_NEAR(out.command.w, std::sqrt(0.8 * sim::kPi / 2), 1e-9);
@@ -291,8 +296,8 @@ TEST(SimpleFollowerTest, TurnInPlaceRateIsKeptStoppableAtTheCarrotsBearing) {
 
 // Largest heading past the path's (+x) while turning from facing -y onto it, on
 // a base with the PR2's 0.4 rad/s^2, planned at 10 Hz, integrated at 100 Hz.
-double turnOvershoot(const SimpleFollowerConfig& config, Pose2* final_pose) {
-  SimpleFollower follower(config);
+double turnOvershoot(const sim::RobotDescription& robot, Pose2* final_pose) {
+  SimpleFollower follower({}, robot);
   sim::DiffDrive base;
   Pose2 pose{0.0, 0.0, -sim::kPi / 2};
   double overshoot = 0.0;
@@ -321,10 +326,8 @@ TEST(SimpleFollowerTest, TurningInPlaceOnASlowBaseDoesNotOvershoot) {
   // it turns, so the carrot's bearing is above +x by up to atan(0.2 / 0.8)):
   // under 0.3 rad.
   Pose2 pose;
-  SimpleFollowerConfig naive;
-  naive.max_angular_accel = 100.0;
-  EXPECT_GT(turnOvershoot(naive, &pose), 0.5);
-  const double overshoot = turnOvershoot(SimpleFollowerConfig{}, &pose);
+  EXPECT_GT(turnOvershoot(quickTurning(), &pose), 0.5);
+  const double overshoot = turnOvershoot(kPr2, &pose);
   EXPECT_LT(overshoot, 0.3);
   EXPECT_NEAR(pose.y, 0.0, 0.1);  // it has settled onto the path
   EXPECT_GT(pose.x, 3.0);         // and is driving along it
@@ -333,10 +336,29 @@ TEST(SimpleFollowerTest, TurningInPlaceOnASlowBaseDoesNotOvershoot) {
 TEST(SimpleFollowerTest, BadConfigurationIsRejected) {
   SimpleFollowerConfig zero_lookahead;
   zero_lookahead.lookahead = 0.0;
-  EXPECT_THROW(SimpleFollower{zero_lookahead}, std::invalid_argument);
+  EXPECT_THROW(SimpleFollower(zero_lookahead, kPr2), std::invalid_argument);
   SimpleFollowerConfig inverted;
   inverted.slow_distance = 0.5;  // below stop_distance 0.8
-  EXPECT_THROW(SimpleFollower{inverted}, std::invalid_argument);
+  EXPECT_THROW(SimpleFollower(inverted, kPr2), std::invalid_argument);
+}
+
+TEST(SimpleFollowerTest, ABadRobotIsRejectedNamingItsKey) {
+  sim::RobotDescription robot;
+  robot.radius = std::nan("");
+  try {
+    SimpleFollower follower({}, robot);
+    FAIL() << "no exception for a NaN radius";
+  } catch (const sim::ConfigError& e) {
+    EXPECT_EQ(e.field(), "robot.radius");
+  }
+  robot = kPr2;
+  robot.limits.max_turn = 0.0;
+  try {
+    SimpleFollower follower({}, robot);
+    FAIL() << "no exception for a zero turn rate";
+  } catch (const sim::ConfigError& e) {
+    EXPECT_EQ(e.field(), "robot.limits.max_turn");
+  }
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ TEST(TebAvoidanceTest, AWallInTheWayIsClearedByTheMinimumDistance) {
   // Cleared by min_distance = 0.1 m: the robot's centre keeps >= 0.44 m from
   // the wall, so it passes the wall's top at y >= 3.34.
   const sim::DistanceField field(boxWorld(10.0, 6.0, {{4.0, 0.0, 4.4, 2.9}}));
-  TebPlanner planner(TebConfig{}, tebProfile("smb"));
+  TebPlanner planner(TebConfig{}, tebProfile("smb"), testing::kPr2);
   const LoopResult result = runClosedLoop(planner, straightRun(field, 3.0, 1.0, 8.0));
   ASSERT_FALSE(std::isnan(result.arrival_time)) << "did not arrive";
   EXPECT_EQ(result.failures, 0);
@@ -55,7 +55,7 @@ TEST(TebAvoidanceTest, AStandingHumanInTheWayIsPassedAtTheSafetyDistance) {
   human.id = 0;
   human.position = {4.5, 3.05};
   setup.humans.push_back(human);
-  TebPlanner planner(TebConfig{}, tebProfile("cohan"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan"), testing::kPr2);
   const LoopResult result = runClosedLoop(planner, setup);
   ASSERT_FALSE(std::isnan(result.arrival_time)) << "did not arrive";
   EXPECT_EQ(result.failures, 0);
@@ -76,7 +76,7 @@ struct CornerRun {
     InvisibleHuman hidden;
     hidden.position = {5.3, 3.45};
     setup.invisible_humans.push_back(hidden);
-    TebPlanner planner(config, tebProfile(profile));
+    TebPlanner planner(config, tebProfile(profile), testing::kPr2);
     return runClosedLoop(planner, setup);
   }
   double closestToCorner(const LoopResult& r) const {
@@ -153,7 +153,7 @@ TEST(TebAvoidanceTest, PassThroughCapsTheSpeed) {
   LoopSetup setup = straightRun(field, 3.0, 1.0, 10.0);
   setup.passage = perception::PassageKind::Door;
   setup.passage_until = 5.0;
-  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
   const LoopResult result = runClosedLoop(planner, setup);
   ASSERT_FALSE(std::isnan(result.arrival_time));
   double fastest_capped = 0.0, fastest_after = 0.0;

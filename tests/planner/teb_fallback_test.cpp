@@ -10,6 +10,7 @@
 #include "planner/cost_terms.hpp"
 #include "planner/teb_fallback.hpp"
 #include "planner/teb_planner.hpp"
+#include "sim/config_error.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {
@@ -48,7 +49,7 @@ TEST(TebFallbackTest, ANonFiniteSolveSendsTheLastPlanShiftedThenAStop) {
   const TebConfig config;
   CostTerms terms = makeCostTerms(config, tebProfile("cohan"));
   terms.push_back(std::make_unique<PoisonTerm>(&armed));
-  TebPlanner planner(config, tebProfile("cohan"), std::move(terms));
+  TebPlanner planner(config, tebProfile("cohan"), testing::kPr2, std::move(terms));
   const Straight s;
 
   // A good plan at t = 0, robot at 0.5 m/s.
@@ -86,7 +87,7 @@ TEST(TebFallbackTest, ANonFiniteSolveSendsTheLastPlanShiftedThenAStop) {
 }
 
 TEST(TebFallbackTest, BadInputsGiveAFiniteStopNotANaN) {
-  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
   const Straight s;
   // No path at all.
   LocalPlannerInput no_path = s.at(0.0, 0.0, 0.2);
@@ -125,7 +126,7 @@ TEST(TebFallbackTest, SafeStopBrakesWithinTheLimits) {
 }
 
 TEST(TebFallbackTest, AtTheGoalItStops) {
-  TebPlanner planner(TebConfig{}, tebProfile("smb"));
+  TebPlanner planner(TebConfig{}, tebProfile("smb"), testing::kPr2);
   const Straight s;
   const LocalPlannerOutput out = planner.plan(s.at(0.0, 9.97, 0.0));  // 3 cm < goal_tolerance 5 cm
   EXPECT_TRUE(out.ok);
@@ -135,14 +136,33 @@ TEST(TebFallbackTest, AtTheGoalItStops) {
 TEST(TebFallbackTest, BadParametersAreRejected) {
   TebConfig config;
   config.band.min_poses = 2;
-  EXPECT_THROW(TebPlanner(config, tebProfile("smb")), std::invalid_argument);
-  config = TebConfig{};
-  config.limits.max_forward = kNaN;
-  EXPECT_THROW(TebPlanner(config, tebProfile("smb")), std::invalid_argument);
+  EXPECT_THROW(TebPlanner(config, tebProfile("smb"), testing::kPr2), std::invalid_argument);
   config = TebConfig{};
   config.optimizer.algorithm = "newton";
-  EXPECT_THROW(TebPlanner(config, tebProfile("smb")), std::invalid_argument);
+  EXPECT_THROW(TebPlanner(config, tebProfile("smb"), testing::kPr2), std::invalid_argument);
   EXPECT_THROW(tebProfile("teb"), std::invalid_argument);
+}
+
+// The robot is checked once, when the planner is built: a NaN radius or limit
+// fails loudly there, naming the key, instead of being replaced in the plan.
+TEST(TebFallbackTest, ABadRobotIsRejectedNamingItsKey) {
+  auto refusal = [](const sim::RobotDescription& robot) -> std::string {
+    try {
+      TebPlanner planner(TebConfig{}, tebProfile("smb"), robot);
+    } catch (const sim::ConfigError& e) {
+      return e.field();
+    }
+    return "accepted";
+  };
+  sim::RobotDescription robot = testing::kPr2;
+  robot.radius = kNaN;
+  EXPECT_EQ(refusal(robot), "robot.radius");
+  robot.radius = 0.0;
+  EXPECT_EQ(refusal(robot), "robot.radius");
+  robot = testing::kPr2;
+  robot.limits.max_forward = kNaN;
+  EXPECT_EQ(refusal(robot), "robot.limits.max_forward");
+  EXPECT_EQ(refusal(testing::kPr2), "accepted");
 }
 
 }  // namespace

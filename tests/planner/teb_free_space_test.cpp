@@ -34,7 +34,7 @@ TEST(TebFreeSpaceTest, FirstPlanToAGoalThreeMetresAheadTakesTheOptimumTime) {
   // the trapezoid's 6.619 s, within 10 %.
   const sim::DistanceField field(boxWorld(10.0, 6.0, {}));
   const std::vector<Vec2> path = straightPath({1.0, 3.0}, {4.0, 3.0});
-  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
   LocalPlannerInput input;
   input.robot.pose = {1.0, 3.0, 0.0};
   input.goal = {4.0, 3.0, 0.0};
@@ -59,7 +59,7 @@ TEST(TebFreeSpaceTest, DrivenTimeToTheGoalIsWithinTenPercentOfTheOptimum) {
   setup.goal = {6.0, 3.0};
   setup.path = straightPath({1.0, 3.0}, {6.0, 3.0});
   setup.field = &field;
-  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
   const testing::LoopResult result = testing::runClosedLoop(planner, setup);
   ASSERT_FALSE(std::isnan(result.arrival_time)) << "did not arrive";
   EXPECT_EQ(result.failures, 0);

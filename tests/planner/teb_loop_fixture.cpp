@@ -43,7 +43,7 @@ LoopResult runClosedLoop(LocalPlanner& planner, const LoopSetup& setup) {
       }
       LocalPlannerInput input;
       input.time = t;
-      input.robot = {pose, drive.applied(), 0.34};
+      input.robot = {pose, drive.applied()};
       input.goal = {setup.goal.x(), setup.goal.y(), 0.0};
       const std::vector<Vec2> ahead = pathAhead(setup.path, pose.position());
       input.global_path = &ahead;

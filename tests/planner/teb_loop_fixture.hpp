@@ -12,8 +12,13 @@
 #include "perception/perception_result.hpp"
 #include "planner/local_planner.hpp"
 #include "sim/distance_field.hpp"
+#include "sim/robot_description.hpp"
 
 namespace lookout::planner::testing {
+
+// The robot the planner tests plan for: the paper's PR2 (radius 0.34 m,
+// 0.7 m/s, 1.2 rad/s, 0.3 m/s^2, 0.4 rad/s^2), as sim::DiffDrive's defaults.
+inline const sim::RobotDescription kPr2{};
 
 struct LoopSetup {
   Pose2 start;

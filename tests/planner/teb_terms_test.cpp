@@ -178,7 +178,7 @@ TEST(TermListTest, EachProfileHasItsTerms) {
 
 TEST(TermListTest, ThePlanReportsEachTermsShareSummingToTheCost) {
   const std::vector<Vec2> path = testing::straightPath({0.0, 0.0}, {10.0, 0.0});
-  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
   LocalPlannerInput input;
   input.robot.pose = {0.0, 0.0, 0.0};
   input.goal = {10.0, 0.0, 0.0};
