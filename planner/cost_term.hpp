@@ -1,7 +1,8 @@
 #pragma once
 // One cost term of the band optimization: a soft penalty with its exact
 // gradient. Terms are small classes, one per file, listed in one place
-// (cost_terms.cpp); the optimizer sums them and can report each one's share.
+// (cost_term_registry.cpp); the optimizer sums them and can report each one's
+// share.
 //
 // A term reads the band and the scene (what the planner knows this cycle)
 // and adds d cost / d variable into a BandGradient. Terms that depend on a
@@ -10,6 +11,7 @@
 // Gradients of fixed quantities (the first pose, the last position) may be
 // written; the optimizer ignores them.
 
+#include <memory>
 #include <vector>
 
 #include "planner/band.hpp"
@@ -47,6 +49,8 @@ class CostTerm {
   // The term's cost; its gradient is added into grad (sized for the band).
   virtual double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const = 0;
 };
+
+using CostTerms = std::vector<std::unique_ptr<CostTerm>>;
 
 // max(value - bound, 0): the violation of "value <= bound".
 inline double excessAbove(double value, double bound) { return value > bound ? value - bound : 0.0; }

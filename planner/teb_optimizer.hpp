@@ -16,7 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/cost_terms.hpp"
+#include "planner/cost_term.hpp"
+#include "planner/teb_config.hpp"
 
 namespace lookout::planner {
 

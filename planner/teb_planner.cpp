@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/cost_term_registry.hpp"
 #include "planner/local_goal.hpp"
 #include "planner/polyline.hpp"
 #include "planner/segment_velocity.hpp"

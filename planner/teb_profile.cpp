@@ -1,28 +1,36 @@
-// The optimizing profiles' switches.
+// The optimizing profiles: what each one knows.
 
 #include "planner/teb_profile.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace lookout::planner {
 
-std::vector<std::string> tebProfileNames() { return {"smb", "cohan", "cohan-invisible"}; }
+bool TebProfile::knows(Knowledge k) const {
+  return k == Knowledge::Band || std::find(knowledge.begin(), knowledge.end(), k) != knowledge.end();
+}
+
+const std::vector<TebProfile>& tebProfiles() {
+  static const std::vector<TebProfile> profiles = {
+      {"smb", {Knowledge::HumanObstacles}, false},
+      {"cohan", {Knowledge::HumanAware}, false},
+      {"cohan-invisible", {Knowledge::HumanAware, Knowledge::InvisibleHumans}, true},
+  };
+  return profiles;
+}
+
+std::vector<std::string> tebProfileNames() {
+  std::vector<std::string> names;
+  for (const TebProfile& profile : tebProfiles()) names.push_back(profile.name);
+  return names;
+}
 
 TebProfile tebProfile(const std::string& name) {
-  TebProfile profile;
-  profile.name = name;
-  if (name == "smb") {
-    profile.human_obstacles = true;
-  } else if (name == "cohan") {
-    profile.human_aware = true;
-  } else if (name == "cohan-invisible") {
-    profile.human_aware = true;
-    profile.invisible_humans = true;
-    profile.modes = true;
-  } else {
-    throw std::invalid_argument("unknown optimizing profile '" + name + "'");
+  for (const TebProfile& profile : tebProfiles()) {
+    if (profile.name == name) return profile;
   }
-  return profile;
+  throw std::invalid_argument("unknown optimizing profile '" + name + "'");
 }
 
 }  // namespace lookout::planner

@@ -1,7 +1,8 @@
 #pragma once
-// The three optimizing profiles of the paper's comparison (section IV-D) as
-// switches over one set of cost terms: they share every weight and differ only
-// in what they know about humans.
+// The three optimizing profiles of the paper's comparison (section IV-D): one
+// band planner, one set of weights, and what each profile knows about the
+// world, which decides the cost terms it optimizes (each term of the registry,
+// cost_term_registry.hpp, needs one kind of knowledge).
 //   smb:             visible humans are obstacles at their current position,
 //                    as a lidar costmap shows them (Simple Move Base).
 //   cohan:           the human-aware terms on the visible humans' predictions.
@@ -12,15 +13,27 @@
 
 namespace lookout::planner {
 
-struct TebProfile {
-  std::string name = "cohan-invisible";
-  bool human_obstacles = false;   // visible humans as plain obstacles
-  bool human_aware = false;       // safety, time to collision, directional, visibility
-  bool invisible_humans = false;  // the invisible-human cost
-  bool modes = false;             // Pass Through and Approaching Goal
+// What a cost term needs to know, and so what a profile must know to optimize it.
+enum class Knowledge {
+  Band,             // the band itself, the robot's limits, the static map, the global path: every profile
+  HumanObstacles,   // visible humans as plain obstacles where they stand now
+  HumanAware,       // visible humans' predicted motion (CoHAN's safety, time to collision, directional, visibility)
+  InvisibleHumans,  // the places a human may step out from unseen
 };
 
-// The names tebProfile() knows, in the order the help lists them.
+struct TebProfile {
+  std::string name;
+  std::vector<Knowledge> knowledge;  // besides Band, which every profile has
+  bool modes = false;                // Pass Through and Approaching Goal
+
+  bool knows(Knowledge k) const;
+};
+
+// The optimizing profiles, one line each (teb_profile.cpp), in the order the
+// help lists them. The planner-profile registry (profiles.cpp) names them.
+const std::vector<TebProfile>& tebProfiles();
+
+// The names of tebProfiles().
 std::vector<std::string> tebProfileNames();
 
 // Throws std::invalid_argument for a name not in tebProfileNames().

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/cost_terms.hpp"
+#include "planner/cost_term_registry.hpp"
 #include "planner/teb_fallback.hpp"
 #include "planner/teb_planner.hpp"
 #include "sim/config_error.hpp"

@@ -1,18 +1,27 @@
-// Every cost term's gradient against central finite differences, on one band
-// built so that every term is active: intervals fast enough to break the
-// speed limits and uneven enough to break the acceleration limits, headings
-// off the chords, a wall close by, humans standing, crossing, walking away
-// and coming on, and an invisible human beside the way.
+// Every registered cost term's gradient against central finite differences,
+// on one band built so that every term is active: intervals fast enough to
+// break the speed limits and uneven enough to break the acceleration limits,
+// headings off the chords, a wall close by, humans standing, crossing,
+// walking away and coming on, and an invisible human beside the way.
+//
+// The cases come from the registry (cost_term_registry.hpp): one per term,
+// and one per other value of each choice in the term's config block (the
+// invisible-human term's formulation gives its stopping form), so that a
+// term added to the registry, or a formulation added to a term, is checked
+// without editing this file.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "planner/cost_terms.hpp"
+#include "planner/cost_term_registry.hpp"
 #include "planner/teb_optimizer.hpp"
+#include "sim/field_list.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {
@@ -61,30 +70,58 @@ double costOf(const TebOptimizer& optimizer, const PlanningScene& scene, Band ba
   return optimizer.evaluate(scene, band, unused);
 }
 
-// All 12 terms (every switch on, the human-obstacle one too); case 12 is the
-// invisible-human term's "stopping" formulation, in the last term's place.
-constexpr int kCases = 13;
-CostTerms termsFor(int index) {
-  TebProfile all;
-  all.human_obstacles = all.human_aware = all.invisible_humans = true;
+struct GradientCase {
+  std::string name;   // the term's, or term_choice for a choice of its config
+  std::size_t entry;  // the term's line in costTermRegistry()
   TebConfig config;
-  if (index == 12) config.invisible_human.formulation = planner::InvisibleHumanFormulation::Stopping;
-  return makeCostTerms(config, all);
+};
+
+// A test name's characters: letters, digits and underscores.
+std::string testName(std::string name) {
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
 }
-std::string caseName(int index) {
-  const std::string name = termsFor(index)[std::min(index, 11)]->name();
-  return index == 12 ? name + "_stopping" : name;
+
+std::vector<GradientCase> makeCases() {
+  std::vector<GradientCase> cases;
+  const std::vector<CostTermEntry>& registry = costTermRegistry();
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    const CostTermEntry& entry = registry[i];
+    cases.push_back({entry.name, i, TebConfig{}});
+    // The term's block in the planner's field list, and each choice in it.
+    const sim::FieldSpec* block = tebConfigFields().find(entry.name);
+    if (block == nullptr || block->block == nullptr) continue;
+    for (const sim::FieldSpec& field : block->block->fields()) {
+      if (field.kind != sim::FieldKind::Choice) continue;
+      TebConfig defaults;
+      const std::string chosen = field.choice_name(block->at(&defaults));
+      for (const std::string& choice : field.choices) {
+        if (choice == chosen) continue;
+        GradientCase variant{testName(entry.name + "_" + choice), i, TebConfig{}};
+        if (!field.set_choice(block->at(&variant.config), choice)) continue;
+        cases.push_back(std::move(variant));
+      }
+    }
+  }
+  return cases;
+}
+
+const std::vector<GradientCase>& cases() {
+  static const std::vector<GradientCase> all = makeCases();
+  return all;
 }
 
 class TermGradientTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(TermGradientTest, MatchesCentralDifferences) {
-  CostTerms terms = termsFor(GetParam());
-  ASSERT_EQ(terms.size(), 12u);
-  const int index = std::min(GetParam(), 11);
-  const std::string name = caseName(GetParam());
+  const GradientCase& test_case = cases()[static_cast<std::size_t>(GetParam())];
+  const CostTermEntry& entry = costTermRegistry()[test_case.entry];
+  const std::string& name = test_case.name;
   CostTerms one;
-  one.push_back(std::move(terms[index]));
+  one.push_back(entry.make(test_case.config));
+  ASSERT_STREQ(one.front()->name(), entry.name.c_str());
   const TebOptimizer optimizer(OptimizerConfig{}, std::move(one));
 
   const GradientScene g;
@@ -126,8 +163,24 @@ TEST_P(TermGradientTest, MatchesCentralDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryTerm, TermGradientTest, ::testing::Range(0, kCases),
-                         [](const ::testing::TestParamInfo<int>& info) { return caseName(info.param); });
+INSTANTIATE_TEST_SUITE_P(EveryTerm, TermGradientTest, ::testing::Range(0, static_cast<int>(cases().size())),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return cases()[static_cast<std::size_t>(info.param)].name;
+                         });
+
+// The registry's terms with a choice in their config get a case per choice.
+TEST(TermGradientCases, EveryTermAndEveryFormulationHasACase) {
+  std::vector<std::string> names;
+  for (const GradientCase& c : cases()) names.push_back(c.name);
+  for (const CostTermEntry& entry : costTermRegistry()) {
+    EXPECT_NE(std::find(names.begin(), names.end(), entry.name), names.end()) << entry.name;
+  }
+  const auto stopping = std::find(names.begin(), names.end(), "invisible_human_stopping");
+  ASSERT_NE(stopping, names.end());
+  EXPECT_EQ(cases()[static_cast<std::size_t>(stopping - names.begin())].config.invisible_human.formulation,
+            InvisibleHumanFormulation::Stopping);
+  EXPECT_EQ(names.size(), costTermRegistry().size() + 1);  // one term has a choice of two formulations
+}
 
 }  // namespace
 }  // namespace lookout::planner

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/cost_terms.hpp"
+#include "planner/cost_term_registry.hpp"
 #include "planner/invisible_human_stopping_term.hpp"
 #include "planner/invisible_human_term.hpp"
 #include "planner/kinematics_term.hpp"
@@ -174,6 +174,20 @@ TEST(TermListTest, EachProfileHasItsTerms) {
   EXPECT_EQ(names(tebProfile("cohan")), cohan);
   cohan.push_back("invisible_human");
   EXPECT_EQ(names(tebProfile("cohan-invisible")), cohan);
+}
+
+TEST(TermListTest, TheRegistryNamesEachTermOnceAsItReportsItself) {
+  std::vector<std::string> names;
+  for (const CostTermEntry& entry : costTermRegistry()) {
+    EXPECT_EQ(std::count(names.begin(), names.end(), entry.name), 0) << entry.name << " twice";
+    names.push_back(entry.name);
+    EXPECT_EQ(entry.make(TebConfig{})->name(), entry.name);
+  }
+  // A profile that knows everything optimizes every term, in the registry's order.
+  const TebProfile all{"all", {Knowledge::HumanObstacles, Knowledge::HumanAware, Knowledge::InvisibleHumans}, false};
+  std::vector<std::string> made;
+  for (const auto& term : makeCostTerms(TebConfig{}, all)) made.push_back(term->name());
+  EXPECT_EQ(made, names);
 }
 
 TEST(TermListTest, ThePlanReportsEachTermsShareSummingToTheCost) {

@@ -1,0 +1,87 @@
+// The cost-term table and the profile's term list made from it.
+
+#include "planner/cost_term_registry.hpp"
+
+#include "planner/acceleration_term.hpp"
+#include "planner/directional_term.hpp"
+#include "planner/human_obstacle_term.hpp"
+#include "planner/human_safety_term.hpp"
+#include "planner/invisible_human_stopping_term.hpp"
+#include "planner/invisible_human_term.hpp"
+#include "planner/kinematics_term.hpp"
+#include "planner/obstacle_term.hpp"
+#include "planner/path_term.hpp"
+#include "planner/time_term.hpp"
+#include "planner/time_to_collision_term.hpp"
+#include "planner/velocity_term.hpp"
+#include "planner/visibility_term.hpp"
+#include "sim/programmer_error.hpp"
+
+namespace lookout::planner {
+
+namespace {
+
+// A line of the table: the term's config block at `member` of TebConfig, and
+// a factory from that block.
+template <class Config>
+CostTermEntry entry(const char* name, Knowledge needs, Config TebConfig::*member,
+                    std::unique_ptr<CostTerm> (*make)(const Config&)) {
+  CostTermEntry e;
+  e.name = name;
+  e.needs = needs;
+  e.make = [member, make](const TebConfig& config) { return make(config.*member); };
+  return e;
+}
+
+// The usual line: the term's class, built from its block.
+template <class Term, class Config>
+CostTermEntry term(const char* name, Knowledge needs, Config TebConfig::*member) {
+  return entry<Config>(name, needs, member,
+                       [](const Config& c) -> std::unique_ptr<CostTerm> { return std::make_unique<Term>(c); });
+}
+
+// The invisible-human cost: the formulation picks the class.
+std::unique_ptr<CostTerm> invisibleHumanTerm(const InvisibleHumanTermConfig& config) {
+  if (config.formulation == InvisibleHumanFormulation::Stopping) {
+    return std::make_unique<InvisibleHumanStoppingTerm>(config);
+  }
+  return std::make_unique<InvisibleHumanTerm>(config);
+}
+
+}  // namespace
+
+const std::vector<CostTermEntry>& costTermRegistry() {
+  using K = Knowledge;
+  using C = TebConfig;
+  static const std::vector<CostTermEntry> table = {
+      // The band's own terms and the static map: every profile.
+      term<TimeTerm>("time", K::Band, &C::time),
+      term<VelocityTerm>("velocity", K::Band, &C::velocity),
+      term<AccelerationTerm>("acceleration", K::Band, &C::acceleration),
+      term<KinematicsTerm>("kinematics", K::Band, &C::kinematics),
+      term<ObstacleTerm>("obstacle", K::Band, &C::obstacle),
+      term<PathTerm>("path", K::Band, &C::path),
+      // What each profile knows about humans.
+      term<HumanObstacleTerm>("human_obstacle", K::HumanObstacles, &C::human_obstacle),
+      term<HumanSafetyTerm>("human_safety", K::HumanAware, &C::human_safety),
+      term<TimeToCollisionTerm>("time_to_collision", K::HumanAware, &C::time_to_collision),
+      term<DirectionalTerm>("directional", K::HumanAware, &C::directional),
+      term<VisibilityTerm>("visibility", K::HumanAware, &C::visibility),
+      entry("invisible_human", K::InvisibleHumans, &C::invisible_human, invisibleHumanTerm),
+  };
+  return table;
+}
+
+CostTerms makeCostTerms(const TebConfig& config, const TebProfile& profile) {
+  CostTerms terms;
+  for (const CostTermEntry& line : costTermRegistry()) {
+    if (!profile.knows(line.needs)) continue;
+    terms.push_back(line.make(config));
+    LOOKOUT_CHECK(line.name == terms.back()->name(),
+                  "the cost term of the registry's line '" + line.name + "' reports itself as '" +
+                      terms.back()->name() + "'");
+  }
+  return terms;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,37 @@
+#pragma once
+// The one table of the band's cost terms (cost_term_registry.cpp), one line
+// per term, in the order the optimizer sums them and reports their costs:
+//   - its name, the `planner.teb.<name>` key of its config block and the name
+//     its CostTerm reports (checked when the terms are made);
+//   - what a profile must know to optimize it (teb_profile.hpp);
+//   - its factory from the band planner's config.
+// The terms are listed here rather than registering themselves from their
+// own files: a static library drops the objects nothing refers to, and with
+// them their registration.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/cost_term.hpp"
+#include "planner/teb_config.hpp"
+#include "planner/teb_profile.hpp"
+
+namespace lookout::planner {
+
+struct CostTermEntry {
+  std::string name;
+  Knowledge needs = Knowledge::Band;
+  std::function<std::unique_ptr<CostTerm>(const TebConfig&)> make;
+};
+
+// Every term, in order.
+const std::vector<CostTermEntry>& costTermRegistry();
+
+// The terms a profile optimizes: the registry's lines whose knowledge it has,
+// in the registry's order. A term reporting a name other than its line's is
+// a programmer's error (sim::ProgrammerError).
+CostTerms makeCostTerms(const TebConfig& config, const TebProfile& profile);
+
+}  // namespace lookout::planner
