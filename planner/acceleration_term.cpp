@@ -7,8 +7,20 @@
 #include <vector>
 
 #include "planner/segment_velocity.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<AccelerationTermConfig>& accelerationTermFields() {
+  static const sim::FieldListOf<AccelerationTermConfig> list = [] {
+    FieldListOf<AccelerationTermConfig> l("Accelerations within the robot's limits.");
+    weightField(l, "linear and angular alike");
+    l.number("margin", &AccelerationTermConfig::margin, nonNegative()).unitIs("m/s^2, rad/s^2")
+        .means("the penalty starts this far below the limit");
+    return l;
+  }();
+  return list;
+}
 
 namespace {
 

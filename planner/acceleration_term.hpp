@@ -7,9 +7,17 @@
 // -2 v_last / dt_last. weight * (|a| - (limit - margin))^2 above.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+struct AccelerationTermConfig {
+  double weight = 50.0;
+  double margin = 0.01;  // m/s^2 (rad/s^2) below the limit
+};
+
+// The `planner.teb.acceleration` keys.
+const sim::FieldListOf<AccelerationTermConfig>& accelerationTermFields();
 
 class AccelerationTerm : public CostTerm {
  public:

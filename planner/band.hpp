@@ -11,9 +11,29 @@
 #include <vector>
 
 #include "planner/local_planner.hpp"
-#include "planner/teb_config.hpp"
 
 namespace lookout::planner {
+
+// The band: poses and time intervals from the robot to a local goal.
+struct BandConfig {
+  // m along the global path to the local goal (TEB's max_global_plan_lookahead_dist).
+  double lookahead = 3.0;
+  double dt_ref = 0.3;         // s, the reference time interval between poses
+  // s: a pose is inserted above dt_ref + this, removed below dt_ref - this.
+  double dt_hysteresis = 0.1;
+  int min_poses = 3;
+  int max_poses = 60;
+  double dt_min = 0.02;           // s, lower bound of every interval in the solve
+  // s, upper bound of every interval in the solve: a longer one would let a
+  // human slip between two poses unseen by the human terms.
+  double dt_max = 0.5;
+  // m: a local goal this far from the last band's end starts a fresh band.
+  double reinit_distance = 0.6;
+  // m: a warm-started band farther than this from the global path is solved
+  // alongside a fresh band from the path, and the cheaper one kept.
+  double fresh_band_deviation = 1.0;
+  double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
+};
 
 struct Band {
   std::vector<Pose2> poses;  // poses[0] the robot, poses.back() the local goal

@@ -6,7 +6,6 @@
 #include "planner/directional_term.hpp"
 #include "planner/human_obstacle_term.hpp"
 #include "planner/human_safety_term.hpp"
-#include "planner/invisible_human_stopping_term.hpp"
 #include "planner/invisible_human_term.hpp"
 #include "planner/kinematics_term.hpp"
 #include "planner/obstacle_term.hpp"
@@ -21,31 +20,26 @@ namespace lookout::planner {
 
 namespace {
 
-// A line of the table: the term's config block at `member` of TebConfig, and
-// a factory from that block.
+// A line of the table: the term's config block at `member` of TebConfig, its
+// field list, and a factory from that block.
 template <class Config>
 CostTermEntry entry(const char* name, Knowledge needs, Config TebConfig::*member,
+                    const sim::FieldListOf<Config>& (*fields)(),
                     std::unique_ptr<CostTerm> (*make)(const Config&)) {
   CostTermEntry e;
   e.name = name;
   e.needs = needs;
+  e.add_fields = [name, member, fields](sim::FieldListOf<TebConfig>& list) { list.block(name, member, fields()); };
   e.make = [member, make](const TebConfig& config) { return make(config.*member); };
   return e;
 }
 
 // The usual line: the term's class, built from its block.
 template <class Term, class Config>
-CostTermEntry term(const char* name, Knowledge needs, Config TebConfig::*member) {
-  return entry<Config>(name, needs, member,
+CostTermEntry term(const char* name, Knowledge needs, Config TebConfig::*member,
+                   const sim::FieldListOf<Config>& (*fields)()) {
+  return entry<Config>(name, needs, member, fields,
                        [](const Config& c) -> std::unique_ptr<CostTerm> { return std::make_unique<Term>(c); });
-}
-
-// The invisible-human cost: the formulation picks the class.
-std::unique_ptr<CostTerm> invisibleHumanTerm(const InvisibleHumanTermConfig& config) {
-  if (config.formulation == InvisibleHumanFormulation::Stopping) {
-    return std::make_unique<InvisibleHumanStoppingTerm>(config);
-  }
-  return std::make_unique<InvisibleHumanTerm>(config);
 }
 
 }  // namespace
@@ -55,19 +49,20 @@ const std::vector<CostTermEntry>& costTermRegistry() {
   using C = TebConfig;
   static const std::vector<CostTermEntry> table = {
       // The band's own terms and the static map: every profile.
-      term<TimeTerm>("time", K::Band, &C::time),
-      term<VelocityTerm>("velocity", K::Band, &C::velocity),
-      term<AccelerationTerm>("acceleration", K::Band, &C::acceleration),
-      term<KinematicsTerm>("kinematics", K::Band, &C::kinematics),
-      term<ObstacleTerm>("obstacle", K::Band, &C::obstacle),
-      term<PathTerm>("path", K::Band, &C::path),
+      term<TimeTerm>("time", K::Band, &C::time, timeTermFields),
+      term<VelocityTerm>("velocity", K::Band, &C::velocity, velocityTermFields),
+      term<AccelerationTerm>("acceleration", K::Band, &C::acceleration, accelerationTermFields),
+      term<KinematicsTerm>("kinematics", K::Band, &C::kinematics, kinematicsTermFields),
+      term<ObstacleTerm>("obstacle", K::Band, &C::obstacle, obstacleTermFields),
+      term<PathTerm>("path", K::Band, &C::path, pathTermFields),
       // What each profile knows about humans.
-      term<HumanObstacleTerm>("human_obstacle", K::HumanObstacles, &C::human_obstacle),
-      term<HumanSafetyTerm>("human_safety", K::HumanAware, &C::human_safety),
-      term<TimeToCollisionTerm>("time_to_collision", K::HumanAware, &C::time_to_collision),
-      term<DirectionalTerm>("directional", K::HumanAware, &C::directional),
-      term<VisibilityTerm>("visibility", K::HumanAware, &C::visibility),
-      entry("invisible_human", K::InvisibleHumans, &C::invisible_human, invisibleHumanTerm),
+      term<HumanObstacleTerm>("human_obstacle", K::HumanObstacles, &C::human_obstacle, humanObstacleTermFields),
+      term<HumanSafetyTerm>("human_safety", K::HumanAware, &C::human_safety, humanSafetyTermFields),
+      term<TimeToCollisionTerm>("time_to_collision", K::HumanAware, &C::time_to_collision, timeToCollisionTermFields),
+      term<DirectionalTerm>("directional", K::HumanAware, &C::directional, directionalTermFields),
+      term<VisibilityTerm>("visibility", K::HumanAware, &C::visibility, visibilityTermFields),
+      entry("invisible_human", K::InvisibleHumans, &C::invisible_human, invisibleHumanTermFields,
+            makeInvisibleHumanTerm),
   };
   return table;
 }

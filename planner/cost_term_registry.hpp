@@ -4,10 +4,14 @@
 //   - its name, the `planner.teb.<name>` key of its config block and the name
 //     its CostTerm reports (checked when the terms are made);
 //   - what a profile must know to optimize it (teb_profile.hpp);
+//   - its config block's field list, which tebConfigFields() adds, in the
+//     table's order, under the term's name;
 //   - its factory from the band planner's config.
-// The terms are listed here rather than registering themselves from their
-// own files: a static library drops the objects nothing refers to, and with
-// them their registration.
+// A term is its own files (the class, its config struct and its field list),
+// its block in TebConfig, and its line here; the gradient test checks every
+// line, so a new term touches nothing else. The terms are listed here rather
+// than registering themselves from their own files: a static library drops
+// the objects nothing refers to, and with them their registration.
 
 #include <functional>
 #include <memory>
@@ -23,6 +27,8 @@ namespace lookout::planner {
 struct CostTermEntry {
   std::string name;
   Knowledge needs = Knowledge::Band;
+  // Adds the `<name>` block, the term's own field list, to the band planner's list.
+  std::function<void(sim::FieldListOf<TebConfig>&)> add_fields;
   std::function<std::unique_ptr<CostTerm>(const TebConfig&)> make;
 };
 

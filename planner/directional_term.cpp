@@ -6,8 +6,23 @@
 #include <cmath>
 
 #include "planner/robot_motion_ad.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<DirectionalTermConfig>& directionalTermFields() {
+  static const sim::FieldListOf<DirectionalTermConfig> list = [] {
+    FieldListOf<DirectionalTermConfig> l(
+        "CoHAN: (max((v_r - v_h) . d_rh / |d_rh|, 0) + |v_r| + 1) / |d_rh|, penalised above the threshold.");
+    l.number("threshold", &DirectionalTermConfig::threshold, nonNegative()).unitIs("1/s")
+        .means("penalised above this").from(FieldSource::ReferenceCode);
+    weightField(l, "of the directional penalty");
+    l.number("min_distance", &DirectionalTermConfig::min_distance, positive()).unitIs("m")
+        .means("|d_rh| clamped from below");
+    return l;
+  }();
+  return list;
+}
 
 namespace {
 

@@ -6,9 +6,19 @@
 // above the threshold. Gradient by Eigen AutoDiff.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// CoHAN: (max((v_r - v_h) . d_rh / |d_rh|, 0) + |v_r| + 1) / |d_rh|, penalised above the threshold.
+struct DirectionalTermConfig {
+  double threshold = 1.0;  // 1/s
+  double weight = 2.0;
+  double min_distance = 0.1;  // m, |d_rh| clamped from below
+};
+
+// The `planner.teb.directional` keys.
+const sim::FieldListOf<DirectionalTermConfig>& directionalTermFields();
 
 class DirectionalTerm : public CostTerm {
  public:

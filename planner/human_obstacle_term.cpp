@@ -2,7 +2,18 @@
 
 #include "planner/human_obstacle_term.hpp"
 
+#include "planner/term_fields.hpp"
+
 namespace lookout::planner {
+
+const sim::FieldListOf<HumanObstacleTermConfig>& humanObstacleTermFields() {
+  static const sim::FieldListOf<HumanObstacleTermConfig> list = [] {
+    FieldListOf<HumanObstacleTermConfig> l("Visible humans as plain obstacles at their current position (smb).");
+    clearanceFields(l, "human disc");
+    return l;
+  }();
+  return list;
+}
 
 double HumanObstacleTerm::evaluate(const PlanningScene& scene, const Band& band,
                                    BandGradient& grad) const {

@@ -5,9 +5,20 @@
 // distance.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// Visible humans as plain obstacles at their current position (smb).
+struct HumanObstacleTermConfig {
+  double min_distance = 0.1;  // m, robot surface to human disc
+  double weight = 100.0;
+  double inflation_distance = 0.4;
+  double inflation_weight = 1.0;
+};
+
+// The `planner.teb.human_obstacle` keys.
+const sim::FieldListOf<HumanObstacleTermConfig>& humanObstacleTermFields();
 
 class HumanObstacleTerm : public CostTerm {
  public:

@@ -2,7 +2,20 @@
 
 #include "planner/human_safety_term.hpp"
 
+#include "planner/term_fields.hpp"
+
 namespace lookout::planner {
+
+const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields() {
+  static const sim::FieldListOf<HumanSafetyTermConfig> list = [] {
+    FieldListOf<HumanSafetyTermConfig> l("CoHAN: distance to each visible human's predicted pose.");
+    l.number("min_distance", &HumanSafetyTermConfig::min_distance, nonNegative()).unitIs("m")
+        .means("penalised below this distance, robot surface to human disc").from(FieldSource::Paper);
+    weightField(l, "of the safety penalty");
+    return l;
+  }();
+  return list;
+}
 
 double HumanSafetyTerm::evaluate(const PlanningScene& scene, const Band& band,
                                  BandGradient& grad) const {

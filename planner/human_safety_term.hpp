@@ -5,9 +5,18 @@
 // human's motion.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// CoHAN: distance to each visible human's predicted pose at the pose's time.
+struct HumanSafetyTermConfig {
+  double min_distance = 0.6;  // m, robot surface to human disc
+  double weight = 50.0;
+};
+
+// The `planner.teb.human_safety` keys.
+const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields();
 
 class HumanSafetyTerm : public CostTerm {
  public:

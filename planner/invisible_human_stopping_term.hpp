@@ -18,7 +18,7 @@
 // waiting does not: standing still costs V reaction_time / d, whenever.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "planner/invisible_human_term.hpp"
 
 namespace lookout::planner {
 

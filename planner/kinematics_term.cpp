@@ -4,7 +4,20 @@
 
 #include <cmath>
 
+#include "planner/term_fields.hpp"
+
 namespace lookout::planner {
+
+const sim::FieldListOf<KinematicsTermConfig>& kinematicsTermFields() {
+  static const sim::FieldListOf<KinematicsTermConfig> list = [] {
+    FieldListOf<KinematicsTermConfig> l("Non-holonomic kinematics: consecutive poses on a common arc.");
+    weightField(l, "the arc condition (TEB's weight_kinematics_nh)");
+    l.number("forward_drive_weight", &KinematicsTermConfig::forward_drive_weight, nonNegative())
+        .means("against driving backwards").from(FieldSource::ReferenceCode, "TEB's weight_kinematics_forward_drive");
+    return l;
+  }();
+  return list;
+}
 
 double KinematicsTerm::evaluate(const PlanningScene&, const Band& band, BandGradient& grad) const {
   const double w = config_.weight;

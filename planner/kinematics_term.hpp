@@ -5,9 +5,18 @@
 // backwards, max(-(dx cos a + dy sin a), 0)^2, more lightly.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// Non-holonomic kinematics: consecutive poses on a common arc, driving forwards.
+struct KinematicsTermConfig {
+  double weight = 1000.0;             // the arc condition (TEB's weight_kinematics_nh)
+  double forward_drive_weight = 1.0;  // against driving backwards (TEB's weight_kinematics_forward_drive)
+};
+
+// The `planner.teb.kinematics` keys.
+const sim::FieldListOf<KinematicsTermConfig>& kinematicsTermFields();
 
 class KinematicsTerm : public CostTerm {
  public:

@@ -4,7 +4,18 @@
 
 #include <cmath>
 
+#include "planner/term_fields.hpp"
+
 namespace lookout::planner {
+
+const sim::FieldListOf<ObstacleTermConfig>& obstacleTermFields() {
+  static const sim::FieldListOf<ObstacleTermConfig> list = [] {
+    FieldListOf<ObstacleTermConfig> l("Clearance from the static map (the distance field).");
+    clearanceFields(l, "wall");
+    return l;
+  }();
+  return list;
+}
 
 double ObstacleTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
   if (scene.field == nullptr) return 0.0;

@@ -6,9 +6,20 @@
 // (DistanceField::nearestSquare) to the pose; zero inside an obstacle cell.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// Clearance from the static map (the distance field), robot surface to wall.
+struct ObstacleTermConfig {
+  double min_distance = 0.1;        // m
+  double weight = 100.0;
+  double inflation_distance = 0.4;  // m: a weaker penalty up to here
+  double inflation_weight = 1.0;
+};
+
+// The `planner.teb.obstacle` keys.
+const sim::FieldListOf<ObstacleTermConfig>& obstacleTermFields();
 
 class ObstacleTerm : public CostTerm {
  public:

@@ -3,8 +3,18 @@
 #include "planner/path_term.hpp"
 
 #include "planner/polyline.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<PathTermConfig>& pathTermFields() {
+  static const sim::FieldListOf<PathTermConfig> list = [] {
+    FieldListOf<PathTermConfig> l("Closeness to the global path.");
+    weightField(l, "per pose, on the squared distance from the global path", FieldSource::Lookout);
+    return l;
+  }();
+  return list;
+}
 
 double PathTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
   if (scene.local_path.empty()) return 0.0;

@@ -4,9 +4,16 @@
 // The gradient is 2 weight (p - q), q the pose's projection on the path.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+struct PathTermConfig {
+  double weight = 0.5;  // per pose, squared metres from the global path
+};
+
+// The `planner.teb.path` keys.
+const sim::FieldListOf<PathTermConfig>& pathTermFields();
 
 class PathTerm : public CostTerm {
  public:

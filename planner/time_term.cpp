@@ -2,7 +2,18 @@
 
 #include "planner/time_term.hpp"
 
+#include "planner/term_fields.hpp"
+
 namespace lookout::planner {
+
+const sim::FieldListOf<TimeTermConfig>& timeTermFields() {
+  static const sim::FieldListOf<TimeTermConfig> list = [] {
+    FieldListOf<TimeTermConfig> l("The band's total time.");
+    weightField(l, "per second of the band's total time");
+    return l;
+  }();
+  return list;
+}
 
 double TimeTerm::evaluate(const PlanningScene&, const Band& band, BandGradient& grad) const {
   double total = 0.0;

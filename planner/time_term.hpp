@@ -3,9 +3,16 @@
 // pull towards the goal that every other term trades against.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+struct TimeTermConfig {
+  double weight = 1.0;  // per second of the band's total time (sum of dt)
+};
+
+// The `planner.teb.time` keys.
+const sim::FieldListOf<TimeTermConfig>& timeTermFields();
 
 class TimeTerm : public CostTerm {
  public:

@@ -5,8 +5,22 @@
 #include <cmath>
 
 #include "planner/robot_motion_ad.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<TimeToCollisionTermConfig>& timeToCollisionTermFields() {
+  static const sim::FieldListOf<TimeToCollisionTermConfig> list = [] {
+    FieldListOf<TimeToCollisionTermConfig> l("CoHAN: time to collision with each visible human.");
+    l.number("threshold", &TimeToCollisionTermConfig::threshold, positive()).unitIs("s")
+        .means("penalised below this time to collision").from(FieldSource::Paper);
+    l.number("margin", &TimeToCollisionTermConfig::margin, nonNegative()).unitIs("m")
+        .means("added to the sum of the radii");
+    weightField(l, "of the time-to-collision penalty");
+    return l;
+  }();
+  return list;
+}
 
 namespace {
 

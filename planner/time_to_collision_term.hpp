@@ -8,9 +8,19 @@
 // continuous where a collision course appears. Gradient by Eigen AutoDiff.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// CoHAN: time to collision with each visible human, penalised below the threshold.
+struct TimeToCollisionTermConfig {
+  double threshold = 5.0;  // s
+  double margin = 0.0;     // m added to the sum of the radii
+  double weight = 2.0;
+};
+
+// The `planner.teb.time_to_collision` keys.
+const sim::FieldListOf<TimeToCollisionTermConfig>& timeToCollisionTermFields();
 
 class TimeToCollisionTerm : public CostTerm {
  public:

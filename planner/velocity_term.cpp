@@ -5,8 +5,20 @@
 #include <cmath>
 
 #include "planner/segment_velocity.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<VelocityTermConfig>& velocityTermFields() {
+  static const sim::FieldListOf<VelocityTermConfig> list = [] {
+    FieldListOf<VelocityTermConfig> l("Speeds within the robot's limits.");
+    weightField(l, "linear and angular alike");
+    l.number("margin", &VelocityTermConfig::margin, nonNegative()).unitIs("m/s, rad/s")
+        .means("the penalty starts this far below the limit");
+    return l;
+  }();
+  return list;
+}
 
 double VelocityTerm::evaluate(const PlanningScene& scene, const Band& band,
                               BandGradient& grad) const {

@@ -4,9 +4,17 @@
 // scene's, so Pass Through's lower speed applies here.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+struct VelocityTermConfig {
+  double weight = 100.0;  // linear and angular alike
+  double margin = 0.01;   // m/s (rad/s): the penalty starts this far below the limit
+};
+
+// The `planner.teb.velocity` keys.
+const sim::FieldListOf<VelocityTermConfig>& velocityTermFields();
 
 class VelocityTerm : public CostTerm {
  public:

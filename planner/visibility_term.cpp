@@ -5,8 +5,24 @@
 #include <cmath>
 
 #include "planner/robot_motion_ad.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields() {
+  static const sim::FieldListOf<VisibilityTermConfig> list = [] {
+    FieldListOf<VisibilityTermConfig> l("CoHAN: stay in a human's field of view when close.");
+    l.angle("fov_deg", &VisibilityTermConfig::fov, sim::aboveUpTo(0.0, 360.0)).unitIs("deg")
+        .means("the human's whole field of view");
+    l.number("range", &VisibilityTermConfig::range, positive()).unitIs("m")
+        .means("centre to centre: farther, no cost");
+    weightField(l, "of the visibility penalty");
+    l.number("min_speed", &VisibilityTermConfig::min_speed, nonNegative()).unitIs("m/s")
+        .means("a slower human's facing is unknown: no cost");
+    return l;
+  }();
+  return list;
+}
 
 double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
                                 BandGradient& grad) const {

@@ -7,9 +7,20 @@
 // Eigen AutoDiff.
 
 #include "planner/cost_term.hpp"
-#include "planner/teb_config.hpp"
+#include "sim/field_list.hpp"
 
 namespace lookout::planner {
+
+// CoHAN: stay in a human's field of view when close.
+struct VisibilityTermConfig {
+  double fov = 180.0 * sim::kPi / 180.0;  // rad, the human's whole field of view
+  double range = 2.5;                     // m, centre to centre: farther, no cost
+  double weight = 1.0;
+  double min_speed = 0.1;                 // m/s: a slower human's facing is unknown: no cost
+};
+
+// The `planner.teb.visibility` keys.
+const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields();
 
 class VisibilityTerm : public CostTerm {
  public:

@@ -190,6 +190,18 @@ TEST(TermListTest, TheRegistryNamesEachTermOnceAsItReportsItself) {
   EXPECT_EQ(made, names);
 }
 
+TEST(TermListTest, EachTermsConfigBlockIsItsOwnListUnderItsName) {
+  // planner.teb: the planner's own blocks, then one block per term, in the
+  // registry's order, each the list from the term's own files.
+  std::vector<std::string> keys;
+  for (const sim::FieldSpec& spec : tebConfigFields().fields()) keys.push_back(spec.key);
+  std::vector<std::string> expected{"band", "optimizer", "modes", "fallback"};
+  for (const CostTermEntry& entry : costTermRegistry()) expected.push_back(entry.name);
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(tebConfigFields().find("human_safety")->block, &humanSafetyTermFields());
+  EXPECT_EQ(tebConfigFields().find("invisible_human")->block, &invisibleHumanTermFields());
+}
+
 TEST(TermListTest, ThePlanReportsEachTermsShareSummingToTheCost) {
   const std::vector<Vec2> path = testing::straightPath({0.0, 0.0}, {10.0, 0.0});
   TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
