@@ -3,7 +3,8 @@
 #include "planner/teb_profile.hpp"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "sim/programmer_error.hpp"
 
 namespace lookout::planner {
 
@@ -20,17 +21,12 @@ const std::vector<TebProfile>& tebProfiles() {
   return profiles;
 }
 
-std::vector<std::string> tebProfileNames() {
-  std::vector<std::string> names;
-  for (const TebProfile& profile : tebProfiles()) names.push_back(profile.name);
-  return names;
-}
-
 TebProfile tebProfile(const std::string& name) {
-  for (const TebProfile& profile : tebProfiles()) {
-    if (profile.name == name) return profile;
-  }
-  throw std::invalid_argument("unknown optimizing profile '" + name + "'");
+  const std::vector<TebProfile>& profiles = tebProfiles();
+  const auto found =
+      std::find_if(profiles.begin(), profiles.end(), [&](const TebProfile& p) { return p.name == name; });
+  LOOKOUT_CHECK(found != profiles.end(), "no optimizing profile is named '" + name + "' (teb_profile.cpp)");
+  return *found;
 }
 
 }  // namespace lookout::planner

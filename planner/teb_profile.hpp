@@ -29,14 +29,12 @@ struct TebProfile {
   bool knows(Knowledge k) const;
 };
 
-// The optimizing profiles, one line each (teb_profile.cpp), in the order the
-// help lists them. The planner-profile registry (profiles.cpp) names them.
+// The optimizing profiles, one line each (teb_profile.cpp): what each knows.
+// The planner-profile table (profiles.cpp) names and describes them.
 const std::vector<TebProfile>& tebProfiles();
 
-// The names of tebProfiles().
-std::vector<std::string> tebProfileNames();
-
-// Throws std::invalid_argument for a name not in tebProfileNames().
+// The optimizing profile of that name; a name not in tebProfiles() is a
+// programmer's error (sim::ProgrammerError): the two tables disagree.
 TebProfile tebProfile(const std::string& name);
 
 }  // namespace lookout::planner

@@ -11,6 +11,7 @@
 #include "planner/teb_fallback.hpp"
 #include "planner/teb_planner.hpp"
 #include "sim/config_error.hpp"
+#include "sim/programmer_error.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {
@@ -140,7 +141,7 @@ TEST(TebFallbackTest, BadParametersAreRejected) {
   config = TebConfig{};
   config.optimizer.algorithm = "newton";
   EXPECT_THROW(TebPlanner(config, tebProfile("smb"), testing::kPr2), std::invalid_argument);
-  EXPECT_THROW(tebProfile("teb"), std::invalid_argument);
+  EXPECT_THROW(tebProfile("teb"), sim::ProgrammerError);
 }
 
 // The robot is checked once, when the planner is built: a NaN radius or limit

@@ -136,6 +136,34 @@ TEST(Episode, PlannerOverrideAndSeedAreUsed) {
   EXPECT_EQ(s.planner, "simple");
 }
 
+// A host program's planner, registered by name, drives an episode like a
+// built-in: it is given the scenario's robot (here: it only stands still).
+class StandStill : public planner::LocalPlanner {
+ public:
+  planner::LocalPlannerOutput plan(const planner::LocalPlannerInput&) override { return {}; }
+  std::string name() const override { return "stand-still"; }
+};
+
+TEST(Episode, ARegisteredPlannerProfileRunsAnEpisode) {
+  static double radius_seen = 0.0;
+  planner::registerPlannerProfile(
+      "stand-still", "does not move",
+      [](const planner::PlannerParams&, const sim::RobotDescription& robot) -> std::unique_ptr<planner::LocalPlanner> {
+        radius_seen = robot.radius;
+        return std::make_unique<StandStill>();
+      });
+  EpisodeOptions options;
+  options.planner = "stand-still";
+  Scenario scenario = loadScenario(library("door"));
+  scenario.robot.radius = 0.3;
+  scenario.simulation.time_limit = 0.5;
+  const Summary s = runScenario(scenario, "", options);
+  EXPECT_EQ(s.planner, "stand-still");
+  EXPECT_EQ(s.end_reason, EndReason::TimeLimit);
+  EXPECT_DOUBLE_EQ(radius_seen, 0.3);
+  EXPECT_NEAR(s.path_length_m, 0.0, 1e-9);
+}
+
 TEST(Episode, UnknownPlannerOverrideIsBadInput) {
   EpisodeOptions options;
   options.planner = "teleport";
