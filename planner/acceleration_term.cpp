@@ -7,8 +7,20 @@
 #include <vector>
 
 #include "planner/segment_velocity.hpp"
+#include "planner/term_fields.hpp"
 
 namespace lookout::planner {
+
+const sim::FieldListOf<AccelerationTermConfig>& accelerationTermFields() {
+  static const sim::FieldListOf<AccelerationTermConfig> list = [] {
+    FieldListOf<AccelerationTermConfig> l("Accelerations within the robot's limits.");
+    weightField(l, "linear and angular alike");
+    l.number("margin", &AccelerationTermConfig::margin, nonNegative()).unitIs("m/s^2, rad/s^2")
+        .means("the penalty starts this far below the limit");
+    return l;
+  }();
+  return list;
+}
 
 namespace {
 
@@ -26,8 +38,8 @@ double AccelerationTerm::evaluate(const PlanningScene& scene, const Band& band,
   const int intervals = band.size() - 1;
   if (intervals < 1) return 0.0;
   const double w = config_.weight;
-  const double linear = scene.max_linear_accel - config_.margin;
-  const double angular = scene.max_angular_accel - config_.margin;
+  const double linear = scene.limits.max_linear_accel - config_.margin;
+  const double angular = scene.limits.max_angular_accel - config_.margin;
 
   std::vector<SegmentVelocity> s(intervals);
   for (int k = 0; k < intervals; ++k) s[k] = segmentVelocity(band, k);

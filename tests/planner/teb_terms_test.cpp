@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/cost_terms.hpp"
+#include "planner/cost_term_registry.hpp"
 #include "planner/invisible_human_stopping_term.hpp"
 #include "planner/invisible_human_term.hpp"
 #include "planner/kinematics_term.hpp"
@@ -176,9 +176,35 @@ TEST(TermListTest, EachProfileHasItsTerms) {
   EXPECT_EQ(names(tebProfile("cohan-invisible")), cohan);
 }
 
+TEST(TermListTest, TheRegistryNamesEachTermOnceAsItReportsItself) {
+  std::vector<std::string> names;
+  for (const CostTermEntry& entry : costTermRegistry()) {
+    EXPECT_EQ(std::count(names.begin(), names.end(), entry.name), 0) << entry.name << " twice";
+    names.push_back(entry.name);
+    EXPECT_EQ(entry.make(TebConfig{})->name(), entry.name);
+  }
+  // A profile that knows everything optimizes every term, in the registry's order.
+  const TebProfile all{"all", {Knowledge::HumanObstacles, Knowledge::HumanAware, Knowledge::InvisibleHumans}, false};
+  std::vector<std::string> made;
+  for (const auto& term : makeCostTerms(TebConfig{}, all)) made.push_back(term->name());
+  EXPECT_EQ(made, names);
+}
+
+TEST(TermListTest, EachTermsConfigBlockIsItsOwnListUnderItsName) {
+  // planner.teb: the planner's own blocks, then one block per term, in the
+  // registry's order, each the list from the term's own files.
+  std::vector<std::string> keys;
+  for (const sim::FieldSpec& spec : tebConfigFields().fields()) keys.push_back(spec.key);
+  std::vector<std::string> expected{"band", "optimizer", "modes", "fallback"};
+  for (const CostTermEntry& entry : costTermRegistry()) expected.push_back(entry.name);
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(tebConfigFields().find("human_safety")->block, &humanSafetyTermFields());
+  EXPECT_EQ(tebConfigFields().find("invisible_human")->block, &invisibleHumanTermFields());
+}
+
 TEST(TermListTest, ThePlanReportsEachTermsShareSummingToTheCost) {
   const std::vector<Vec2> path = testing::straightPath({0.0, 0.0}, {10.0, 0.0});
-  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"));
+  TebPlanner planner(TebConfig{}, tebProfile("cohan-invisible"), testing::kPr2);
   LocalPlannerInput input;
   input.robot.pose = {0.0, 0.0, 0.0};
   input.goal = {10.0, 0.0, 0.0};
