@@ -6,7 +6,9 @@
 
 #include "render/frame_writer.hpp"
 #include "render/scene_renderer.hpp"
-#include "sim/input_error.hpp"
+#include "scenarios/scenario_field_lists.hpp"
+#include "sim/field_checks.hpp"
+#include "sim/programmer_error.hpp"
 
 namespace lookout::render {
 
@@ -26,12 +28,9 @@ void RenderObserver::begin(const scenarios::EpisodeInfo& info) {
   if (!outputs_.any()) return;
   fps_ = info.render.fps;
   period_ = info.control_period;
-  if (!(fps_ > 0.0) || !std::isfinite(fps_) || fps_ > 1000.0) {
-    throw sim::InputError("", 0, "render.fps", "must be a number in (0, 1000]");
-  }
-  if (!(period_ > 0.0) || !std::isfinite(period_)) {
-    throw sim::InputError("", 0, "control_period", "must be positive to render frames");
-  }
+  // The render block's own rules (a file's were checked by the reader with its line).
+  sim::checkFields(scenarios::renderFields(), info.render, "render.");
+  LOOKOUT_CHECK(period_ > 0.0 && std::isfinite(period_), "the control period must be positive to render frames");
   renderer_ = std::make_unique<SceneRenderer>(info, outputs_.style, outputs_.antialiasing);
   if (!outputs_.frames_dir.empty()) frames_out_ = std::make_unique<FrameWriter>(outputs_.frames_dir);
   if (!outputs_.video_path.empty()) {

@@ -12,7 +12,8 @@
 #include "render/scene_layers.hpp"
 #include "render/text.hpp"
 #include "render/triangulate.hpp"
-#include "sim/input_error.hpp"
+#include "scenarios/scenario_field_lists.hpp"
+#include "sim/field_checks.hpp"
 
 namespace lookout::render {
 
@@ -48,13 +49,8 @@ WorldBox sceneBox(const scenarios::EpisodeInfo& info) {
 SceneRenderer::SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyle& style, Antialiasing antialiasing)
     : info_(info), style_(style) {
   const auto& settings = info.render;
-  if (settings.width <= 0 || settings.height <= 0) {
-    throw sim::InputError("", 0, "render.width", "image size must be positive");
-  }
+  sim::checkFields(scenarios::renderFields(), settings, "render.");
   follow_ = settings.camera == scenarios::CameraMode::Follow;
-  if (follow_ && !(settings.follow_extent > 0.0 && std::isfinite(settings.follow_extent))) {
-    throw sim::InputError("", 0, "render.follow_extent", "must be a positive number of metres");
-  }
   if (!follow_) fit_camera_ = Camera::fit(sceneBox(info), settings.width, settings.height, style.fit_margin_px);
 
   font_ = std::make_unique<Font>(style.font_path);  // before GL, so a missing font fails fast

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "sim/input_error.hpp"
+#include "sim/programmer_error.hpp"
 
 namespace lookout::sim {
 
@@ -129,14 +130,14 @@ void rasterizeWalls(const std::vector<Polygon>& polygons, OccupancyGrid& grid) {
 }
 
 OccupancyGrid gridForWalls(const std::vector<Polygon>& polygons, double resolution, double margin) {
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw InputError("", 0, "resolution", "must be > 0");
-  if (!(margin >= 0.0) || !std::isfinite(margin)) throw InputError("", 0, "margin", "must be >= 0");
+  // The scenario reader checks both against map.resolution's and map.margin's rules.
+  LOOKOUT_CHECK(resolution > 0.0 && std::isfinite(resolution), "the walls' grid resolution must be > 0");
+  LOOKOUT_CHECK(margin >= 0.0 && std::isfinite(margin), "the walls' grid margin must be >= 0");
   Vec2 lo(INFINITY, INFINITY);
   Vec2 hi(-INFINITY, -INFINITY);
   for (const Polygon& polygon : polygons) {
     for (const Vec2& p : polygon.points) {
-      if (!p.allFinite()) throw InputError("", 0, "walls", "wall coordinates must be finite");
+      LOOKOUT_CHECK(p.allFinite(), "wall coordinates must be finite (the reader refuses others)");
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }

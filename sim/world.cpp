@@ -14,6 +14,7 @@
 
 #include "sim/input_error.hpp"
 #include "sim/merge_cells.hpp"
+#include "sim/programmer_error.hpp"
 
 namespace lookout::sim {
 
@@ -28,7 +29,7 @@ b2Vec2 toB2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cas
 std::vector<Vec2> cleanVertices(const Polygon& polygon) {
   std::vector<Vec2> pts;
   for (const Vec2& p : polygon.points) {
-    if (!p.allFinite()) throw InputError("", 0, "walls", "wall coordinates must be finite");
+    LOOKOUT_CHECK(p.allFinite(), "wall coordinates must be finite (the reader refuses others)");
     if (pts.empty() || (p - pts.back()).norm() >= kMinVertexGap) pts.push_back(p);
   }
   while (pts.size() > 1 && (pts.front() - pts.back()).norm() < kMinVertexGap) pts.pop_back();
@@ -138,7 +139,7 @@ namespace {
 
 b2Body* createDisc(b2World& world, const Vec2& position, double yaw, double radius, double mass,
                    bool fixed_rotation, std::uintptr_t tag) {
-  if (!(radius > 0.0) || !std::isfinite(radius)) throw InputError("", 0, "radius", "must be > 0");
+  LOOKOUT_CHECK(radius > 0.0 && std::isfinite(radius), "a disc's radius must be > 0 (the reader's rule)");
   // Box2D keeps single-precision floats: a coordinate past 1e6 m, or a
   // non-finite one, has no place in a floor plan.
   if (!position.allFinite() || position.cwiseAbs().maxCoeff() > 1e6 || !std::isfinite(yaw))

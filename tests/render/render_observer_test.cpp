@@ -12,6 +12,7 @@
 #include "render/png_io.hpp"
 #include "render/render_observer.hpp"
 #include "render_fixture.hpp"
+#include "sim/config_error.hpp"
 #include "sim/input_error.hpp"
 
 namespace lookout::render {
@@ -138,13 +139,13 @@ TEST(RenderObserverTest, AskingForFramesCreatesTheContextAtBegin) {
   EXPECT_TRUE(observer.hasContext());
 }
 
-TEST(RenderObserverTest, BadFrameRateIsAnInputError) {
+TEST(RenderObserverTest, BadFrameRateBreaksTheRenderBlocksRule) {
   RenderOutputs outputs;
   outputs.frames_dir = testing::freshDir("observer_bad_fps");
   RenderObserver observer(outputs);
   scenarios::EpisodeInfo info;
-  info.render.fps = 0.0;
-  EXPECT_THROW(observer.begin(info), sim::InputError);
+  info.render.fps = 0.0;  // render.fps is "between 0.5 and 240"
+  EXPECT_THROW(observer.begin(info), sim::ConfigError);
   EXPECT_FALSE(observer.hasContext());
 }
 
