@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <nlopt.hpp>
 #include <stdexcept>
+
+#include "sim/programmer_error.hpp"
 
 namespace lookout::planner {
 
@@ -25,11 +28,14 @@ constexpr NamedAlgorithm kAlgorithms[] = {
     {"ccsaq", nlopt::LD_CCSAQ}, {"slsqp", nlopt::LD_SLSQP},
 };
 
+// The config's algorithm; validateTebConfig refuses a name not in the list
+// (optimizerAlgorithmNames()), so one reaching here is a programmer's error.
 nlopt::algorithm algorithmNamed(const std::string& name) {
-  for (const NamedAlgorithm& a : kAlgorithms) {
-    if (name == a.name) return a.algorithm;
-  }
-  throw sim::ConfigError("optimizer.algorithm", "unknown '" + name + "'");
+  const auto found = std::find_if(std::begin(kAlgorithms), std::end(kAlgorithms),
+                                  [&](const NamedAlgorithm& a) { return name == a.name; });
+  LOOKOUT_CHECK(found != std::end(kAlgorithms),
+                "optimizer.algorithm '" + name + "' is unknown: the config skipped validateTebConfig");
+  return found->algorithm;
 }
 
 // Variables: x, y, yaw of poses 1 .. n-2, the last pose's yaw, then dt_0 .. dt_{n-2}.

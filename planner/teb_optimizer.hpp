@@ -32,7 +32,8 @@ struct OptimizerResult {
 
 class TebOptimizer {
  public:
-  // Throws std::invalid_argument for an unknown algorithm name.
+  // An unknown algorithm name (a config that skipped validateTebConfig) is a
+  // programmer's error (sim::ProgrammerError).
   TebOptimizer(const OptimizerConfig& config, CostTerms terms);
 
   // Improves `band` in place (its times refreshed), each interval within
