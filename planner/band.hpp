@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "planner/local_planner.hpp"
+#include "sim/diff_drive.hpp"
 
 namespace lookout::planner {
 
-// The band: poses and time intervals from the robot to a local goal.
+// The band: poses and time intervals from the robot to a local goal. Its
+// `planner.teb.band` keys are listed in teb_config_fields.cpp.
 struct BandConfig {
   // m along the global path to the local goal (TEB's max_global_plan_lookahead_dist).
   double lookahead = 3.0;
@@ -49,10 +51,12 @@ struct Band {
 };
 
 // What a fresh band's timing is worked out from.
+// The defaults are the robot description's (the PR2); the planner passes
+// the limits in force.
 struct BandMotion {
-  double max_forward = 0.7;  // m/s
-  double max_turn = 1.2;     // rad/s
-  double max_accel = 0.3;    // m/s^2
+  double max_forward = sim::DiffDriveLimits{}.max_forward;     // m/s
+  double max_turn = sim::DiffDriveLimits{}.max_turn;           // rad/s
+  double max_accel = sim::DiffDriveLimits{}.max_linear_accel;  // m/s^2
   double start_speed = 0.0;  // m/s, the robot's now
   bool end_at_rest = false;  // the band ends at the goal
 };
