@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "planner/global_planner.hpp"
+#include "planner/global/global_planner.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/ros_map.hpp"
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "planner/polyline.hpp"
-#include "planner/teb_planner.hpp"
+#include "planner/band/teb_planner.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/occupancy_grid.hpp"

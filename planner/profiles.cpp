@@ -5,8 +5,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "planner/teb_planner.hpp"
-#include "planner/teb_profile.hpp"
+#include "planner/band/teb_planner.hpp"
+#include "planner/band/teb_profile.hpp"
 #include "sim/programmer_error.hpp"
 
 namespace lookout::planner {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/global_planner.hpp"
+#include "planner/global/global_planner.hpp"
 #include "planner/local_planner.hpp"
-#include "planner/simple_follower.hpp"
-#include "planner/teb_config.hpp"
+#include "planner/simple/simple_follower.hpp"
+#include "planner/band/teb_config.hpp"
 #include "sim/robot_description.hpp"
 
 namespace lookout::planner {
@@ -22,7 +22,7 @@ namespace lookout::planner {
 // parameters of each, and those of the global path. `teb` serves the three
 // optimizing profiles (smb, cohan, cohan-invisible), which share its weights
 // and differ only in what they know, hence the terms they optimize
-// (planner/teb_profile.hpp).
+// (planner/band/teb_profile.hpp).
 struct PlannerParams {
   std::string profile = "simple";
   SimpleFollowerConfig simple;

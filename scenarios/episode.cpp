@@ -6,7 +6,7 @@
 
 #include "agents/crowd.hpp"
 #include "perception/perception.hpp"
-#include "planner/global_planner.hpp"
+#include "planner/global/global_planner.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/scenario_loader.hpp"
 #include "sim/clock.hpp"

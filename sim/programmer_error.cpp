@@ -6,7 +6,7 @@ namespace lookout::sim {
 
 namespace {
 
-// "…/planner/teb_planner.cpp" -> "planner/teb_planner.cpp".
+// "…/lookout/planner/profiles.cpp" -> "planner/profiles.cpp" (the last two parts).
 std::string shortPath(const char* file) {
   const std::string path = file != nullptr ? file : "";
   const std::size_t last = path.find_last_of("/\\");

@@ -8,7 +8,7 @@
 //
 //   LOOKOUT_CHECK(std::isfinite(radius), "the robot's radius must be finite");
 //
-// throws ProgrammerError with "planner/teb_planner.cpp:42: check failed:
+// throws ProgrammerError with "band/teb_planner.cpp:42: check failed:
 // std::isfinite(radius): the robot's radius must be finite".
 
 #include <stdexcept>

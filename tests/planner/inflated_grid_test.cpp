@@ -2,7 +2,7 @@
 // grid of 0.1 m cells (1 m square) with one obstacle cell at (5, 5), the square
 // [0.5, 0.6] x [0.5, 0.6].
 
-#include "planner/inflated_grid.hpp"
+#include "planner/global/inflated_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // place, the goal ramp, the human-ahead slow-down and stop, and a closed loop
 // along an L-shaped path.
 
-#include "planner/simple_follower.hpp"
+#include "planner/simple/simple_follower.hpp"
 
 #include "sim/diff_drive.hpp"
 

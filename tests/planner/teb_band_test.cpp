@@ -1,7 +1,7 @@
 // The band: a fresh one along the path with a trapezoidal timing, the warm
 // start that drops passed poses, and resizing with hysteresis.
 
-#include "planner/band.hpp"
+#include "planner/band/band.hpp"
 
 #include <gtest/gtest.h>
 

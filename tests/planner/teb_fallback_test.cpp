@@ -7,9 +7,9 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/cost_term_registry.hpp"
-#include "planner/teb_fallback.hpp"
-#include "planner/teb_planner.hpp"
+#include "planner/band/cost_term_registry.hpp"
+#include "planner/band/teb_fallback.hpp"
+#include "planner/band/teb_planner.hpp"
 #include "sim/config_error.hpp"
 #include "sim/programmer_error.hpp"
 #include "teb_loop_fixture.hpp"

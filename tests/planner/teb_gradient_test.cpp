@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/cost_term_registry.hpp"
-#include "planner/teb_optimizer.hpp"
+#include "planner/band/cost_term_registry.hpp"
+#include "planner/band/teb_optimizer.hpp"
 #include "sim/field_list.hpp"
 #include "teb_loop_fixture.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "planner/teb_config.hpp"
+#include "planner/band/teb_config.hpp"
 #include "scenarios/field_yaml.hpp"
 #include "scenario_file_fixture.hpp"
 #include "scenarios/scenario_loader.hpp"

@@ -1,0 +1,141 @@
+// The band planner's field list: every `planner.teb.*` key with its rule,
+// unit, source and meaning; the cost terms' blocks come from their own lists
+// through the registry. The structs (teb_config.hpp) hold the defaults.
+
+#include "planner/band/teb_config.hpp"
+
+#include <cmath>
+
+#include "planner/band/cost_term_registry.hpp"
+
+namespace lookout::planner {
+
+namespace {
+
+using sim::FieldListOf;
+using sim::FieldSource;
+using sim::atLeast;
+using sim::between;
+using sim::nonNegative;
+using sim::positive;
+
+const FieldListOf<BandConfig>& bandFields() {
+  static const FieldListOf<BandConfig> list = [] {
+    FieldListOf<BandConfig> l("The band: poses and time intervals from the robot to a local goal.");
+    l.number("lookahead", &BandConfig::lookahead, positive()).unitIs("m")
+        .means("distance along the global path to the local goal")
+        .from(FieldSource::ReferenceCode, "TEB's max_global_plan_lookahead_dist");
+    l.number("dt_ref", &BandConfig::dt_ref, positive()).unitIs("s")
+        .means("reference time interval between poses").from(FieldSource::ReferenceCode, "TEB's dt_ref");
+    l.number("dt_hysteresis", &BandConfig::dt_hysteresis, nonNegative()).unitIs("s")
+        .means("a pose is inserted above dt_ref + this, removed below dt_ref - this")
+        .from(FieldSource::ReferenceCode, "TEB's dt_hysteresis");
+    l.integer("min_poses", &BandConfig::min_poses, between(3, 1000))
+        .means("fewest poses in the band (the robot's, one free pose, the goal)")
+        .from(FieldSource::ReferenceCode, "TEB's min_samples");
+    l.integer("max_poses", &BandConfig::max_poses, between(3, 1000)).means("most poses in the band")
+        .from(FieldSource::Lookout);
+    l.number("dt_min", &BandConfig::dt_min, positive()).unitIs("s")
+        .means("lower bound of every interval in the solve");
+    l.number("dt_max", &BandConfig::dt_max, positive()).unitIs("s")
+        .means("upper bound of every interval in the solve: a longer one would let a human slip between two "
+               "poses unseen by the human terms");
+    l.number("reinit_distance", &BandConfig::reinit_distance, positive()).unitIs("m")
+        .means("a local goal this far from the last band's end starts a fresh band");
+    l.number("fresh_band_deviation", &BandConfig::fresh_band_deviation, positive()).unitIs("m")
+        .means("a warm-started band farther than this from the global path is solved alongside a fresh band "
+               "from the path, and the cheaper one kept")
+        .from(FieldSource::Measured, "the corridor's planner failures");
+    l.number("goal_tolerance", &BandConfig::goal_tolerance, positive()).unitIs("m")
+        .means("this close to the goal the band planner stops the robot");
+    l.relation("dt_hysteresis", "must be less than dt_ref",
+               [](const BandConfig& c) { return c.dt_hysteresis < c.dt_ref; });
+    l.relation("max_poses", "must be >= min_poses", [](const BandConfig& c) { return c.max_poses >= c.min_poses; });
+    l.relation("dt_min", "must be less than dt_ref - dt_hysteresis",
+               [](const BandConfig& c) { return c.dt_min < c.dt_ref - c.dt_hysteresis; });
+    l.relation("dt_max", "must be >= dt_ref + dt_hysteresis",
+               [](const BandConfig& c) { return c.dt_max >= c.dt_ref + c.dt_hysteresis; });
+    return l;
+  }();
+  return list;
+}
+
+const FieldListOf<OptimizerConfig>& optimizerFields() {
+  static const FieldListOf<OptimizerConfig> list = [] {
+    FieldListOf<OptimizerConfig> l("The NLopt solve of the band.");
+    l.choice("algorithm", &OptimizerConfig::algorithm, optimizerAlgorithmNames())
+        .means("NLopt gradient algorithm (bench/RESULTS.md compares them)")
+        .from(FieldSource::Measured, "bench/planner_teb_bench");
+    l.integer("lbfgs_storage", &OptimizerConfig::lbfgs_storage, between(1, 1000))
+        .means("L-BFGS vector storage (NLopt's set_vector_storage)");
+    l.integer("outer_iterations", &OptimizerConfig::outer_iterations, between(1, 100))
+        .means("outer iterations per cycle, each a resize of the band then a solve")
+        .from(FieldSource::ReferenceCode, "TEB's no_outer_iterations");
+    l.integer("max_evaluations", &OptimizerConfig::max_evaluations, between(1, 100000))
+        .means("cost evaluations per solve, at most");
+    l.number("ftol_rel", &OptimizerConfig::ftol_rel, nonNegative())
+        .means("relative cost tolerance that ends a solve; 0 is NLopt's \"off\"");
+    l.number("xtol_rel", &OptimizerConfig::xtol_rel, nonNegative())
+        .means("relative step tolerance that ends a solve; 0 is NLopt's \"off\"");
+    l.number("max_time_ms", &OptimizerConfig::max_time_ms, nonNegative()).unitIs("ms")
+        .means("wall time per solve (NLopt's maxtime); 0 = no limit: a time limit makes runs depend on the "
+               "machine");
+    return l;
+  }();
+  return list;
+}
+
+const FieldListOf<ModeConfig>& modeFields() {
+  static const FieldListOf<ModeConfig> list = [] {
+    FieldListOf<ModeConfig> l("Pass Through and Approaching Goal (paper section III).");
+    l.number("pass_through_speed", &ModeConfig::pass_through_speed, positive()).unitIs("m/s")
+        .means("speed cap while passing through a passage")
+        .from(FieldSource::Paper, "0.3; reference code 0.2");
+    l.number("hold_time", &ModeConfig::hold_time, nonNegative()).unitIs("s")
+        .means("Pass Through is held this long after the last passage detection")
+        .from(FieldSource::ReferenceCode);
+    l.number("approaching_goal_distance", &ModeConfig::approaching_goal_distance, nonNegative()).unitIs("m")
+        .means("nearer the goal, the invisible-human cost is off").from(FieldSource::Paper);
+    return l;
+  }();
+  return list;
+}
+
+const FieldListOf<FallbackConfig>& fallbackFields() {
+  static const FieldListOf<FallbackConfig> list = [] {
+    FieldListOf<FallbackConfig> l("What to do when a solve fails or gives a non-finite band.");
+    l.number("max_age", &FallbackConfig::max_age, nonNegative()).unitIs("s")
+        .means("the last good trajectory, shifted, is used this long after it was planned");
+    l.integer("check_poses", &FallbackConfig::check_poses, between(0, 1000))
+        .means("a solution whose first poses after the robot's overlap the static map is rejected")
+        .from(FieldSource::ReferenceCode, "TEB's feasibility check");
+    return l;
+  }();
+  return list;
+}
+
+}  // namespace
+
+const sim::FieldListOf<TebConfig>& tebConfigFields() {
+  static const FieldListOf<TebConfig> list = [] {
+    FieldListOf<TebConfig> l("The timed-elastic-band planner of the smb, cohan and cohan-invisible profiles. The "
+                             "robot's limits come from robot.limits.");
+    l.block("band", &TebConfig::band, bandFields());
+    l.block("optimizer", &TebConfig::optimizer, optimizerFields());
+    l.block("modes", &TebConfig::modes, modeFields());
+    l.block("fallback", &TebConfig::fallback, fallbackFields());
+    // One block per cost term, from the term's own list, in the registry's order.
+    for (const CostTermEntry& term : costTermRegistry()) term.add_fields(l);
+    return l;
+  }();
+  return list;
+}
+
+void validateTebConfig(const TebConfig& config) {
+  if (!(std::isfinite(config.control_period) && config.control_period > 0.0)) {
+    throw sim::ConfigError("control_period", "must be greater than 0");
+  }
+  sim::checkFields(tebConfigFields(), config);
+}
+
+}  // namespace lookout::planner

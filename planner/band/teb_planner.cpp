@@ -1,0 +1,185 @@
+// One control cycle of the band planner.
+
+#include "planner/band/teb_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/band/cost_term_registry.hpp"
+#include "planner/band/local_goal.hpp"
+#include "planner/polyline.hpp"
+#include "planner/band/segment_velocity.hpp"
+
+namespace lookout::planner {
+
+namespace {
+
+bool finitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+
+bool usablePath(const std::vector<Vec2>* path) {
+  return path != nullptr && !path->empty() &&
+         std::all_of(path->begin(), path->end(), [](const Vec2& p) { return p.allFinite(); });
+}
+
+// The farthest any pose of the band lies from the path.
+double maxPathDeviation(const Band& band, const std::vector<Vec2>& path) {
+  double farthest = 0.0;
+  for (const Pose2& p : band.poses) farthest = std::max(farthest, projectOntoPath(path, p.position()).distance);
+  return farthest;
+}
+
+TebConfig validated(const TebConfig& config) {
+  validateTebConfig(config);
+  return config;
+}
+
+sim::RobotDescription validated(const sim::RobotDescription& robot) {
+  sim::checkRobotDescription(robot);
+  return robot;
+}
+
+}  // namespace
+
+TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, const sim::RobotDescription& robot)
+    : TebPlanner(config, profile, robot, makeCostTerms(config, profile)) {}
+
+TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, const sim::RobotDescription& robot,
+                       CostTerms terms)
+    : config_(validated(config)),
+      profile_(profile),
+      robot_(validated(robot)),
+      optimizer_(config.optimizer, std::move(terms)),
+      modes_(config.modes) {}
+
+LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
+  const Pose2& pose = input.robot.pose;
+  const Twist twist{std::isfinite(input.robot.twist.v) ? input.robot.twist.v : 0.0,
+                    std::isfinite(input.robot.twist.w) ? input.robot.twist.w : 0.0};
+  const Vec2 goal = input.goal.position().allFinite()
+                        ? input.goal.position()
+                        : (usablePath(input.global_path) ? input.global_path->back() : pose.position());
+  const double to_goal = (goal - pose.position()).norm();
+
+  // The mode, from the passage detector and the distance to the goal.
+  PlannerMode mode = PlannerMode::Normal;
+  if (profile_.modes) mode = modes_.update(input.time, input.passage.kind, to_goal);
+
+  if (!finitePose(pose) || !usablePath(input.global_path)) return fallback(input, twist, mode);
+  if (to_goal <= config_.band.goal_tolerance) {
+    // Arrived: stop and forget the band.
+    band_ = {};
+    LocalPlannerOutput out = safeStop(pose, Twist{}, robot_.limits, config_.control_period);
+    out.mode = mode;
+    return out;
+  }
+
+  // The scene: limits in force, the robot, the map, the humans.
+  PlanningScene scene;
+  scene.robot_radius = robot_.radius;
+  scene.start_twist = twist;
+  scene.limits = robot_.limits;
+  sim::DiffDriveLimits& limits = scene.limits;
+  if (mode == PlannerMode::PassThrough) {
+    limits.max_forward = std::min(limits.max_forward, config_.modes.pass_through_speed);
+    limits.max_backward = std::min(limits.max_backward, config_.modes.pass_through_speed);
+  }
+  scene.field = input.field;
+  for (const PlannedHuman& human : input.humans) {
+    if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
+      scene.humans.emplace_back(human);
+    }
+  }
+  for (const InvisibleHuman& human : input.invisible_humans) {
+    if (human.position.allFinite() && std::isfinite(human.radius)) scene.invisible_humans.push_back(human);
+  }
+  scene.invisible_humans_active = mode == PlannerMode::Normal;
+
+  // The band: the local goal, the last solution moved to the new start (or a fresh one), resized.
+  const LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);
+  scene.local_path = local.path;
+  scene.end_at_rest = local.is_path_end;
+  const BandMotion motion{limits.max_forward, limits.max_turn, limits.max_linear_accel, twist.v,
+                          scene.end_at_rest};
+  cycle_evaluations_ = 0;
+  const bool warm = warmStartBand(band_, pose, local.goal, config_.band);
+  if (!warm) band_ = initialBand(pose, local.path, local.goal, config_.band, motion);
+  bool solved = solve(scene, band_, last_result_, config_.optimizer.outer_iterations);
+
+  // A warm band that strayed from the path may sit in a poor local minimum
+  // (around an obstacle on the wrong side): a fresh band from the path is
+  // solved too, with one outer iteration to bound the cycle's time, and the
+  // cheaper of the two kept.
+  if (warm && maxPathDeviation(band_, local.path) > config_.band.fresh_band_deviation) {
+    Band fresh = initialBand(pose, local.path, local.goal, config_.band, motion);
+    OptimizerResult fresh_result;
+    if (solve(scene, fresh, fresh_result, 1) && (!solved || fresh_result.cost < last_result_.cost)) {
+      band_ = std::move(fresh);
+      last_result_ = std::move(fresh_result);
+      solved = true;
+    }
+  }
+  if (!solved || !band_.finite() || !feasible(input.field)) {
+    band_ = {};
+    return fallback(input, twist, mode);
+  }
+
+  // The command: the first interval's twist, within the limits in force.
+  const SegmentVelocity first = segmentVelocity(band_, 0);
+  LocalPlannerOutput out;
+  out.command.v = std::clamp(first.v, -limits.max_backward, limits.max_forward);
+  out.command.w = std::clamp(first.w, -limits.max_turn, limits.max_turn);
+  out.trajectory = band_.trajectory();
+  out.ok = true;
+  out.mode = mode;
+  out.costs = last_result_.costs;
+
+  StoredPlan stored;
+  stored.time = input.time;
+  stored.trajectory = out.trajectory;
+  for (int k = 0; k + 1 < band_.size(); ++k) {
+    const SegmentVelocity s = segmentVelocity(band_, k);
+    stored.twists.push_back({std::clamp(s.v, -limits.max_backward, limits.max_forward),
+                             std::clamp(s.w, -limits.max_turn, limits.max_turn)});
+  }
+  last_good_ = std::move(stored);
+  return out;
+}
+
+bool TebPlanner::solve(const PlanningScene& scene, Band& band, OptimizerResult& result, int outer) {
+  // Outer iterations: resize, then a bounded solve.
+  for (int i = 0; i < outer; ++i) {
+    resizeBand(band, config_.band);
+    result = optimizer_.optimize(scene, config_.band.dt_min, config_.band.dt_max, band);
+    cycle_evaluations_ += result.evaluations;
+    if (!result.ok) return false;
+  }
+  return true;
+}
+
+bool TebPlanner::feasible(const sim::DistanceField* field) const {
+  if (field == nullptr) return true;
+  const int last = std::min(band_.size() - 1, config_.fallback.check_poses);
+  for (int k = 1; k <= last; ++k) {
+    if (field->clearance(band_.poses[k].position()) + 1e-3 < robot_.radius) return false;
+  }
+  return true;
+}
+
+LocalPlannerOutput TebPlanner::fallback(const LocalPlannerInput& input, const Twist& twist,
+                                        PlannerMode mode) {
+  LocalPlannerOutput out;
+  std::optional<LocalPlannerOutput> shifted;
+  if (last_good_ && input.time - last_good_->time <= config_.fallback.max_age) {
+    shifted = shiftedPlan(*last_good_, input.time - last_good_->time);
+  }
+  if (shifted) {
+    out = *shifted;
+  } else {
+    out = safeStop(input.robot.pose, twist, robot_.limits, config_.control_period);
+  }
+  out.ok = false;
+  out.mode = mode;
+  return out;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,69 @@
+// CoHAN's directional cost, by AutoDiff (only where it is active).
+
+#include "planner/band/terms/directional_term.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/band/robot_motion_ad.hpp"
+#include "planner/band/term_fields.hpp"
+
+namespace lookout::planner {
+
+const sim::FieldListOf<DirectionalTermConfig>& directionalTermFields() {
+  static const sim::FieldListOf<DirectionalTermConfig> list = [] {
+    FieldListOf<DirectionalTermConfig> l(
+        "CoHAN: (max((v_r - v_h) . d_rh / |d_rh|, 0) + |v_r| + 1) / |d_rh|, penalised above the threshold.");
+    l.number("threshold", &DirectionalTermConfig::threshold, nonNegative()).unitIs("1/s")
+        .means("penalised above this").from(FieldSource::ReferenceCode);
+    weightField(l, "of the directional penalty");
+    l.number("min_distance", &DirectionalTermConfig::min_distance, positive()).unitIs("m")
+        .means("|d_rh| clamped from below");
+    return l;
+  }();
+  return list;
+}
+
+namespace {
+
+// The cost's value in plain doubles, to skip the AutoDiff pass where it is zero.
+double directionalValue(const Vec2& d, const Vec2& v_robot, const Vec2& v_human, double min_distance) {
+  const double distance = std::max(d.norm(), min_distance);
+  const double closing = std::max((v_robot - v_human).dot(d) / distance, 0.0);
+  return (closing + v_robot.norm() + 1.0) / distance;
+}
+
+}  // namespace
+
+double DirectionalTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                 BandGradient& grad) const {
+  if (band.size() < 2) return 0.0;
+  double cost = 0.0;
+  for (int k = 1; k < band.size(); ++k) {
+    const int j = k + 1 < band.size() ? k : k - 1;  // the interval giving the velocity
+    const Vec2 v_robot = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j];
+    const Vec2 p = band.poses[k].position();
+    const double t = band.times[k];
+    for (const HumanMotion& human : scene.humans) {
+      const Vec2 vh = human.velocity(t);
+      if (directionalValue(human.position(t) - p, v_robot, vh, config_.min_distance) <= config_.threshold) {
+        continue;
+      }
+      const RobotMotionAd m = robotMotionAt(band, k);
+      const AdVec2 d = humanPositionAd(human, m.t) - m.position;  // robot to human
+      Ad distance = sqrt(d.dot(d));
+      if (distance.value() < config_.min_distance) distance = Ad(config_.min_distance);
+      const AdVec2 relative(m.velocity.x() - vh.x(), m.velocity.y() - vh.y());
+      Ad closing = relative.dot(d) / distance;
+      if (closing.value() < 0.0) closing = Ad(0.0);
+      const Ad vv = m.velocity.dot(m.velocity);
+      const Ad speed = vv.value() > 1e-12 ? Ad(sqrt(vv)) : Ad(0.0);
+      const Ad over = (closing + speed + 1.0) / distance - config_.threshold;
+      cost += config_.weight * over.value() * over.value();
+      addAdGradient(m, over.derivatives(), 2.0 * config_.weight * over.value(), grad);
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,44 @@
+// Safety distance to the visible humans' predicted positions.
+
+#include "planner/band/terms/human_safety_term.hpp"
+
+#include "planner/band/term_fields.hpp"
+
+namespace lookout::planner {
+
+const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields() {
+  static const sim::FieldListOf<HumanSafetyTermConfig> list = [] {
+    FieldListOf<HumanSafetyTermConfig> l("CoHAN: distance to each visible human's predicted pose.");
+    l.number("min_distance", &HumanSafetyTermConfig::min_distance, nonNegative()).unitIs("m")
+        .means("penalised below this distance, robot surface to human disc").from(FieldSource::Paper);
+    weightField(l, "of the safety penalty");
+    return l;
+  }();
+  return list;
+}
+
+double HumanSafetyTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                 BandGradient& grad) const {
+  double cost = 0.0;
+  for (const HumanMotion& human : scene.humans) {
+    for (int k = 1; k < band.size(); ++k) {
+      const double t = band.times[k];
+      const Vec2 offset = band.poses[k].position() - human.position(t);
+      const double centre = offset.norm();
+      const double d = centre - scene.robot_radius - human.radius();
+      const double short_by = excessAbove(config_.min_distance - d, 0.0);
+      if (short_by == 0.0) continue;
+      cost += config_.weight * short_by * short_by;
+      if (centre < 1e-12) continue;
+      // d cost / d d, with d d / d p = u and d d / d t = -u . v_h (u = offset / |offset|).
+      const double dc_dd = -2.0 * config_.weight * short_by;
+      const Vec2 u = offset / centre;
+      grad.x[k] += dc_dd * u.x();
+      grad.y[k] += dc_dd * u.y();
+      grad.t[k] -= dc_dd * u.dot(human.velocity(t));
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

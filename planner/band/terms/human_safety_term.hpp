@@ -1,0 +1,31 @@
+#pragma once
+// CoHAN's safety distance: each pose against each visible human's predicted
+// position at the pose's time t_k; d = |p_k - h(t_k)| - r_robot - r_human,
+// weight * (min_distance - d)^2 below min_distance. Depends on t_k through the
+// human's motion.
+
+#include "planner/band/terms/cost_term.hpp"
+#include "sim/field_list.hpp"
+
+namespace lookout::planner {
+
+// CoHAN: distance to each visible human's predicted pose at the pose's time.
+struct HumanSafetyTermConfig {
+  double min_distance = 0.6;  // m, robot surface to human disc
+  double weight = 50.0;
+};
+
+// The `planner.teb.human_safety` keys.
+const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields();
+
+class HumanSafetyTerm : public CostTerm {
+ public:
+  explicit HumanSafetyTerm(const HumanSafetyTermConfig& config) : config_(config) {}
+  const char* name() const override { return "human_safety"; }
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
+
+ private:
+  HumanSafetyTermConfig config_;
+};
+
+}  // namespace lookout::planner

@@ -1,0 +1,31 @@
+#pragma once
+// Non-holonomic kinematics (TEB's edge): consecutive poses lie on a common
+// arc when (cos a + cos b) dy - (sin a + sin b) dx = 0 (a, b their headings,
+// (dx, dy) the step); the squared residual is penalised, and so is driving
+// backwards, max(-(dx cos a + dy sin a), 0)^2, more lightly.
+
+#include "planner/band/terms/cost_term.hpp"
+#include "sim/field_list.hpp"
+
+namespace lookout::planner {
+
+// Non-holonomic kinematics: consecutive poses on a common arc, driving forwards.
+struct KinematicsTermConfig {
+  double weight = 1000.0;             // the arc condition (TEB's weight_kinematics_nh)
+  double forward_drive_weight = 1.0;  // against driving backwards (TEB's weight_kinematics_forward_drive)
+};
+
+// The `planner.teb.kinematics` keys.
+const sim::FieldListOf<KinematicsTermConfig>& kinematicsTermFields();
+
+class KinematicsTerm : public CostTerm {
+ public:
+  explicit KinematicsTerm(const KinematicsTermConfig& config) : config_(config) {}
+  const char* name() const override { return "kinematics"; }
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
+
+ private:
+  KinematicsTermConfig config_;
+};
+
+}  // namespace lookout::planner

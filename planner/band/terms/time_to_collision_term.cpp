@@ -1,0 +1,77 @@
+// Time to collision with the visible humans, by AutoDiff.
+
+#include "planner/band/terms/time_to_collision_term.hpp"
+
+#include <cmath>
+
+#include "planner/band/robot_motion_ad.hpp"
+#include "planner/band/term_fields.hpp"
+
+namespace lookout::planner {
+
+const sim::FieldListOf<TimeToCollisionTermConfig>& timeToCollisionTermFields() {
+  static const sim::FieldListOf<TimeToCollisionTermConfig> list = [] {
+    FieldListOf<TimeToCollisionTermConfig> l("CoHAN: time to collision with each visible human.");
+    l.number("threshold", &TimeToCollisionTermConfig::threshold, positive()).unitIs("s")
+        .means("penalised below this time to collision").from(FieldSource::Paper);
+    l.number("margin", &TimeToCollisionTermConfig::margin, nonNegative()).unitIs("m")
+        .means("added to the sum of the radii");
+    weightField(l, "of the time-to-collision penalty");
+    return l;
+  }();
+  return list;
+}
+
+namespace {
+
+// Plain doubles first: touching now, or closing in on a course that hits
+// within the threshold? (The AutoDiff pass below only runs then.)
+bool onCollisionCourse(const Band& band, int k, const HumanMotion& human, double R, double threshold) {
+  const int j = k + 1 < band.size() ? k : k - 1;
+  const double t = band.times[k];
+  const Vec2 C = human.position(t) - band.poses[k].position();
+  const Vec2 V = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j] - human.velocity(t);
+  const double cc = C.squaredNorm(), cv = C.dot(V), vv = V.squaredNorm();
+  if (cc <= R * R) return true;
+  if (vv < 1e-9 || cv <= 0.0) return false;
+  const double disc = cv * cv - vv * (cc - R * R);
+  return disc > 0.0 && (cv - std::sqrt(disc)) / vv < threshold;
+}
+
+}  // namespace
+
+double TimeToCollisionTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                     BandGradient& grad) const {
+  if (band.size() < 2) return 0.0;
+  double cost = 0.0;
+  for (const HumanMotion& human : scene.humans) {
+    const double R = scene.robot_radius + human.radius() + config_.margin;
+    for (int k = 1; k < band.size(); ++k) {
+      if (!onCollisionCourse(band, k, human, R, config_.threshold)) continue;
+      const RobotMotionAd m = robotMotionAt(band, k);
+      const Vec2 vh = human.velocity(m.t.value());
+      // C from the robot to the human, V the robot's velocity relative to the human.
+      const AdVec2 C = humanPositionAd(human, m.t) - m.position;
+      const AdVec2 V(m.velocity.x() - vh.x(), m.velocity.y() - vh.y());
+      const Ad cc = C.dot(C);
+      const Ad cv = C.dot(V);
+      const Ad vv = V.dot(V);
+      Ad error;
+      if (cc.value() <= R * R) {
+        error = Ad(config_.threshold);  // touching now: the largest cost, left to the safety term to undo
+      } else {
+        if (vv.value() < 1e-9 || cv.value() <= 0.0) continue;  // not closing in
+        const Ad disc = cv * cv - vv * (cc - R * R);
+        if (disc.value() <= 0.0) continue;  // the course misses
+        const Ad tau = (cv - sqrt(disc)) / vv;
+        if (tau.value() >= config_.threshold) continue;
+        error = (config_.threshold - tau) * (disc / (vv * R * R));  // disc / (vv R^2) = 1 - b^2 / R^2
+      }
+      cost += config_.weight * error.value() * error.value();
+      addAdGradient(m, error.derivatives(), 2.0 * config_.weight * error.value(), grad);
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

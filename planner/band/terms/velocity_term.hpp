@@ -1,0 +1,29 @@
+#pragma once
+// Velocity limits, linear (forwards and backwards) and angular, on every
+// interval: weight * (excess over limit - margin)^2 for each. The limits are the
+// scene's, so Pass Through's lower speed applies here.
+
+#include "planner/band/terms/cost_term.hpp"
+#include "sim/field_list.hpp"
+
+namespace lookout::planner {
+
+struct VelocityTermConfig {
+  double weight = 100.0;  // linear and angular alike
+  double margin = 0.01;   // m/s (rad/s): the penalty starts this far below the limit
+};
+
+// The `planner.teb.velocity` keys.
+const sim::FieldListOf<VelocityTermConfig>& velocityTermFields();
+
+class VelocityTerm : public CostTerm {
+ public:
+  explicit VelocityTerm(const VelocityTermConfig& config) : config_(config) {}
+  const char* name() const override { return "velocity"; }
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
+
+ private:
+  VelocityTermConfig config_;
+};
+
+}  // namespace lookout::planner

@@ -1,0 +1,54 @@
+// CoHAN's visibility cost, by AutoDiff (only where it is active).
+
+#include "planner/band/terms/visibility_term.hpp"
+
+#include <cmath>
+
+#include "planner/band/robot_motion_ad.hpp"
+#include "planner/band/term_fields.hpp"
+
+namespace lookout::planner {
+
+const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields() {
+  static const sim::FieldListOf<VisibilityTermConfig> list = [] {
+    FieldListOf<VisibilityTermConfig> l("CoHAN: stay in a human's field of view when close.");
+    l.angle("fov_deg", &VisibilityTermConfig::fov, sim::aboveUpTo(0.0, 360.0)).unitIs("deg")
+        .means("the human's whole field of view");
+    l.number("range", &VisibilityTermConfig::range, positive()).unitIs("m")
+        .means("centre to centre: farther, no cost");
+    weightField(l, "of the visibility penalty");
+    l.number("min_speed", &VisibilityTermConfig::min_speed, nonNegative()).unitIs("m/s")
+        .means("a slower human's facing is unknown: no cost");
+    return l;
+  }();
+  return list;
+}
+
+double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
+                                BandGradient& grad) const {
+  if (band.size() < 2) return 0.0;
+  const double cos_half_fov = std::cos(0.5 * config_.fov);
+  double cost = 0.0;
+  for (const HumanMotion& human : scene.humans) {
+    const std::optional<Vec2> facing = human.facing(config_.min_speed);
+    if (!facing) continue;
+    for (int k = 1; k < band.size(); ++k) {
+      // Plain doubles first: near enough, and out of view?
+      const Vec2 offset = band.poses[k].position() - human.position(band.times[k]);
+      const double n_value = offset.norm();
+      if (n_value >= config_.range || n_value < 1e-9) continue;
+      if (facing->dot(offset) / n_value >= cos_half_fov) continue;  // in view
+
+      const RobotMotionAd m = robotMotionAt(band, k);
+      const AdVec2 d = m.position - humanPositionAd(human, m.t);  // human to robot
+      const Ad n = sqrt(d.dot(d));
+      const Ad cos_psi = (facing->x() * d.x() + facing->y() * d.y()) / n;
+      const Ad value = (cos_half_fov - cos_psi) * (config_.range - n) / config_.range;
+      cost += config_.weight * value.value() * value.value();
+      addAdGradient(m, value.derivatives(), 2.0 * config_.weight * value.value(), grad);
+    }
+  }
+  return cost;
+}
+
+}  // namespace lookout::planner

@@ -1,0 +1,35 @@
+#pragma once
+// CoHAN's visibility: stay in a human's field of view when close. For a
+// moving human (facing its direction of motion) and the robot at distance n
+// (centre to centre) and angle psi off the human's facing:
+// c = max(cos(fov / 2) - cos psi, 0) * max(range - n, 0) / range,
+// weight * c^2. Standing humans (facing unknown) cost nothing. Gradient by
+// Eigen AutoDiff.
+
+#include "planner/band/terms/cost_term.hpp"
+#include "sim/field_list.hpp"
+
+namespace lookout::planner {
+
+// CoHAN: stay in a human's field of view when close.
+struct VisibilityTermConfig {
+  double fov = 180.0 * sim::kPi / 180.0;  // rad, the human's whole field of view
+  double range = 2.5;                     // m, centre to centre: farther, no cost
+  double weight = 1.0;
+  double min_speed = 0.1;                 // m/s: a slower human's facing is unknown: no cost
+};
+
+// The `planner.teb.visibility` keys.
+const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields();
+
+class VisibilityTerm : public CostTerm {
+ public:
+  explicit VisibilityTerm(const VisibilityTermConfig& config) : config_(config) {}
+  const char* name() const override { return "visibility"; }
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
+
+ private:
+  VisibilityTermConfig config_;
+};
+
+}  // namespace lookout::planner
