@@ -1,6 +1,7 @@
 #include "apps/sweep_command.hpp"
 
 #include <signal.h>
+#include <time.h>
 
 #include <atomic>
 #include <cstdio>
@@ -45,12 +46,28 @@ struct MergeArgs {
 };
 
 // Ctrl-C and SIGTERM ask the runs to stop; the handler only stores a flag.
-// A second signal ends the process at once (SA_RESETHAND).
+// A second signal more than a second after the first ends the process at
+// once. Sooner, it is the same request delivered twice: `timeout` and a
+// cluster's job killer signal both the process and its process group.
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler may store only a lock-free atomic");
+std::atomic<long long> g_first_signal_ms{0};
+static_assert(std::atomic<long long>::is_always_lock_free, "a signal handler may store only a lock-free atomic");
+
+long long monotonicMilliseconds() {
+  struct timespec now {};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  return static_cast<long long>(now.tv_sec) * 1000 + now.tv_nsec / 1000000;
+}
 
 extern "C" void onStopSignal(int signal) {
+  const long long now = monotonicMilliseconds();
+  if (g_stop.load() && now - g_first_signal_ms.load() > 1000) {
+    ::signal(signal, SIG_DFL);  // both async-signal-safe
+    ::raise(signal);
+    return;
+  }
+  if (!g_stop.load()) g_first_signal_ms.store(now);
   g_signal.store(signal);
   g_stop.store(true);
 }
@@ -60,7 +77,7 @@ class StopSignals {
   StopSignals() {
     struct sigaction action {};
     action.sa_handler = onStopSignal;
-    action.sa_flags = SA_RESETHAND | SA_RESTART;  // no EINTR in the workers' writes
+    action.sa_flags = SA_RESTART;  // no EINTR in the workers' writes
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);

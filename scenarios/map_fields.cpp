@@ -5,6 +5,7 @@
 #include "scenarios/field_yaml.hpp"
 #include "scenarios/scenario_field_lists.hpp"
 #include "scenarios/scenario_fields.hpp"
+#include "sim/world.hpp"
 
 namespace lookout::scenarios {
 
@@ -51,6 +52,14 @@ void readWall(const YAML::Node& item, const std::string& file, const std::string
     walls.polygons.push_back(polygon);
   } else {
     throw sim::InputError(file, lineOf(item), key + "." + kind, "unknown wall kind (known: segment, box, polygon)");
+  }
+  // The wall just read, as the world will build it.
+  sim::Walls last;
+  if (kind == "segment") last.segments.push_back(walls.segments.back());
+  if (kind == "box") last.boxes.push_back(walls.boxes.back());
+  if (kind == "polygon") last.polygons.push_back(walls.polygons.back());
+  if (!sim::wallHasShape(sim::wallPolygons(last).front())) {
+    throw sim::InputError(file, lineOf(item), key + "." + kind, "the wall is smaller than 1 cm: it would have no shape");
   }
 }
 

@@ -38,6 +38,13 @@ std::vector<Vec2> cleanVertices(const Polygon& polygon) {
 
 }  // namespace
 
+bool wallHasShape(const Polygon& wall) {
+  for (const Vec2& p : wall.points) {
+    if (!p.allFinite()) return false;
+  }
+  return cleanVertices(wall).size() >= 2;
+}
+
 struct World::ContactListener : public b2ContactListener {
   explicit ContactListener(const std::vector<BodyKind>& kinds) : kinds_(kinds) {}
 
@@ -101,9 +108,7 @@ World::World(const WorldConfig& config, const OccupancyGrid& grid, const std::ve
   for (std::size_t i = 0; i < walls.size(); ++i) {
     std::vector<Vec2> pts = cleanVertices(walls[i]);
     const Polygon clean{pts};
-    if (pts.size() < 2) {
-      throw InputError("", 0, "walls", "wall " + std::to_string(i) + " is smaller than 1 cm");
-    }
+    LOOKOUT_CHECK(pts.size() >= 2, "wall " + std::to_string(i) + " is smaller than 1 cm (see wallHasShape)");
     if (signedArea(clean) < 0.0) std::reverse(pts.begin(), pts.end());
     std::vector<b2Vec2> verts;
     for (const Vec2& p : pts) verts.push_back(toB2(p));

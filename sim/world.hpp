@@ -41,6 +41,11 @@ struct WorldConfig {
   double human_mass = 70.0;   // kg
 };
 
+// True when the wall keeps a shape in the world: at least two of its
+// vertices 1 cm apart (closer vertices are merged). The scenario reader
+// refuses smaller walls with their line; the world checks it as a precondition.
+bool wallHasShape(const Polygon& wall);
+
 class World {
  public:
   // grid: blocked cells merged into few static boxes (may be an empty grid);

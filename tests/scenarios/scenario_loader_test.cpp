@@ -163,6 +163,12 @@ TEST(ScenarioLoader, UnknownTriggerAndWallKinds) {
   e = loadError(dir, edited("    - box: {center: [2, -0.1], size: [4.4, 0.2]}", "    - circle: {center: [2, 1]}"));
   EXPECT_EQ(e.line(), 5);
   EXPECT_EQ(e.key(), "map.walls[0].circle");
+  // A 4 mm box: its corners are closer than the world's 1 cm, so it would
+  // have no shape; refused at its own line.
+  e = loadError(dir, edited("    - box: {center: [2, -0.1], size: [4.4, 0.2]}", "    - box: {center: [2, 1], size: [0.004, 0.004]}"));
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "map.walls[0].box");
+  EXPECT_NE(e.rule().find("smaller than 1 cm"), std::string::npos) << e.what();
 }
 
 TEST(ScenarioLoader, PlannerAndPerceptionBlocksAreRead) {

@@ -10,6 +10,7 @@
 
 #include "sim/input_error.hpp"
 #include "sim/merge_cells.hpp"
+#include "sim/programmer_error.hpp"
 #include "sim/rng.hpp"
 #include "sim/walls.hpp"
 
@@ -246,7 +247,11 @@ TEST(WorldTest, ThinWallsStillStopTheRobot) {
   run(world, 600);
   EXPECT_NEAR(world.pose(robot).x, 2.0 - 0.34 - 0.01, 0.006);  // 0.01: the edge skin
   EXPECT_EQ(world.contacts().robot_wall, 1);
-  EXPECT_THROW(World({}, kNoGrid, {box(0.0, 0.0, 0.004, 0.004)}), InputError);
+  // A 4 mm box: its corners are closer than 1 cm, so it keeps no shape; the
+  // reader refuses it with its line, the world as a broken precondition.
+  EXPECT_FALSE(wallHasShape(box(0.0, 0.0, 0.004, 0.004)));
+  EXPECT_TRUE(wallHasShape(box(0.0, 0.0, 0.02, 0.004)));  // 2 cm along x: two vertices stay
+  EXPECT_THROW(World({}, kNoGrid, {box(0.0, 0.0, 0.004, 0.004)}), ProgrammerError);
 }
 
 TEST(WorldTest, StartsBox2DCannotHoldAreRefusedAndYawsWrapped) {
