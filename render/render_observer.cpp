@@ -6,8 +6,6 @@
 
 #include "render/frame_writer.hpp"
 #include "render/scene_renderer.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "sim/field_checks.hpp"
 #include "sim/programmer_error.hpp"
 
 namespace lookout::render {
@@ -28,8 +26,7 @@ void RenderObserver::begin(const scenarios::EpisodeInfo& info) {
   if (!outputs_.any()) return;
   fps_ = info.render.fps;
   period_ = info.control_period;
-  // The render block's own rules (a file's were checked by the reader with its line).
-  sim::checkFields(scenarios::renderFields(), info.render, "render.");
+  // The render block's rules are checked by the SceneRenderer built below.
   LOOKOUT_CHECK(period_ > 0.0 && std::isfinite(period_), "the control period must be positive to render frames");
   renderer_ = std::make_unique<SceneRenderer>(info, outputs_.style, outputs_.antialiasing);
   if (!outputs_.frames_dir.empty()) frames_out_ = std::make_unique<FrameWriter>(outputs_.frames_dir);

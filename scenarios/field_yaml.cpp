@@ -9,11 +9,6 @@ namespace lookout::scenarios {
 
 namespace {
 
-template <class M>
-M& member(const sim::FieldSpec& spec, void* owner) {
-  return *static_cast<M*>(spec.at(owner));
-}
-
 void readChoice(FieldReader& f, const sim::FieldSpec& spec, void* owner) {
   const YAML::Node n = f.node(spec.key);
   if (n.IsScalar() && spec.set_choice(owner, n.Scalar())) return;
@@ -23,26 +18,26 @@ void readChoice(FieldReader& f, const sim::FieldSpec& spec, void* owner) {
 void readOne(FieldReader& f, const sim::FieldSpec& spec, void* owner) {
   using sim::FieldKind;
   switch (spec.kind) {
-    case FieldKind::Number: f.ranged(spec.key, member<double>(spec, owner), spec.range); return;
+    case FieldKind::Number: f.ranged(spec.key, spec.get<double>(owner), spec.range); return;
     case FieldKind::Angle: {
       double degrees = 0.0;
       f.ranged(spec.key, degrees, spec.range);
-      member<double>(spec, owner) = degrees * sim::kPi / 180.0;
+      spec.get<double>(owner) = degrees * sim::kPi / 180.0;
       return;
     }
-    case FieldKind::Integer: f.integer(spec.key, member<int>(spec, owner), spec.range); return;
+    case FieldKind::Integer: f.integer(spec.key, spec.get<int>(owner), spec.range); return;
     case FieldKind::OptionalNumber: {
       double value = 0.0;
       f.ranged(spec.key, value, spec.range);
-      member<std::optional<double>>(spec, owner) = value;
+      spec.get<std::optional<double>>(owner) = value;
       return;
     }
-    case FieldKind::Boolean: f.boolean(spec.key, member<bool>(spec, owner)); return;
-    case FieldKind::Seed: f.seed(spec.key, member<std::uint64_t>(spec, owner)); return;
-    case FieldKind::Text: f.text(spec.key, member<std::string>(spec, owner)); return;
+    case FieldKind::Boolean: f.boolean(spec.key, spec.get<bool>(owner)); return;
+    case FieldKind::Seed: f.seed(spec.key, spec.get<std::uint64_t>(owner)); return;
+    case FieldKind::Text: f.text(spec.key, spec.get<std::string>(owner)); return;
     case FieldKind::Choice: readChoice(f, spec, owner); return;
-    case FieldKind::Point: f.point(spec.key, member<sim::Vec2>(spec, owner)); return;
-    case FieldKind::Pose: f.pose(spec.key, member<sim::Pose2>(spec, owner), spec.yaw_optional); return;
+    case FieldKind::Point: f.point(spec.key, spec.get<sim::Vec2>(owner)); return;
+    case FieldKind::Pose: f.pose(spec.key, spec.get<sim::Pose2>(owner), spec.yaw_optional); return;
     case FieldKind::Block:
       readBlock(f.node(spec.key), f.file(), f.keyPath(spec.key), *spec.block, spec.at(owner));
       return;

@@ -1,8 +1,5 @@
 #include "scenarios/scenario_writer.hpp"
 
-#include <charconv>
-#include <cmath>
-
 #include "scenarios/scenario_field_lists.hpp"
 #include "sim/field_text.hpp"
 
@@ -10,22 +7,7 @@ namespace lookout::scenarios {
 
 namespace {
 
-std::string number(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string point(const sim::Vec2& p) { return "[" + number(p.x()) + ", " + number(p.y()) + "]"; }
-
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c == '\n' ? std::string("\\n") : std::string(1, c);
-  }
-  return out + "\"";
-}
+std::string point(const sim::Vec2& p) { return "[" + sim::yamlNumber(p.x()) + ", " + sim::yamlNumber(p.y()) + "]"; }
 
 template <class T>
 std::string fields(const sim::FieldListOf<T>& list, const T& value, int indent) {
@@ -35,10 +17,10 @@ std::string fields(const sim::FieldListOf<T>& list, const T& value, int indent) 
 std::string walls(const sim::Walls& w) {
   std::string out;
   for (const auto& s : w.segments) {
-    out += "    - segment: {from: " + point(s.a) + ", to: " + point(s.b) + ", thickness: " + number(s.thickness) + "}\n";
+    out += "    - segment: {from: " + point(s.a) + ", to: " + point(s.b) + ", thickness: " + sim::yamlNumber(s.thickness) + "}\n";
   }
   for (const auto& b : w.boxes) {
-    out += "    - box: {center: " + point(b.center) + ", size: " + point(b.size) + ", yaw: " + number(b.yaw) + "}\n";
+    out += "    - box: {center: " + point(b.center) + ", size: " + point(b.size) + ", yaw: " + sim::yamlNumber(b.yaw) + "}\n";
   }
   for (const auto& p : w.polygons) {
     std::string points;
@@ -50,7 +32,7 @@ std::string walls(const sim::Walls& w) {
 
 std::string map(const MapSpec& m) {
   std::string out = "map:\n";
-  if (!m.file.empty()) out += "  file: " + quoted(m.file) + "\n";
+  if (!m.file.empty()) out += "  file: " + sim::yamlQuoted(m.file) + "\n";
   out += fields(mapFields(), m, 2);
   if (!m.walls.empty()) out += "  walls:\n" + walls(m.walls);
   return out;
@@ -59,8 +41,8 @@ std::string map(const MapSpec& m) {
 std::string trigger(const agents::StartTrigger& t) {
   switch (t.kind) {
     case agents::TriggerKind::Immediately: return "immediately";
-    case agents::TriggerKind::AtTime: return "{at_time: " + number(t.time_s) + "}";
-    case agents::TriggerKind::RobotWithin: return "{robot_within: " + number(t.distance_m) + "}";
+    case agents::TriggerKind::AtTime: return "{at_time: " + sim::yamlNumber(t.time_s) + "}";
+    case agents::TriggerKind::RobotWithin: return "{robot_within: " + sim::yamlNumber(t.distance_m) + "}";
     case agents::TriggerKind::RobotCrossesLine:
       return "{robot_crosses: [" + point(t.line.a) + ", " + point(t.line.b) + "]}";
   }
@@ -74,7 +56,7 @@ std::string human(const agents::HumanConfig& h) {
   out.replace(0, 4, "  - ");
   if (!h.route.empty()) {
     out += "    route:\n";
-    for (const auto& w : h.route) out += "      - {at: " + point(w.position) + ", wait: " + number(w.wait_s) + "}\n";
+    for (const auto& w : h.route) out += "      - {at: " + point(w.position) + ", wait: " + sim::yamlNumber(w.wait_s) + "}\n";
   }
   out += "    trigger: " + trigger(h.trigger) + "\n";
   return out;
@@ -83,7 +65,7 @@ std::string human(const agents::HumanConfig& h) {
 std::string planner(const PlannerSpec& p) {
   std::string out = "planner:\n";
   out += "  profile: " + p.params.profile + "\n";
-  out += "  replan_period: " + number(p.replan_period) + "\n";
+  out += "  replan_period: " + sim::yamlNumber(p.replan_period) + "\n";
   out += "  global:\n" + fields(planner::globalPlannerFields(), p.params.global, 4);
   out += "  simple:\n" + fields(planner::simpleFollowerFields(), p.params.simple, 4);
   out += "  teb:\n" + fields(planner::tebConfigFields(), p.params.teb, 4);
@@ -94,8 +76,8 @@ std::string planner(const PlannerSpec& p) {
 
 std::string writeScenarioYaml(const Scenario& s) {
   std::string out;
-  out += "name: " + quoted(s.name) + "\n";
-  if (!s.description.empty()) out += "description: " + quoted(s.description) + "\n";
+  out += "name: " + sim::yamlQuoted(s.name) + "\n";
+  if (!s.description.empty()) out += "description: " + sim::yamlQuoted(s.description) + "\n";
   out += map(s.map);
   out += "robot:\n" + fields(robotFields(), s.robot, 2);
   out += "  sensors:\n" + fields(perception::sensorFields(), s.robot.perception, 4);

@@ -2,23 +2,10 @@
 
 #include <cmath>
 #include <optional>
-#include <sstream>
 
 namespace lookout::sim {
 
 namespace {
-
-// An address inside a const struct: the accessor only computes it.
-template <class M>
-const M& member(const FieldSpec& spec, const void* owner) {
-  return *static_cast<const M*>(spec.at(const_cast<void*>(owner)));
-}
-
-std::string show(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // Degrees from radians can miss a closed end by an ulp (2 pi -> 360.00000000000006):
 // closed ends get a slack, open ends none (0 stays outside (0, 360]).
@@ -36,17 +23,17 @@ void checkOne(const FieldSpec& spec, const void* owner, const std::string& key) 
     case FieldKind::Number:
     case FieldKind::Integer: {
       const double v = fieldNumber(spec, owner);
-      if (!spec.range.contains(v)) fail(spec.range.rule() + ", got " + show(v));
+      if (!spec.range.contains(v)) fail(spec.range.rule() + ", got " + numberText(v));
       return;
     }
     case FieldKind::Angle: {
       const double v = fieldNumber(spec, owner);
-      if (!angleWithin(spec.range, v)) fail(spec.range.rule() + " (degrees), got " + show(v));
+      if (!angleWithin(spec.range, v)) fail(spec.range.rule() + " (degrees), got " + numberText(v));
       return;
     }
     case FieldKind::OptionalNumber: {
-      const auto& v = member<std::optional<double>>(spec, owner);
-      if (v && !spec.range.contains(*v)) fail(spec.range.rule() + ", got " + show(*v));
+      const auto& v = spec.get<std::optional<double>>(owner);
+      if (v && !spec.range.contains(*v)) fail(spec.range.rule() + ", got " + numberText(*v));
       return;
     }
     case FieldKind::Choice: {
@@ -58,10 +45,10 @@ void checkOne(const FieldSpec& spec, const void* owner, const std::string& key) 
       return;
     }
     case FieldKind::Point:
-      if (!member<Vec2>(spec, owner).allFinite()) fail("must be a finite point");
+      if (!spec.get<Vec2>(owner).allFinite()) fail("must be a finite point");
       return;
     case FieldKind::Pose: {
-      const auto& p = member<Pose2>(spec, owner);
+      const auto& p = spec.get<Pose2>(owner);
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) fail("must be a finite pose");
       return;
     }
@@ -85,10 +72,10 @@ std::string unknownChoiceRule(const FieldSpec& spec, const std::string& name) {
 
 double fieldNumber(const FieldSpec& spec, const void* owner) {
   switch (spec.kind) {
-    case FieldKind::Number: return member<double>(spec, owner);
-    case FieldKind::Angle: return member<double>(spec, owner) * 180.0 / kPi;
-    case FieldKind::Integer: return member<int>(spec, owner);
-    case FieldKind::Boolean: return member<bool>(spec, owner) ? 1.0 : 0.0;
+    case FieldKind::Number: return spec.get<double>(owner);
+    case FieldKind::Angle: return spec.get<double>(owner) * 180.0 / kPi;
+    case FieldKind::Integer: return spec.get<int>(owner);
+    case FieldKind::Boolean: return spec.get<bool>(owner) ? 1.0 : 0.0;
     default: return std::nan("");
   }
 }

@@ -23,31 +23,27 @@ bool Range::contains(double value) const {
   return above_min && below_max;
 }
 
-namespace {
-
-std::string show(double value) {
+std::string numberText(double value) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   std::ostringstream out;
   out << value;
   return out.str();
 }
 
-}  // namespace
-
 std::string Range::text() const {
   const bool no_min = std::isinf(min) && min < 0;
   const bool no_max = std::isinf(max) && max > 0 && max_open;
   if (no_min && no_max) return "any number";
-  if (no_max) return (min_open ? "> " : ">= ") + show(min);
-  if (no_min) return (max_open ? "< " : "<= ") + show(max);
-  return std::string("in ") + (min_open ? "(" : "[") + show(min) + ", " + show(max) + (max_open ? ")" : "]");
+  if (no_max) return (min_open ? "> " : ">= ") + numberText(min);
+  if (no_min) return (max_open ? "< " : "<= ") + numberText(max);
+  return std::string("in ") + (min_open ? "(" : "[") + numberText(min) + ", " + numberText(max) + (max_open ? ")" : "]");
 }
 
 std::string Range::rule() const {
   const bool no_max = std::isinf(max) && max > 0 && max_open;
   if (no_max && min == 0.0) return min_open ? "must be greater than 0" : "must not be negative";
   if (!min_open && !max_open && std::isfinite(min) && std::isfinite(max)) {
-    return "must be between " + show(min) + " and " + show(max);
+    return "must be between " + numberText(min) + " and " + numberText(max);
   }
   return "must be " + text();
 }

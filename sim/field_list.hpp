@@ -62,6 +62,9 @@ struct Range {
   // negative", "must be between 0 and 1", else "must be " + text().
   std::string rule() const;
 };
+// A number as an error or the reference shows it: "0.5", "1e-06", "inf".
+std::string numberText(double value);
+
 Range positive();                          // (0, inf)
 Range nonNegative();                       // [0, inf)
 Range between(double min, double max);     // [min, max]
@@ -85,6 +88,11 @@ struct FieldSpec {
 
   // The member's address inside the struct at `owner`.
   std::function<void*(void*)> at;
+  // The member itself, as type M (the kind's type).
+  template <class M>
+  M& get(void* owner) const { return *static_cast<M*>(at(owner)); }
+  template <class M>
+  const M& get(const void* owner) const { return *static_cast<const M*>(at(const_cast<void*>(owner))); }
   // Choice: the member's value as a name; set from a name (false: unknown).
   std::function<std::string(const void*)> choice_name;
   std::function<bool(void*, const std::string&)> set_choice;
@@ -120,8 +128,6 @@ class FieldList {
   // The field with this key, or null.
   const FieldSpec* find(const std::string& key) const;
   FieldSpec* find(const std::string& key);
-  // The relations' rules may be replaced, their keys and tests not.
-  std::vector<FieldRelation>& relations() { return relations_; }
 
  protected:
   explicit FieldList(std::string meaning) : meaning_(std::move(meaning)) {}

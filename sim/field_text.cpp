@@ -12,19 +12,6 @@ namespace lookout::sim {
 
 namespace {
 
-template <class M>
-const M& member(const FieldSpec& spec, const void* owner) {
-  return *static_cast<const M*>(spec.at(const_cast<void*>(owner)));
-}
-
-// The shortest text that reads back to the same double; YAML's .inf for infinity.
-std::string shortest(double value) {
-  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 // Degrees converted from radians carry the conversion's last-bit noise
 // (270 deg -> 270.00000000000006): twelve digits read back to the value
 // the file wrote.
@@ -34,37 +21,44 @@ std::string degrees(double value) {
   return buffer;
 }
 
-std::string quoted(const std::string& text) {
+}  // namespace
+
+std::string yamlNumber(double value) {
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string yamlQuoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    out += c == '\n' ? std::string("\\n") : std::string(1, c);
   }
   return out + "\"";
 }
 
-}  // namespace
-
 std::string fieldValueText(const FieldSpec& spec, const void* owner) {
   switch (spec.kind) {
-    case FieldKind::Number: return shortest(member<double>(spec, owner));
+    case FieldKind::Number: return yamlNumber(spec.get<double>(owner));
     case FieldKind::Angle: return degrees(fieldNumber(spec, owner));
-    case FieldKind::Integer: return std::to_string(member<int>(spec, owner));
-    case FieldKind::Boolean: return member<bool>(spec, owner) ? "true" : "false";
-    case FieldKind::Seed: return std::to_string(member<std::uint64_t>(spec, owner));
-    case FieldKind::Text: return quoted(member<std::string>(spec, owner));
+    case FieldKind::Integer: return std::to_string(spec.get<int>(owner));
+    case FieldKind::Boolean: return spec.get<bool>(owner) ? "true" : "false";
+    case FieldKind::Seed: return std::to_string(spec.get<std::uint64_t>(owner));
+    case FieldKind::Text: return yamlQuoted(spec.get<std::string>(owner));
     case FieldKind::Choice: return spec.choice_name(owner);
     case FieldKind::Point: {
-      const Vec2& p = member<Vec2>(spec, owner);
-      return "[" + shortest(p.x()) + ", " + shortest(p.y()) + "]";
+      const Vec2& p = spec.get<Vec2>(owner);
+      return "[" + yamlNumber(p.x()) + ", " + yamlNumber(p.y()) + "]";
     }
     case FieldKind::Pose: {
-      const Pose2& p = member<Pose2>(spec, owner);
-      return "[" + shortest(p.x) + ", " + shortest(p.y) + ", " + shortest(p.yaw) + "]";
+      const Pose2& p = spec.get<Pose2>(owner);
+      return "[" + yamlNumber(p.x) + ", " + yamlNumber(p.y) + ", " + yamlNumber(p.yaw) + "]";
     }
     case FieldKind::OptionalNumber: {
-      const auto& v = member<std::optional<double>>(spec, owner);
-      return v ? shortest(*v) : "";
+      const auto& v = spec.get<std::optional<double>>(owner);
+      return v ? yamlNumber(*v) : "";
     }
     case FieldKind::Block: return "";
   }
@@ -101,7 +95,7 @@ std::string writeFieldsYaml(const FieldList& list, const void* owner, int indent
       out += pad + spec.key + (inner.empty() ? ": {}\n" : ":\n" + inner);
       continue;
     }
-    if (spec.kind == FieldKind::OptionalNumber && !member<std::optional<double>>(spec, owner)) continue;
+    if (spec.kind == FieldKind::OptionalNumber && !spec.get<std::optional<double>>(owner)) continue;
     out += pad + spec.key + ": " + fieldValueText(spec, owner) + "\n";
   }
   return out;

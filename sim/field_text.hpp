@@ -14,6 +14,11 @@ namespace lookout::sim {
 // digits that read back to the same double; angles in degrees.
 std::string writeFieldsYaml(const FieldList& list, const void* owner, int indent = 0);
 
+// A number in the fewest digits that read back to the same double (.inf for
+// infinity), and a text as a double-quoted YAML scalar.
+std::string yamlNumber(double value);
+std::string yamlQuoted(const std::string& text);
+
 // A value as the YAML writer writes it ("0.3", "270", "[1, 2]", "lbfgs").
 std::string fieldValueText(const FieldSpec& spec, const void* owner);
 
