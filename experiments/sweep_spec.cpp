@@ -185,11 +185,7 @@ void checkSpec(const SweepSpec& spec, const std::string& where) {
   }
   seen.clear();
   for (const auto& p : spec.profiles) {
-    if (!planner::isPlannerProfile(p)) {
-      std::string known;
-      for (const auto& name : planner::plannerProfileNames()) known += (known.empty() ? "" : ", ") + name;
-      throw sim::InputError(where, 0, "planners", "unknown planner profile '" + p + "' (known: " + known + ")");
-    }
+    if (!planner::isPlannerProfile(p)) throw sim::InputError(where, 0, "planners", planner::unknownPlannerProfileRule(p));
     if (!seen.insert(p).second) throw sim::InputError(where, 0, "planners", p + " is given twice");
   }
   seen.clear();

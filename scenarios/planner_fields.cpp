@@ -11,11 +11,7 @@ void readPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
   if (f.has("profile")) {
     std::string profile;
     f.text("profile", profile);
-    if (!planner::isPlannerProfile(profile)) {
-      std::string known;
-      for (const auto& name : planner::plannerProfileNames()) known += (known.empty() ? "" : ", ") + name;
-      f.fail("profile", "unknown planner profile '" + profile + "' (known: " + known + ")");
-    }
+    if (!planner::isPlannerProfile(profile)) f.fail("profile", planner::unknownPlannerProfileRule(profile));
     spec.params.profile = profile;
   }
   f.positive("replan_period", spec.replan_period);
