@@ -23,7 +23,8 @@ const std::set<std::string> kLabels = {"scenario", "planner", "seed", "canonical
 const std::vector<std::string> kKnownOrder = {
     "reached_goal", "time_to_goal_s", "path_length_m", "min_human_distance_m", "min_human_clearance_m",
     "collisions_human", "collisions_static", "contacts_human_wall", "contacts_human_human", "mean_speed",
-    "max_speed", "time_fraction_clearance_under_0_45m", "time_fraction_clearance_under_1_2m", "steps",
+    "max_speed", "time_fraction_clearance_under_0_45m", "time_fraction_clearance_under_1_2m",
+    "min_first_seen_distance_m", "time_fraction_pass_through", "steps",
     "sim_time_s", "planner_failures", "wall_time_s", "planner_ms_median", "planner_ms_p99"};
 
 std::string csvField(const std::string& text) {

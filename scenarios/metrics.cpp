@@ -44,7 +44,7 @@ const char* endReasonName(EndReason reason) {
 MetricsRecorder::MetricsRecorder(std::vector<std::string> human_names, double robot_radius,
                                  std::vector<double> human_radii)
     : human_radii_(std::move(human_radii)), robot_radius_(robot_radius) {
-  for (auto& name : human_names) humans_.push_back({std::move(name), kInf, kInf});
+  for (auto& name : human_names) humans_.push_back({std::move(name), kInf, kInf, kInf, kInf});
 }
 
 void MetricsRecorder::physicsStep(double dt, const sim::Vec2& robot, double speed,
@@ -71,6 +71,13 @@ void MetricsRecorder::physicsStep(double dt, const sim::Vec2& robot, double spee
 void MetricsRecorder::controlStep(const StepRecord& record) {
   ++steps_;
   if (!record.planner_ok) ++planner_failures_;
+  if (record.mode == planner::PlannerMode::PassThrough) ++pass_through_steps_;
+  for (size_t i = 0; i < record.humans.size() && i < humans_.size(); ++i) {
+    HumanMetrics& h = humans_[i];
+    if (!record.humans[i].visible || std::isfinite(h.first_seen_distance_m)) continue;
+    h.first_seen_distance_m = (record.humans[i].position - record.robot.position()).norm();
+    h.first_seen_time_s = record.time;
+  }
   planner_ms_.push_back(record.planner_ms);
 }
 
@@ -84,9 +91,11 @@ Summary MetricsRecorder::finish(const EpisodeEnd& end, const sim::ContactCounts&
   s.humans = humans_;
   s.min_human_distance_m = kInf;
   s.min_human_clearance_m = kInf;
+  s.min_first_seen_distance_m = kInf;
   for (const auto& h : humans_) {
     s.min_human_distance_m = std::min(s.min_human_distance_m, h.min_distance_m);
     s.min_human_clearance_m = std::min(s.min_human_clearance_m, h.min_clearance_m);
+    s.min_first_seen_distance_m = std::min(s.min_first_seen_distance_m, h.first_seen_distance_m);
   }
   s.contacts = contacts;
   s.mean_speed = time_ > 0.0 ? speed_integral_ / time_ : 0.0;
@@ -96,6 +105,7 @@ Summary MetricsRecorder::finish(const EpisodeEnd& end, const sim::ContactCounts&
   s.steps = steps_;
   s.sim_time_s = end.time;
   s.planner_failures = planner_failures_;
+  s.time_fraction_pass_through = steps_ > 0 ? static_cast<double>(pass_through_steps_) / steps_ : 0.0;
   s.planner_ms_median = percentile(planner_ms_, 0.5);
   s.planner_ms_p99 = percentile(planner_ms_, 0.99);
   return s;
@@ -117,7 +127,9 @@ void writeSummaryJson(const Summary& s, const std::string& path) {
   for (const auto& h : s.humans) {
     humans.push_back({{"name", h.name},
                       {"min_human_distance_m", number(h.min_distance_m)},
-                      {"min_human_clearance_m", number(h.min_clearance_m)}});
+                      {"min_human_clearance_m", number(h.min_clearance_m)},
+                      {"first_seen_distance_m", number(h.first_seen_distance_m)},
+                      {"first_seen_time_s", number(h.first_seen_time_s)}});
   }
   j["humans"] = humans;
   j["collisions_human"] = s.contacts.robot_human;
@@ -128,6 +140,8 @@ void writeSummaryJson(const Summary& s, const std::string& path) {
   j["max_speed"] = s.max_speed;
   j["time_fraction_clearance_under_0_45m"] = s.time_fraction_clearance_under_0_45m;
   j["time_fraction_clearance_under_1_2m"] = s.time_fraction_clearance_under_1_2m;
+  j["min_first_seen_distance_m"] = number(s.min_first_seen_distance_m);
+  j["time_fraction_pass_through"] = s.time_fraction_pass_through;
   j["steps"] = s.steps;
   j["sim_time_s"] = s.sim_time_s;
   j["wall_time_s"] = s.wall_time_s;

@@ -15,6 +15,10 @@ struct HumanMetrics {
   std::string name;
   double min_distance_m = 0.0;   // centre to centre; infinity when never measured
   double min_clearance_m = 0.0;  // surface to surface
+  // The robot's first sight of the human (the tracker saw it at a control
+  // step): the centre distance and the time then; infinity when never seen.
+  double first_seen_distance_m = 0.0;
+  double first_seen_time_s = 0.0;
 };
 
 struct Summary {
@@ -34,6 +38,10 @@ struct Summary {
   double max_speed = 0.0;   // m/s
   double time_fraction_clearance_under_0_45m = 0.0;  // Hall's intimate zone
   double time_fraction_clearance_under_1_2m = 0.0;   // Hall's personal zone
+  // The closest first sight over the humans seen (how sudden the emergence
+  // was); infinity when nobody was seen.
+  double min_first_seen_distance_m = 0.0;
+  double time_fraction_pass_through = 0.0;  // share of control steps in Pass Through
   int steps = 0;            // recorded control steps
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
@@ -69,6 +77,7 @@ class MetricsRecorder {
   double time_under_personal_ = 0.0;
   int steps_ = 0;
   int planner_failures_ = 0;
+  int pass_through_steps_ = 0;
   std::vector<double> planner_ms_;
 };
 

@@ -44,6 +44,20 @@ else()
 endif()
 set_tests_properties(fixtures.maps_match_draw_maps PROPERTIES SKIP_RETURN_CODE 77)
 
+# The same for the built-in scenarios' floor plans (scenarios/maps/), run from
+# the source tree as the scripts expect.
+foreach(script make_office_map make_ward_map)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME scenarios.${script}_matches
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --check
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME scenarios.${script}_matches
+      COMMAND sh -c "echo 'no python3: cannot compare scenarios/maps with scripts/${script}.py'; exit 77")
+  endif()
+  set_tests_properties(scenarios.${script}_matches PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+
 # End to end on Slurm: a sweep as a job array on a throwaway one-node cluster,
 # merged, matches the same sweep run in one process. Needs root, slurm-wlm and
 # munge (scripts/setup-cluster); skipped otherwise. `ctest -L cluster` runs it.

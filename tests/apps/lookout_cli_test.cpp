@@ -44,7 +44,8 @@ TEST(LookoutCli, RunWritesSummaryAndLogWithEveryField) {
   for (const char* key :
        {"reached_goal", "time_to_goal_s", "path_length_m", "min_human_distance_m", "min_human_clearance_m",
         "humans", "collisions_human", "collisions_static", "mean_speed", "max_speed",
-        "time_fraction_clearance_under_0_45m", "time_fraction_clearance_under_1_2m", "steps", "sim_time_s",
+        "time_fraction_clearance_under_0_45m", "time_fraction_clearance_under_1_2m", "min_first_seen_distance_m",
+        "time_fraction_pass_through", "steps", "sim_time_s",
         "wall_time_s", "planner_failures", "planner_ms_median", "planner_ms_p99"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }

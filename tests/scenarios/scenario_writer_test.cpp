@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,7 +20,20 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-class LibraryScenario : public ::testing::TestWithParam<const char*> {};
+class LibraryScenario : public ::testing::TestWithParam<std::string> {};
+
+// Every scenario file of the library, as paths below scenarios/library/
+// without ".yaml" ("door", "empty/door_empty").
+std::vector<std::string> libraryScenes() {
+  const fs::path library = fs::path(LOOKOUT_SOURCE_DIR) / "scenarios" / "library";
+  std::vector<std::string> scenes;
+  for (const auto& entry : fs::recursive_directory_iterator(library)) {
+    if (entry.path().extension() != ".yaml") continue;
+    scenes.push_back(fs::relative(entry.path(), library).replace_extension().generic_string());
+  }
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
 
 TEST_P(LibraryScenario, WrittenResolvedItReadsBackToTheSameScenario) {
   const std::string path = std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/library/" + GetParam() + ".yaml";
@@ -40,7 +55,12 @@ TEST_P(LibraryScenario, WrittenResolvedItReadsBackToTheSameScenario) {
   EXPECT_EQ(again.variation.humans.speed, original.variation.humans.speed);
 }
 
-INSTANTIATE_TEST_SUITE_P(Library, LibraryScenario, ::testing::Values("door", "corridor", "office"));
+INSTANTIATE_TEST_SUITE_P(Library, LibraryScenario, ::testing::ValuesIn(libraryScenes()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
 
 TEST(ScenarioWriter, OverridesAndDefaultsAreWrittenAsResolved) {
   // The fixture's room sets no planner block: the defaults are written, and

@@ -1,0 +1,110 @@
+// The scenario library (scenarios/library/): every scene loads and places the
+// robot and the people clear of the walls; each control (library/empty/) is
+// its scene with nobody in it; and each emergence is sudden: a robot that
+// does not anticipate (smb, the scene run as written) first sees the hidden
+// person 1.5-3 m away.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "scenarios/episode.hpp"
+#include "scenarios/scenario_loader.hpp"
+#include "sim/distance_field.hpp"
+
+namespace lookout::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kLibrary = fs::path(LOOKOUT_SOURCE_DIR) / "scenarios" / "library";
+
+std::set<fs::path> libraryFiles() {
+  std::set<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(kLibrary)) {
+    if (entry.path().extension() == ".yaml") files.insert(entry.path());
+  }
+  return files;
+}
+
+TEST(Library, EveryFileLoadsWithEveryoneClearOfTheWalls) {
+  const std::set<fs::path> files = libraryFiles();
+  // door, corridor and office; l_corner, t_junction, side_doors, pillars,
+  // doorway, room_exit, overtaking, crowd and ward; seven controls.
+  EXPECT_GE(files.size(), 19u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    const Scenario scenario = loadScenario(file.string());
+    const sim::DistanceField field(buildStaticMap(scenario).grid);
+    EXPECT_NO_THROW(validatePlacement(scenario, field));
+    EXPECT_FALSE(scenario.description.empty());
+  }
+}
+
+TEST(Library, EachControlIsItsSceneWithNobodyInIt) {
+  int controls = 0;
+  for (const auto& entry : fs::directory_iterator(kLibrary / "empty")) {
+    const std::string stem = entry.path().stem().string();
+    ASSERT_EQ(stem.substr(stem.size() - 6), "_empty") << stem;
+    SCOPED_TRACE(stem);
+    const Scenario control = loadScenario(entry.path().string());
+    const Scenario scene = loadScenario((kLibrary / (stem.substr(0, stem.size() - 6) + ".yaml")).string());
+    EXPECT_TRUE(control.humans.empty());
+    EXPECT_FALSE(scene.humans.empty());
+    EXPECT_EQ(control.name, scene.name + "_empty");
+    EXPECT_EQ(fs::path(control.map.file).filename(), fs::path(scene.map.file).filename());
+    EXPECT_EQ(control.map.walls.segments.size(), scene.map.walls.segments.size());
+    EXPECT_EQ(control.map.walls.boxes.size(), scene.map.walls.boxes.size());
+    EXPECT_EQ(control.robot.start.position(), scene.robot.start.position());
+    EXPECT_EQ(control.robot.goal.position(), scene.robot.goal.position());
+    EXPECT_EQ(control.planner.params.profile, scene.planner.params.profile);
+    EXPECT_EQ(control.simulation.time_limit, scene.simulation.time_limit);
+    ++controls;
+  }
+  EXPECT_EQ(controls, 7);
+}
+
+struct Emergence {
+  const char* scene;
+  const char* person;
+};
+
+class SuddenEmergence : public ::testing::TestWithParam<Emergence> {};
+
+// The scenes' triggers were set so that the canonical smb run first sees
+// each hidden person at 2.5-2.9 m (l_corner 2.59, t_junction 2.64,
+// side_doors 2.82 and 2.78, pillars 2.48, doorway 2.76, room_exit 2.47,
+// ward 2.55 and 2.87, corridor 2.51 when this was written); the test holds
+// them to the 1.5-3 m, so a change that lets the robot see round a
+// corner earlier, or a scene edit that gives a person away, fails here.
+TEST_P(SuddenEmergence, TheRobotFirstSeesTheHiddenPersonOneAndAHalfToThreeMetresAway) {
+  EpisodeOptions options;
+  options.canonical = true;
+  options.planner = "smb";
+  Episode episode(loadScenario((kLibrary / (std::string(GetParam().scene) + ".yaml")).string()), options);
+  const Summary s = episode.run();
+  EXPECT_TRUE(s.reached_goal);
+  bool found = false;
+  for (const HumanMetrics& h : s.humans) {
+    if (h.name != GetParam().person) continue;
+    found = true;
+    EXPECT_GE(h.first_seen_distance_m, 1.5);
+    EXPECT_LE(h.first_seen_distance_m, 3.0);
+  }
+  EXPECT_TRUE(found);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Library, SuddenEmergence,
+    ::testing::Values(Emergence{"l_corner", "oncoming"}, Emergence{"t_junction", "merging"},
+                      Emergence{"side_doors", "crossing"}, Emergence{"side_doors", "oncoming"},
+                      Emergence{"pillars", "behind_pillar"}, Emergence{"doorway", "oncoming"},
+                      Emergence{"room_exit", "leaving"}, Emergence{"ward", "nurse"},
+                      Emergence{"ward", "visitor"}, Emergence{"corridor", "emerging"}),
+    [](const ::testing::TestParamInfo<Emergence>& info) {
+      return std::string(info.param.scene) + "_" + info.param.person;
+    });
+
+}  // namespace
+}  // namespace lookout::scenarios
