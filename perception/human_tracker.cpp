@@ -53,6 +53,11 @@ const sim::FieldListOf<TrackerConfig>& trackerFields() {
         .means("length of each track's constant-velocity prediction for the planner; 0: the current pose only");
     l.number("prediction_dt", &C::prediction_dt, sim::positive()).unitIs("s")
         .means("time between the predicted poses");
+    l.number("unseen_uncertainty_rate", &C::unseen_uncertainty_rate, sim::between(0.0, 10.0)).unitIs("m/s")
+        .means("how fast the uncertainty of a track grows while it is unseen (the planner keeps that much more "
+               "room around the predicted person): a person out of view may turn or change pace")
+        .from(FieldSource::Lookout, "half a typical change of walking speed per second; measured on the issue-11 "
+                                    "scene library");
     return l;
   }();
   return list;
@@ -124,6 +129,7 @@ TrackedHuman HumanTracker::report(int id, const Track& track, double time, bool 
   h.radius = track.radius;
   h.visible = visible;
   h.time_since_seen = visible ? 0.0 : time - track.last_seen;
+  h.uncertainty = config_.unseen_uncertainty_rate * h.time_since_seen;
   h.prediction_dt = config_.prediction_dt;
   // Poses at now, now + dt, ... now + horizon, walked on from the last
   // observation at the estimated velocity.

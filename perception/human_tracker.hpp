@@ -23,6 +23,7 @@ struct TrackerConfig {
   double velocity_smoothing = 0.5;     // weight, (0, 1]
   double prediction_horizon = 3.0;     // s
   double prediction_dt = 0.1;          // s
+  double unseen_uncertainty_rate = 0.3;  // m/s, growth of an unseen track's uncertainty
 };
 
 // The keys of `perception.tracker`.

@@ -37,6 +37,7 @@ struct TrackedHuman {
   Vec2 velocity = Vec2::Zero(); // estimated from successive observations
   double radius = 0.3;
   double time_since_seen = 0.0; // s; 0 while visible
+  double uncertainty = 0.0;     // m, how far from its prediction an unseen person may be
   bool visible = false;         // seen this step
   std::vector<Pose2> prediction;  // constant-velocity poses over the horizon
   double prediction_dt = 0.1;     // s between prediction poses

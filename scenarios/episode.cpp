@@ -128,13 +128,15 @@ struct Episode::State {
     const std::vector<sim::Vec2> ahead = pathAhead(global_path, record.robot.position());
     input.global_path = &ahead;
     input.field = &field;
+    // Every track, seen now or within the tracker's forget time: a person
+    // who left the field of view is planned around where the prediction
+    // puts it now, its disc grown by the track's uncertainty.
     for (const auto& tracked : record.perception.humans) {
-      if (!tracked.visible) continue;
       planner::PlannedHuman human;
       human.id = tracked.id;
-      human.position = tracked.position;
+      human.position = tracked.prediction.empty() ? tracked.position : tracked.prediction.front().position();
       human.velocity = tracked.velocity;
-      human.radius = tracked.radius;
+      human.radius = tracked.radius + tracked.uncertainty;
       double t = 0.0;
       for (const auto& pose : tracked.prediction) {
         human.prediction.push_back({pose, t});

@@ -14,6 +14,7 @@
 // w * max(value - x, 0)^2 per pose (the squared error g2o gives TEB's edges).
 
 #include <string>
+#include <limits>
 #include <vector>
 
 #include "planner/band/terms/acceleration_term.hpp"
@@ -55,6 +56,12 @@ struct OptimizerConfig {
 struct ModeConfig {
   // Paper: at most 0.3 m/s while passing through; reference code: 0.2.
   double pass_through_speed = 0.3;  // m/s
+  // Within pass_through_distance of the passage's invisible humans the robot
+  // is held to pass_through_speed; farther it may go faster, on a braking
+  // curve (pass_through_braking) that reaches that speed at that distance.
+  // Infinity: the paper's cap at every distance.
+  double pass_through_distance = std::numeric_limits<double>::infinity();  // m
+  double pass_through_braking = 0.3;  // m/s^2
   double hold_time = 3.0;           // s after the last passage detection
   double approaching_goal_distance = 1.0;  // m: nearer, the invisible-human cost is off
 };

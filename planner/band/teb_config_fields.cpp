@@ -91,6 +91,12 @@ const FieldListOf<ModeConfig>& modeFields() {
     l.number("pass_through_speed", &ModeConfig::pass_through_speed, positive()).unitIs("m/s")
         .means("speed cap while passing through a passage")
         .from(FieldSource::Paper, "0.3; reference code 0.2");
+    l.number("pass_through_distance", &ModeConfig::pass_through_distance, sim::upToInfinity(0.0)).unitIs("m")
+        .means("within this distance of the passage's invisible humans the robot is held to pass_through_speed; "
+               "farther, on a braking curve that reaches it there; .inf: the cap at every distance (the paper)");
+    l.number("pass_through_braking", &ModeConfig::pass_through_braking, positive()).unitIs("m/s^2")
+        .means("deceleration of the braking curve outside pass_through_distance")
+        .from(FieldSource::Lookout, "the robot's default max_linear_accel, so that it can follow the curve");
     l.number("hold_time", &ModeConfig::hold_time, nonNegative()).unitIs("s")
         .means("Pass Through is held this long after the last passage detection")
         .from(FieldSource::ReferenceCode);

@@ -62,7 +62,7 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
 
   // The mode, from the passage detector and the distance to the goal.
   PlannerMode mode = PlannerMode::Normal;
-  if (profile_.modes) mode = modes_.update(input.time, input.passage.kind, to_goal);
+  if (profile_.modes) mode = modes_.update(input.time, input.passage, input.invisible_humans, to_goal);
 
   if (!finitePose(pose) || !usablePath(input.global_path)) return fallback(input, twist, mode);
   if (to_goal <= config_.band.goal_tolerance) {
@@ -77,12 +77,8 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   PlanningScene scene;
   scene.robot_radius = robot_.radius;
   scene.start_twist = twist;
-  scene.limits = robot_.limits;
-  sim::DiffDriveLimits& limits = scene.limits;
-  if (mode == PlannerMode::PassThrough) {
-    limits.max_forward = std::min(limits.max_forward, config_.modes.pass_through_speed);
-    limits.max_backward = std::min(limits.max_backward, config_.modes.pass_through_speed);
-  }
+  scene.limits = limitsInMode(mode, robot_.limits, config_.modes, modes_.passageDistance(pose.position()));
+  const sim::DiffDriveLimits& limits = scene.limits;
   scene.field = input.field;
   for (const PlannedHuman& human : input.humans) {
     if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
