@@ -37,6 +37,7 @@ void readOne(FieldReader& f, const sim::FieldSpec& spec, void* owner) {
     case FieldKind::Text: f.text(spec.key, spec.get<std::string>(owner)); return;
     case FieldKind::Choice: readChoice(f, spec, owner); return;
     case FieldKind::Point: f.point(spec.key, spec.get<sim::Vec2>(owner)); return;
+    case FieldKind::Segment: f.segment(spec.key, spec.get<sim::Segment>(owner)); return;
     case FieldKind::Pose: f.pose(spec.key, spec.get<sim::Pose2>(owner), spec.yaw_optional); return;
     case FieldKind::Block:
       readBlock(f.node(spec.key), f.file(), f.keyPath(spec.key), *spec.block, spec.at(owner));

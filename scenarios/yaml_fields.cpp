@@ -163,6 +163,15 @@ void FieldReader::point(const std::string& key, sim::Vec2& out) {
   out = readPoint(node(key), file_, keyPath(key));
 }
 
+void FieldReader::segment(const std::string& key, sim::Segment& out) {
+  if (!has(key)) return;
+  const YAML::Node n = node(key);
+  if (!n.IsSequence() || n.size() != 2) failAt(n, key, "expected a line [[x1, y1], [x2, y2]]");
+  const sim::Segment line{readPoint(n[0], file_, keyPath(key)), readPoint(n[1], file_, keyPath(key))};
+  if ((line.b - line.a).squaredNorm() == 0.0) failAt(n, key, "the line needs two different end points");
+  out = line;
+}
+
 void FieldReader::pose(const std::string& key, sim::Pose2& out, bool yaw_optional) {
   if (!has(key)) return;
   const YAML::Node n = node(key);

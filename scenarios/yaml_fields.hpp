@@ -40,6 +40,7 @@ class FieldReader {
   void text(const std::string& key, std::string& out);
   void choice(const std::string& key, std::string& out, const std::set<std::string>& allowed);
   void point(const std::string& key, sim::Vec2& out);  // [x, y]
+  void segment(const std::string& key, sim::Segment& out);  // [[x1, y1], [x2, y2]], two different ends
   void pose(const std::string& key, sim::Pose2& out, bool yaw_optional);  // [x, y, yaw] (yaw in radians)
   void angleDegrees(const std::string& key, double& out_radians, double min_deg, double max_deg);
   // A number in `range`; infinity (.inf) only where the range includes it.

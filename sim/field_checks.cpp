@@ -47,6 +47,13 @@ void checkOne(const FieldSpec& spec, const void* owner, const std::string& key) 
     case FieldKind::Point:
       if (!spec.get<Vec2>(owner).allFinite()) fail("must be a finite point");
       return;
+    case FieldKind::Segment: {
+      const auto& s = spec.get<Segment>(owner);
+      if (!s.a.allFinite() || !s.b.allFinite()) fail("must be a line of two finite points");
+      // A line of no length is never crossed: whatever uses it would never act.
+      if ((s.b - s.a).squaredNorm() == 0.0) fail("the line needs two different end points");
+      return;
+    }
     case FieldKind::Pose: {
       const auto& p = spec.get<Pose2>(owner);
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) fail("must be a finite pose");

@@ -34,6 +34,7 @@ enum class FieldKind {
   Choice,          // an enum or a string, one of a list of names
   Point,           // Vec2, [x, y]
   Pose,            // Pose2, [x, y, yaw] (yaw in radians, optional when yaw_optional)
+  Segment,         // Segment, [[x1, y1], [x2, y2]], its two ends different
   OptionalNumber,  // std::optional<double>: absent means "not set"
   Block,           // a nested struct with its own list
 };
@@ -169,6 +170,7 @@ class FieldListOf : public FieldList {
   FieldSpec& seed(const std::string& key, std::uint64_t T::*m) { return add(key, FieldKind::Seed, m); }
   FieldSpec& text(const std::string& key, std::string T::*m) { return add(key, FieldKind::Text, m); }
   FieldSpec& point(const std::string& key, Vec2 T::*m) { return add(key, FieldKind::Point, m); }
+  FieldSpec& segment(const std::string& key, Segment T::*m) { return add(key, FieldKind::Segment, m); }
   FieldSpec& pose(const std::string& key, Pose2 T::*m, bool yaw_optional) {
     FieldSpec& spec = add(key, FieldKind::Pose, m);
     spec.yaw_optional = yaw_optional;

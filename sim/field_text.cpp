@@ -39,6 +39,12 @@ std::string yamlQuoted(const std::string& text) {
   return out + "\"";
 }
 
+namespace {
+
+std::string point(const Vec2& p) { return "[" + yamlNumber(p.x()) + ", " + yamlNumber(p.y()) + "]"; }
+
+}  // namespace
+
 std::string fieldValueText(const FieldSpec& spec, const void* owner) {
   switch (spec.kind) {
     case FieldKind::Number: return yamlNumber(spec.get<double>(owner));
@@ -48,9 +54,10 @@ std::string fieldValueText(const FieldSpec& spec, const void* owner) {
     case FieldKind::Seed: return std::to_string(spec.get<std::uint64_t>(owner));
     case FieldKind::Text: return yamlQuoted(spec.get<std::string>(owner));
     case FieldKind::Choice: return spec.choice_name(owner);
-    case FieldKind::Point: {
-      const Vec2& p = spec.get<Vec2>(owner);
-      return "[" + yamlNumber(p.x()) + ", " + yamlNumber(p.y()) + "]";
+    case FieldKind::Point: return point(spec.get<Vec2>(owner));
+    case FieldKind::Segment: {
+      const Segment& s = spec.get<Segment>(owner);
+      return "[" + point(s.a) + ", " + point(s.b) + "]";
     }
     case FieldKind::Pose: {
       const Pose2& p = spec.get<Pose2>(owner);
@@ -80,6 +87,7 @@ std::string fieldRuleText(const FieldSpec& spec) {
       return "one of: " + names;
     }
     case FieldKind::Point: return "[x, y]";
+    case FieldKind::Segment: return "[[x1, y1], [x2, y2]], two different ends";
     case FieldKind::Pose: return spec.yaw_optional ? "[x, y] or [x, y, yaw]" : "[x, y, yaw]";
     case FieldKind::Block: return "block";
   }
@@ -99,6 +107,18 @@ std::string writeFieldsYaml(const FieldList& list, const void* owner, int indent
     out += pad + spec.key + ": " + fieldValueText(spec, owner) + "\n";
   }
   return out;
+}
+
+std::string writeFieldsFlow(const FieldList& list, const void* owner) {
+  std::string out;
+  for (const FieldSpec& spec : list.fields()) {
+    if (spec.kind == FieldKind::OptionalNumber && !spec.get<std::optional<double>>(owner)) continue;
+    const std::string value = spec.kind == FieldKind::Block
+                                  ? writeFieldsFlow(*spec.block, spec.at(const_cast<void*>(owner)))
+                                  : fieldValueText(spec, owner);
+    out += (out.empty() ? "" : ", ") + spec.key + ": " + value;
+  }
+  return "{" + out + "}";
 }
 
 std::string referenceHeader() {

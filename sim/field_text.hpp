@@ -13,6 +13,9 @@ namespace lookout::sim {
 // an unset optional field is left out. Numbers are written in the fewest
 // digits that read back to the same double; angles in degrees.
 std::string writeFieldsYaml(const FieldList& list, const void* owner, int indent = 0);
+// The same values on one line, as a YAML flow mapping "{key: value, ...}"
+// (nested blocks as nested mappings), for a value written inline.
+std::string writeFieldsFlow(const FieldList& list, const void* owner);
 
 // A number in the fewest digits that read back to the same double (.inf for
 // infinity), and a text as a double-quoted YAML scalar.
