@@ -11,7 +11,6 @@
 #include "agents/human_checks.hpp"
 #include "agents/line_of_sight.hpp"
 #include "agents/route_follower.hpp"
-#include "agents/start_trigger.hpp"
 
 namespace lookout::agents {
 
@@ -65,8 +64,7 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
   for (int i = 0; i < size(); ++i) {
     const HumanConfig& human = configs_[i];
     HumanState& state = states_[i];
-    if (!state.started &&
-        triggerFires(human.trigger, time, state.position, robot_position, robot_before)) {
+    if (!state.started && human.trigger.fires({time, state.position, robot_position, robot_before})) {
       startRoute(human, time, state);
     }
     state.sees_robot = seesRobot(human, state, field_.grid(), robot_position);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/triggers/start_trigger.hpp"
 #include "sim/field_list.hpp"
 #include "sim/geometry.hpp"
 
@@ -15,20 +16,6 @@ using sim::Vec2;
 struct Waypoint {
   Vec2 position = Vec2::Zero();
   double wait_s = 0.0;  // pause on arrival
-};
-
-enum class TriggerKind {
-  Immediately,       // walks from t = 0
-  AtTime,            // walks from time_s
-  RobotWithin,       // walks once the robot's centre is within distance_m of the human's centre
-  RobotCrossesLine,  // walks once the robot's centre crosses the segment `line`
-};
-
-struct StartTrigger {
-  TriggerKind kind = TriggerKind::Immediately;
-  double time_s = 0.0;
-  double distance_m = 3.0;
-  sim::Segment line;
 };
 
 // Helbing and Molnar's social force model; defaults from Helbing and Molnar
@@ -60,7 +47,8 @@ struct RouteParams {
 };
 
 // The scalar fields and the reaction are in humanFields() with their rules,
-// units and meanings; the route and the trigger are read by hand.
+// units and meanings, the trigger's in its kind's list (agents/triggers/);
+// the route is read by hand.
 struct HumanConfig {
   std::string name;
   Vec2 start = Vec2::Zero();
@@ -68,7 +56,7 @@ struct HumanConfig {
   double preferred_speed = 1.3;  // m/s
   std::vector<Waypoint> route;   // walked in order after the start
   bool loop = false;             // after the last waypoint, back to the first
-  StartTrigger trigger;
+  StartTrigger trigger;          // `immediately` unless set
   double field_of_view = sim::kPi;  // rad, full angle
   double sight_range = 20.0;        // m
   SocialForceParams social;

@@ -1,5 +1,6 @@
 // Checks of a human's configuration; each broken rule names its key. The
-// keys humanFields() declares are checked by its rules, the rest by hand.
+// keys humanFields() and the trigger's kind declare are checked by their
+// lists' rules, the rest by hand.
 
 #include "agents/human_checks.hpp"
 
@@ -51,19 +52,16 @@ void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& f
   // The keys the field list declares (the reaction and its social force too).
   sim::checkFields(humanFields(), human, c.prefix());
 
-  // What the list does not declare: the route's following, the trigger, the
-  // waypoints, and where the disc stands on the map.
+  // The trigger's parameters, by its kind's list.
+  const Trigger& trigger = human.trigger.kind();
+  sim::checkFields(trigger.fields(), trigger.parameters(), c.prefix() + "trigger.");
+
+  // What no list declares: the route's following, the waypoints, and where
+  // the disc stands on the map.
   const RouteParams& r = human.route_params;
   c.positive(r.arrival_radius, "route_params.arrival_radius");
   c.nonNegative(r.pass_radius, "route_params.pass_radius");
   c.positive(r.stop_deceleration, "route_params.stop_deceleration");
-
-  const StartTrigger& t = human.trigger;
-  c.nonNegative(t.time_s, "trigger.at_time");
-  // Positive as the reader has it: the robot's centre cannot reach the human's.
-  c.positive(t.distance_m, "trigger.robot_within");
-  c.finite(t.line.a, "trigger.robot_crosses");
-  c.finite(t.line.b, "trigger.robot_crosses");
 
   c.clear(field, human.start, human.radius, "start");
   for (std::size_t k = 0; k < human.route.size(); ++k) {

@@ -1,6 +1,6 @@
 // The `humans:` list: each human's body, route, start trigger and reaction.
-// The body and the reaction are read from agents::humanFields(); the route
-// and the trigger by hand.
+// The body and the reaction are read from agents::humanFields(), the trigger
+// by readTrigger (trigger_fields.cpp); the route by hand.
 
 #include "scenarios/field_yaml.hpp"
 #include "scenarios/scenario_fields.hpp"
@@ -8,39 +8,6 @@
 namespace lookout::scenarios {
 
 namespace {
-
-void readTrigger(const YAML::Node& node, const std::string& file, const std::string& key,
-                 agents::StartTrigger& trigger) {
-  if (node.IsScalar() && node.Scalar() == "immediately") {
-    trigger.kind = agents::TriggerKind::Immediately;
-    return;
-  }
-  if (!node.IsMap() || node.size() != 1) {
-    throw sim::InputError(file, lineOf(node), key,
-                          "a trigger is 'immediately', {at_time: S}, {robot_within: M} or "
-                          "{robot_crosses: [[x1, y1], [x2, y2]]}");
-  }
-  FieldReader f(node, file, key);
-  if (f.has("at_time")) {
-    trigger.kind = agents::TriggerKind::AtTime;
-    f.nonNegative("at_time", trigger.time_s);
-  } else if (f.has("robot_within")) {
-    trigger.kind = agents::TriggerKind::RobotWithin;
-    f.positive("robot_within", trigger.distance_m);
-  } else if (f.has("robot_crosses")) {
-    trigger.kind = agents::TriggerKind::RobotCrossesLine;
-    const YAML::Node line = f.node("robot_crosses");
-    if (!line.IsSequence() || line.size() != 2) {
-      f.fail("robot_crosses", "expected a line [[x1, y1], [x2, y2]]");
-    }
-    trigger.line.a = readPoint(line[0], file, key + ".robot_crosses");
-    trigger.line.b = readPoint(line[1], file, key + ".robot_crosses");
-    if ((trigger.line.a - trigger.line.b).norm() == 0.0) {
-      f.fail("robot_crosses", "the line needs two different end points");
-    }
-  }
-  f.finish();
-}
 
 void readRoute(const YAML::Node& node, const std::string& file, const std::string& key,
                agents::HumanConfig& human, std::vector<int>& lines) {

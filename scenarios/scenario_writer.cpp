@@ -1,5 +1,6 @@
 #include "scenarios/scenario_writer.hpp"
 
+#include "agents/triggers/trigger_registry.hpp"
 #include "scenarios/scenario_field_lists.hpp"
 #include "sim/field_text.hpp"
 
@@ -38,15 +39,12 @@ std::string map(const MapSpec& m) {
   return out;
 }
 
+// The kind's name alone, or `{name: value}` from the kind's field list: the
+// form the reader reads back (trigger_fields.cpp).
 std::string trigger(const agents::StartTrigger& t) {
-  switch (t.kind) {
-    case agents::TriggerKind::Immediately: return "immediately";
-    case agents::TriggerKind::AtTime: return "{at_time: " + sim::yamlNumber(t.time_s) + "}";
-    case agents::TriggerKind::RobotWithin: return "{robot_within: " + sim::yamlNumber(t.distance_m) + "}";
-    case agents::TriggerKind::RobotCrossesLine:
-      return "{robot_crosses: [" + point(t.line.a) + ", " + point(t.line.b) + "]}";
-  }
-  return "immediately";
+  const agents::Trigger& kind = t.kind();
+  if (kind.fields().fields().empty()) return t.name();
+  return sim::writeFieldsFlow(kind.fields(), kind.parameters());
 }
 
 // One `humans:` item: the listed keys (name, start, radius, speed, loop,
@@ -101,6 +99,24 @@ std::string section(const std::string& title, const std::string& prefix, const s
          sim::writeFieldsReference(list, prefix) + "\n";
 }
 
+// Every registered kind with its meaning, then the parameters of those that
+// take one, from their field lists.
+std::string triggerSection(const std::string& prefix) {
+  std::string kinds = "| kind | meaning |\n| --- | --- |\n";
+  std::string parameters;
+  for (const agents::TriggerEntry& entry : agents::triggerRegistry()) {
+    kinds += "| `" + entry.name + "` | " + entry.meaning + " |\n";
+    const agents::StartTrigger made = entry.make();
+    parameters += sim::writeFieldsReference(made.kind().fields(), prefix);
+  }
+  return "## `humans[].trigger`\n\n"
+         "When the human sets off, one of the kinds below. A kind that takes no value is written alone "
+         "(`trigger: immediately`, the default), any other as a mapping of the kind to its value "
+         "(`trigger: {at_time: 2}`). A file must give the value, by the rule of the kind's row in the second "
+         "table (whose default is the trigger registry's, for code).\n\n" +
+         kinds + "\n" + sim::referenceHeader() + parameters + "\n";
+}
+
 }  // namespace
 
 std::string writeScenarioReference() {
@@ -112,12 +128,13 @@ std::string writeScenarioReference() {
       "`--set KEY=VALUE` and sweep grids are checked by the same rules. Angles are written in degrees "
       "(keys ending in `_deg`), poses as `[x, y, yaw]` with yaw in radians.\n\n"
       "Blocks read by hand (lists and alternatives) are described in README.md: `map.file`, `map.walls`, "
-      "`humans[].route`, `humans[].trigger`, `planner.profile`, `planner.replan_period`, `variation: none`.\n\n";
+      "`humans[].route`, `planner.profile`, `planner.replan_period`, `variation: none`.\n\n";
   out += section("map", "map.", mapFields());
   out += section("robot", "robot.", robotFields());
   out += section("robot.sensors", "robot.sensors.", perception::sensorFields());
   out += section("perception", "perception.", perception::perceptionFields());
   out += section("humans[]", "humans[].", agents::humanFields());
+  out += triggerSection("humans[].trigger.");
   out += section("planner.global", "planner.global.", planner::globalPlannerFields());
   out += section("planner.simple", "planner.simple.", planner::simpleFollowerFields());
   out += section("planner.teb", "planner.teb.", planner::tebConfigFields());

@@ -33,13 +33,6 @@ sim::Vec2 clearPointInDisc(sim::Rng& rng, const sim::Vec2& centre, double radius
                             " m after " + std::to_string(kPlacementTries) + " draws; make the disc smaller");
 }
 
-// The segment moved by `offset` along its unit normal.
-sim::Segment shifted(const sim::Segment& line, double offset) {
-  const sim::Vec2 along = (line.b - line.a).normalized();
-  const sim::Vec2 normal(-along.y(), along.x());
-  return {line.a + offset * normal, line.b + offset * normal};
-}
-
 void varyRobot(Scenario& scenario, const sim::DistanceField& field, sim::Rng& rng) {
   const RobotVariation& v = scenario.variation.robot;
   RobotSpec& robot = scenario.robot;
@@ -60,17 +53,11 @@ void varyHuman(Scenario& scenario, agents::HumanConfig& human, const sim::Distan
     const double max_speed = agents::humanFields().find("speed")->range.max;
     human.preferred_speed = std::clamp(human.preferred_speed + around(rng, v.speed), 0.1, max_speed);
   }
-  agents::StartTrigger& trigger = human.trigger;
+  // Both shifts are drawn whatever the kind, so that the draws after them do
+  // not depend on it; the kind decides what each shift moves.
   const double distance = around(rng, v.trigger_distance);
   const double time = around(rng, v.trigger_time);
-  switch (trigger.kind) {
-    case agents::TriggerKind::RobotWithin:
-      trigger.distance_m = std::max(0.05, trigger.distance_m + distance);
-      break;
-    case agents::TriggerKind::RobotCrossesLine: trigger.line = shifted(trigger.line, distance); break;
-    case agents::TriggerKind::AtTime: trigger.time_s = std::max(0.0, trigger.time_s + time); break;
-    case agents::TriggerKind::Immediately: break;
-  }
+  human.trigger.vary(distance, time);
   agents::SocialForceParams& social = human.social;
   social.relaxation_time = std::max(0.05, social.relaxation_time + around(rng, v.relaxation_time));
   social.robot_strength = std::max(0.0, social.robot_strength + around(rng, v.robot_strength));

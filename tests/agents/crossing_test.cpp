@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "agents/triggers/at_time.hpp"
 #include "agents_fixture.hpp"
 
 namespace lookout::agents {
@@ -86,8 +87,7 @@ TEST(Crossing, AWalkerGoesRoundAHumanWhoHasNotStarted) {
   // The second human waits for t = 100 s, standing on the first one's path.
   // It stays a body: the walker passes it without touching.
   HumanConfig standing = testing::walker({0.0, 0.0}, {{0.0, 5.0}});
-  standing.trigger.kind = TriggerKind::AtTime;
-  standing.trigger.time_s = 100.0;
+  standing.trigger = atTime(100.0);
   SmallWorld w = openWorld();
   Crowd crowd({testing::walker({-5.0, 0.0}, {{5.0, 0.0}}), standing}, w.world, w.field);
   const CrossingResult r = run(w, crowd, 1500);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "agents/triggers/robot_within.hpp"
 #include "agents_fixture.hpp"
 #include "sim/config_error.hpp"
 #include "sim/input_error.hpp"
@@ -61,8 +62,7 @@ TEST(HumanChecks, RefusesValuesTheModelCannotUse) {
   bad.field_of_view = 7.0;  // more than 2 pi
   EXPECT_EQ(refusedKey(bad, field), "humans[2].reaction.field_of_view_deg");
   bad = h;
-  bad.trigger.kind = TriggerKind::RobotWithin;
-  bad.trigger.distance_m = 0.0;  // the robot's centre never reaches the human's
+  bad.trigger = robotWithin(0.0);  // the robot's centre never reaches the human's
   EXPECT_EQ(refusedKey(bad, field), "humans[2].trigger.robot_within");
 }
 

@@ -1,7 +1,9 @@
 // Each start trigger fires at the step worked out by hand. World steps are
 // 0.01 s; beforePhysics at step k is called with t = 0.01 k.
 
-#include "agents/start_trigger.hpp"
+#include "agents/triggers/at_time.hpp"
+#include "agents/triggers/robot_crosses.hpp"
+#include "agents/triggers/robot_within.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,11 +47,8 @@ TEST(StartTrigger, ImmediatelyStartsAtTheFirstStep) {
 
 TEST(StartTrigger, AtTimeFiresAtTheFirstStepAtOrAfterIt) {
   // time_s = 1.234: steps are at 1.23 (before) and 1.24 (after), so k = 124.
-  StartTrigger trigger;
-  trigger.kind = TriggerKind::AtTime;
-  trigger.time_s = 1.234;
   SmallWorld w = openWorld();
-  Crowd crowd({triggered(trigger)}, w.world, w.field);
+  Crowd crowd({triggered(atTime(1.234))}, w.world, w.field);
   EXPECT_EQ(stepOfStart(w, crowd, 400, [](int) { return Vec2(10.0, 0.0); }), 124);
   EXPECT_NEAR(crowd.states()[0].start_time, 1.24, 1e-12);
   // Started at step 124, it has already moved during that step.
@@ -60,45 +59,33 @@ TEST(StartTrigger, RobotWithinFiresWhenTheRobotComesThatClose) {
   // The robot drives from (10, 0) towards the human at 0.6 m/s: its distance
   // at step k is 10 - 0.006 k, within 3 m once k >= 7 / 0.006 = 1166.7, so at
   // k = 1167 (distance 2.998 m; at k = 1166 it is 3.004 m).
-  StartTrigger trigger;
-  trigger.kind = TriggerKind::RobotWithin;
-  trigger.distance_m = 3.0;
   SmallWorld w = openWorld();
-  Crowd crowd({triggered(trigger)}, w.world, w.field);
+  Crowd crowd({triggered(robotWithin(3.0))}, w.world, w.field);
   EXPECT_EQ(stepOfStart(w, crowd, 2000, [](int k) { return Vec2(10.0 - 0.006 * k, 0.0); }), 1167);
 }
 
 TEST(StartTrigger, RobotCrossesLineFiresOnTheStepThatCrossesIt) {
   // Line x = 5 from y = -1 to y = 1. The robot drives along y = 0 from x = 0 at
   // 0.6 m/s: x = 0.006 k, past 5 once k > 833.3, so k = 834 (4.998 -> 5.004).
-  StartTrigger trigger;
-  trigger.kind = TriggerKind::RobotCrossesLine;
-  trigger.line = {{5.0, -1.0}, {5.0, 1.0}};
   SmallWorld w = openWorld();
-  Crowd crowd({triggered(trigger)}, w.world, w.field);
+  Crowd crowd({triggered(robotCrosses({{5.0, -1.0}, {5.0, 1.0}}))}, w.world, w.field);
   EXPECT_EQ(stepOfStart(w, crowd, 2000, [](int k) { return Vec2(0.006 * k, 0.0); }), 834);
 }
 
 TEST(StartTrigger, RobotCrossesLineIgnoresPassingBesideItsEnd) {
   // The same drive along y = 1.5, beside the line's end at y = 1, to x = 12:
   // it crosses the line x = 5, never the segment.
-  StartTrigger trigger;
-  trigger.kind = TriggerKind::RobotCrossesLine;
-  trigger.line = {{5.0, -1.0}, {5.0, 1.0}};
   SmallWorld w = openWorld();
-  Crowd crowd({triggered(trigger)}, w.world, w.field);
+  Crowd crowd({triggered(robotCrosses({{5.0, -1.0}, {5.0, 1.0}}))}, w.world, w.field);
   EXPECT_EQ(stepOfStart(w, crowd, 2000, [](int k) { return Vec2(0.006 * k, 1.5); }), -1);
 }
 
 TEST(StartTrigger, RobotCrossesLineNeedsAPreviousPosition) {
   // At the first step the robot already stands beyond the line: no crossing
   // has been seen, so nothing fires; stepping back over it fires.
-  const sim::Segment line{{5.0, -1.0}, {5.0, 1.0}};
-  StartTrigger trigger;
-  trigger.kind = TriggerKind::RobotCrossesLine;
-  trigger.line = line;
-  EXPECT_FALSE(triggerFires(trigger, 0.0, {0, 0}, {6.0, 0.0}, std::nullopt));
-  EXPECT_TRUE(triggerFires(trigger, 0.0, {0, 0}, {4.9, 0.0}, Vec2(6.0, 0.0)));
+  const StartTrigger trigger = robotCrosses({{5.0, -1.0}, {5.0, 1.0}});
+  EXPECT_FALSE(trigger.fires({0.0, {0, 0}, {6.0, 0.0}, std::nullopt}));
+  EXPECT_TRUE(trigger.fires({0.0, {0, 0}, {4.9, 0.0}, Vec2(6.0, 0.0)}));
 }
 
 TEST(RobotCrossesLine, OneCrossingFiresOnceEvenWhenAStepLandsOnTheLine) {

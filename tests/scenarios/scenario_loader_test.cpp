@@ -53,7 +53,7 @@ TEST(ScenarioLoader, ValidFileGetsDefaults) {
   ASSERT_EQ(s.humans.size(), 1u);
   EXPECT_DOUBLE_EQ(s.humans[0].radius, 0.3);       // default human radius
   EXPECT_DOUBLE_EQ(s.humans[0].preferred_speed, 1.3);
-  EXPECT_EQ(s.humans[0].trigger.kind, agents::TriggerKind::Immediately);
+  EXPECT_EQ(s.humans[0].trigger.name(), "immediately");
   EXPECT_DOUBLE_EQ(s.simulation.control_rate, 10.0);
   EXPECT_EQ(s.planner.params.profile, "simple");
   // line numbers kept for placement errors: "  start: [0.8, 1.5, 0]" is line 10

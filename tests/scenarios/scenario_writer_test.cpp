@@ -48,7 +48,7 @@ TEST_P(LibraryScenario, WrittenResolvedItReadsBackToTheSameScenario) {
   ASSERT_EQ(again.humans.size(), original.humans.size());
   for (size_t i = 0; i < original.humans.size(); ++i) {
     EXPECT_EQ(again.humans[i].route.size(), original.humans[i].route.size());
-    EXPECT_EQ(again.humans[i].trigger.kind, original.humans[i].trigger.kind);
+    EXPECT_EQ(again.humans[i].trigger.name(), original.humans[i].trigger.name());
   }
   EXPECT_EQ(again.robot.perception.lidar.fov, original.robot.perception.lidar.fov);
   EXPECT_EQ(again.variation.enabled, original.variation.enabled);

@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "agents/human_checks.hpp"
+#include "agents/triggers/robot_crosses.hpp"
+#include "agents/triggers/robot_within.hpp"
 #include "fixtures/scenario_texts.hpp"
 #include "scenario_file_fixture.hpp"
 #include "scenarios/csv_log.hpp"
@@ -82,8 +84,10 @@ TEST(Variation, DrawsStayInTheirRangesAndClearOfWalls) {
     EXPECT_GE(h.start.y(), 0.3 - 0.05);
     EXPECT_GE(h.preferred_speed, 1.3 - 0.2 - 1e-12);
     EXPECT_LE(h.preferred_speed, 1.3 + 0.2 + 1e-12);
-    EXPECT_GE(h.trigger.distance_m, 2.5 - 1e-12);
-    EXPECT_LE(h.trigger.distance_m, 3.5 + 1e-12);
+    ASSERT_NE(h.trigger.as<agents::RobotWithin>(), nullptr);
+    const double distance = h.trigger.as<agents::RobotWithin>()->params().distance_m;
+    EXPECT_GE(distance, 2.5 - 1e-12);
+    EXPECT_LE(distance, 3.5 + 1e-12);
     EXPECT_NEAR(h.social.relaxation_time, 0.5, 0.1 + 1e-12);
     EXPECT_NEAR(h.social.robot_strength, 3.0, 1.0 + 1e-12);
     const sim::Pose2& r = p.scenario.robot.start;
@@ -134,7 +138,8 @@ TEST(Variation, ACrossingLineIsShiftedAlongItsNormal) {
   bool shifted = false;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const Placed p = drawn(scenario, seed);
-    const sim::Segment& line = p.scenario.humans[0].trigger.line;
+    ASSERT_NE(p.scenario.humans[0].trigger.as<agents::RobotCrosses>(), nullptr);
+    const sim::Segment& line = p.scenario.humans[0].trigger.as<agents::RobotCrosses>()->params().line;
     EXPECT_DOUBLE_EQ(line.a.y(), 0.2);
     EXPECT_DOUBLE_EQ(line.b.y(), 5.8);
     EXPECT_DOUBLE_EQ(line.a.x(), line.b.x());

@@ -1,0 +1,21 @@
+#include "agents/triggers/start_trigger.hpp"
+
+#include "agents/triggers/immediately.hpp"
+#include "sim/programmer_error.hpp"
+
+namespace lookout::agents {
+
+StartTrigger::StartTrigger() : kind_(std::make_unique<Immediately>()) {}
+
+StartTrigger::StartTrigger(std::unique_ptr<Trigger> kind) : kind_(std::move(kind)) {
+  LOOKOUT_CHECK(kind_ != nullptr, "a start trigger needs a kind");
+}
+
+StartTrigger::StartTrigger(const StartTrigger& other) : kind_(other.kind_->clone()) {}
+
+StartTrigger& StartTrigger::operator=(const StartTrigger& other) {
+  if (this != &other) kind_ = other.kind_->clone();
+  return *this;
+}
+
+}  // namespace lookout::agents
