@@ -162,5 +162,47 @@ TEST(FieldList, ACopiedListIsIndependent) {
   EXPECT_THROW(checkFields(copy, probe), ConfigError);
 }
 
+// A segment, and the flow text of a list with a block.
+struct Gate {
+  Segment line{Vec2(0.0, 0.0), Vec2(1.5, 0.0)};
+  std::optional<double> noise;
+  Inner inner;
+};
+
+FieldListOf<Gate> gateFields() {
+  FieldListOf<Gate> l("A gate.");
+  l.segment("line", &Gate::line).unitIs("m");
+  l.optionalNumber("noise", &Gate::noise, between(0.0, 1.0));
+  l.block("inner", &Gate::inner, innerFields());
+  return l;
+}
+
+TEST(FieldList, ASegmentIsTwoFiniteDifferentEnds) {
+  const FieldListOf<Gate> list = gateFields();
+  Gate gate;
+  EXPECT_NO_THROW(checkFields(list, gate));
+  auto ruleOf = [&](const Gate& g) {
+    try {
+      checkFields(list, g, "gate.");
+    } catch (const ConfigError& e) {
+      return e.field() + ": " + e.rule();
+    }
+    return std::string("ok");
+  };
+  Gate g = gate;
+  g.line.b = g.line.a;
+  EXPECT_EQ(ruleOf(g), "gate.line: the line needs two different end points");
+  g.line.b.x() = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ruleOf(g), "gate.line: must be a line of two finite points");
+
+  EXPECT_EQ(writeFieldsYaml(list, &gate), "line: [[0, 0], [1.5, 0]]\ninner:\n  gain: 0.5\n");
+  // On one line: the unset optional left out, the block as a nested mapping.
+  EXPECT_EQ(writeFieldsFlow(list, &gate), "{line: [[0, 0], [1.5, 0]], inner: {gain: 0.5}}");
+  const std::string rows = writeFieldsReference(list, "gate.");
+  EXPECT_NE(rows.find("| `gate.line` | [[0, 0], [1.5, 0]] | [[x1, y1], [x2, y2]], two different ends | m |"),
+            std::string::npos)
+      << rows;
+}
+
 }  // namespace
 }  // namespace lookout::sim
