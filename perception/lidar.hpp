@@ -4,12 +4,15 @@
 // episode's generator), the map scan sees the static map only (the paper's
 // "custom laser", which keeps invisible-human detection the same on every
 // robot). Walls come from the exact grid caster, humans are exact ray-circle
-// hits. Ray directions are computed once, at construction.
+// hits. Ray directions are computed once, at construction. The two sensors
+// built on it, sensors/full_scan.hpp and sensors/map_scan.hpp, are the
+// registry's `lidar` and `map_scan`.
 
 #include <vector>
 
 #include "perception/grid_ray_caster.hpp"
 #include "perception/perception_result.hpp"
+#include "perception/sensors/sensor.hpp"
 #include "sim/field_list.hpp"
 #include "sim/rng.hpp"
 
@@ -31,13 +34,6 @@ const sim::FieldListOf<LidarConfig>& lidarFields();
 // The paper's custom laser (reference code: 1081 rays over 270 degrees, an
 // angle increment of 0.25 degrees, 7 m), noise-free, on the robot's base.
 LidarConfig mapScanConfig();
-
-// A human as the lidar sees it.
-struct HumanCircle {
-  Vec2 position = Vec2::Zero();
-  double radius = 0.3;
-  int id = -1;  // the simulator's human index
-};
 
 class Lidar {
  public:

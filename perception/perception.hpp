@@ -1,58 +1,45 @@
 #pragma once
 // One control step of perception, in the order of DESIGN.md's control cycle:
-// the full scan, the map scan, the visible-human tracker, the invisible-human
-// detector and the passage detector. The episode calls update() once per
-// control step; `lookout detect` calls detect() (map scan and both detectors,
-// no humans, no randomness).
+// the sensors of the registry (the full scan, then the map scan), the
+// invisible-human and passage detectors (from the map scan) and the
+// visible-human tracker (from the full scan). The episode calls update() once
+// per control step; `lookout detect` calls detect() (the map scan and both
+// detectors, no humans, no randomness).
 
 #include <vector>
 
 #include "perception/grid_ray_caster.hpp"
 #include "perception/human_tracker.hpp"
 #include "perception/invisible_humans.hpp"
-#include "perception/lidar.hpp"
 #include "perception/passages.hpp"
+#include "perception/perception_config.hpp"
 #include "perception/perception_result.hpp"
+#include "perception/sensors/sensor.hpp"
+#include "perception/sensors/sensor_registry.hpp"
 #include "sim/distance_field.hpp"
-#include "sim/field_list.hpp"
 #include "sim/rng.hpp"
 
 namespace lookout::perception {
 
-struct PerceptionConfig {
-  LidarConfig lidar;                      // the full scan
-  LidarConfig map_scan = mapScanConfig(); // the paper's custom laser
-  TrackerConfig tracker;
-  InvisibleHumanConfig invisible;
-  PassageConfig passage;
-  bool enable_invisible = true;
-};
-
-// The keys of `robot.sensors`: the blocks lidar and map_scan.
-const sim::FieldListOf<PerceptionConfig>& sensorFields();
-// The keys of `perception:`: enable_invisible and the blocks tracker,
-// invisible_humans and passages.
-const sim::FieldListOf<PerceptionConfig>& perceptionFields();
-
-// The map scan and both detectors at one robot pose.
-PerceptionResult detectStatic(const Lidar& map_lidar, const GridRayCaster& map, const sim::DistanceField& field,
-                              const InvisibleHumanDetector& invisible, const PassageDetector& passages,
-                              const Pose2& robot);
-
 class Perception {
  public:
-  // Builds the grid caster from field.grid(); `field` must outlive this
-  // object. Throws sim::ConfigError for a config the field lists refuse,
-  // its field named as in sensorFields() or perceptionFields()
+  // Builds the grid caster from field.grid() and one sensor per line of
+  // `registry` (a test passes a copy of sensorRegistry() with its own lines;
+  // it must keep map_scan, which the detectors read). `field` must outlive
+  // this object. Throws sim::ConfigError for a config the field lists
+  // refuse, its field named as in sensorFields() or perceptionFields()
   // ("map_scan.rays", "tracker.min_beams").
-  Perception(const PerceptionConfig& config, const sim::DistanceField& field);
+  Perception(const PerceptionConfig& config, const sim::DistanceField& field,
+             const std::vector<SensorEntry>& registry = sensorRegistry());
 
   // One control step at `time` (s) with the robot at `robot` and the humans
   // as the simulator has them (the tracker sees them only through the full
-  // scan). Draws scan noise, dropout and position noise from rng.
+  // scan). The sensors draw from rng in the registry's order, then the
+  // tracker (position noise).
   PerceptionResult update(double time, const Pose2& robot, const std::vector<HumanCircle>& humans, sim::Rng& rng);
 
-  // Map scan and both detectors only (full scan and humans left empty).
+  // The map scan and both detectors only (the other sensors' readings and the
+  // humans left empty).
   PerceptionResult detect(const Pose2& robot) const;
 
   // Forgets every track (a new episode).
@@ -60,15 +47,17 @@ class Perception {
 
   const PerceptionConfig& config() const { return config_; }
   const GridRayCaster& caster() const { return caster_; }
-  const Lidar& lidar() const { return lidar_; }
-  const Lidar& mapLidar() const { return map_lidar_; }
+  const Sensors& sensors() const { return sensors_; }
 
  private:
+  // The invisible-human and passage detectors on result.map_scan.
+  void detectStatic(PerceptionResult& result) const;
+
   PerceptionConfig config_;
   const sim::DistanceField& field_;
   GridRayCaster caster_;
-  Lidar lidar_;
-  Lidar map_lidar_;
+  Sensors sensors_;
+  const Sensor* map_scan_ = nullptr;  // among sensors_
   HumanTracker tracker_;
   InvisibleHumanDetector invisible_;
   PassageDetector passages_;

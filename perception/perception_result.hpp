@@ -1,5 +1,5 @@
 #pragma once
-// What the robot perceives in one control step: both scans, the visible
+// What the robot perceives in one control step: the sensors' scans, the visible
 // humans it tracks, the invisible humans it infers (the paper's Algorithm 1,
 // with what each came from) and the passage it detects. Plain data: the
 // planner consumes it, the episode logs it, the renderer draws it.
@@ -71,8 +71,8 @@ struct Passage {
 };
 
 struct PerceptionResult {
-  Scan full_scan;  // walls and humans
-  Scan map_scan;   // static map only (the paper's custom laser)
+  Scan full_scan;  // walls and humans (the `lidar` sensor); the tracker reads it
+  Scan map_scan;   // static map only (the paper's custom laser); the detectors read it
   std::vector<TrackedHuman> humans;  // tracked: visible now or recently
   std::vector<CornerPair> corners;
   std::vector<InvisibleHuman> invisible_humans;
