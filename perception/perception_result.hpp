@@ -4,6 +4,7 @@
 // with what each came from) and the passage it detects. Plain data: the
 // planner consumes it, the episode logs it, the renderer draws it.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,10 @@ struct Passage {
 struct PerceptionResult {
   Scan full_scan;  // walls and humans (the `lidar` sensor); the tracker reads it
   Scan map_scan;   // static map only (the paper's custom laser); the detectors read it
+  // The readings of the sensors no detector reads, by sensor name: a new
+  // sensor's scan lands here without a field of its own. Empty with the
+  // registry's two scans.
+  std::map<std::string, Scan> extra_scans;
   std::vector<TrackedHuman> humans;  // tracked: visible now or recently
   std::vector<CornerPair> corners;
   std::vector<InvisibleHuman> invisible_humans;

@@ -8,7 +8,8 @@
 //     table's order, under the sensor's name;
 //   - its factory from the perception config.
 // A sensor is its own files (its class and, if new, its config struct and
-// field list), its block in PerceptionConfig and its line here. The
+// field list), its block in PerceptionConfig and its line here; its reading
+// goes to PerceptionResult::extra_scans unless a detector reads it. The
 // registry test checks every line, so a new sensor touches nothing else. The
 // sensors are listed here rather than registering themselves from their own
 // files: a static library drops the objects nothing refers to, and with them

@@ -1,5 +1,7 @@
 // The sensor registry: every line builds from the defaults and senses a
-// hand-worked case; sensorFields() is the registry's blocks.
+// hand-worked case; sensorFields() is the registry's blocks; and a sensor
+// defined here, added to a copy of the registry, reaches the result with
+// nothing else changed.
 
 #include "perception/sensors/sensor_registry.hpp"
 
@@ -90,6 +92,78 @@ TEST(SensorRegistryTest, EachSensorBuildsFromItsDefaultsAndSensesItsWorkedCase) 
     SCOPED_TRACE(line.name);
     worked->check(result);
   }
+}
+
+// A test-only sensor: four short rays of the lidar model, a bumper ring that
+// reads how near the walls are behind, right of, ahead of and left of the
+// robot, up to 0.5 m. Its reading goes to the result's extra scans.
+class BumperRing final : public Sensor {
+ public:
+  BumperRing() : ring_(ringConfig()) {}
+
+  const char* name() const override { return "bumper"; }
+  void sense(const SensorInput& input, sim::Rng& /*rng*/, PerceptionResult& result) const override {
+    result.extra_scans[name()] = ring_.mapScan(input.map, input.robot);
+  }
+
+ private:
+  // A full circle of 4 rays starts at -180 deg in 90 deg steps.
+  static LidarConfig ringConfig() {
+    LidarConfig c;
+    c.rays = 4;
+    c.fov = 2.0 * sim::kPi;
+    c.range_max = 0.5;
+    c.range_noise_stddev = 0.0;
+    return c;
+  }
+
+  Lidar ring_;
+};
+
+std::vector<SensorEntry> registryWithBumper() {
+  std::vector<SensorEntry> registry = sensorRegistry();
+  // No config block of its own: a test sensor has no member in PerceptionConfig.
+  registry.push_back({"bumper", [](sim::FieldListOf<PerceptionConfig>&) {},
+                      [](const PerceptionConfig&) -> std::unique_ptr<Sensor> { return std::make_unique<BumperRing>(); }});
+  return registry;
+}
+
+TEST(SensorRegistryTest, ASensorAddedToACopyOfTheRegistryReachesTheResult) {
+  const sim::DistanceField field(room());
+  Perception with_bumper(PerceptionConfig{}, field, registryWithBumper());
+  Perception without(PerceptionConfig{}, field);
+  ASSERT_EQ(with_bumper.sensors().size(), sensorRegistry().size() + 1);
+  EXPECT_STREQ(with_bumper.sensors().back()->name(), "bumper");
+
+  // Robot at (0.4, 0.5) facing +x: the back face x = 0.1 is 0.3 m away, the
+  // bottom face y = 0.1 is 0.4 m to the right; ahead (3.5 m) and to the left
+  // (2.4 m) are past the 0.5 m reach.
+  const Pose2 robot{0.4, 0.5, 0.0};
+  const std::vector<HumanCircle> humans{{Vec2(2.5, 1.5), 0.3, 0}};
+  sim::Rng a(11);
+  sim::Rng b(11);
+  const PerceptionResult r = with_bumper.update(0.0, robot, humans, a);
+  const PerceptionResult plain = without.update(0.0, robot, humans, b);
+  ASSERT_EQ(r.extra_scans.count("bumper"), 1u);
+  const Scan& ring = r.extra_scans.at("bumper");
+  ASSERT_EQ(ring.ranges.size(), 4u);
+  const double expected[] = {0.3, 0.4, 0.5, 0.5};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(ring.ranges[i], expected[i], 1e-9) << "ray " << i;
+
+  // Sensing after the registry's own sensors and drawing nothing, it leaves
+  // every other reading, and the draws after it, as they were.
+  EXPECT_TRUE(plain.extra_scans.empty());
+  EXPECT_EQ(r.full_scan.ranges, plain.full_scan.ranges);
+  EXPECT_EQ(r.map_scan.ranges, plain.map_scan.ranges);
+  ASSERT_EQ(r.humans.size(), plain.humans.size());
+  for (std::size_t i = 0; i < r.humans.size(); ++i) EXPECT_EQ(r.humans[i].position, plain.humans[i].position);
+  EXPECT_EQ(a.next(), b.next());
+}
+
+TEST(SensorRegistryTest, ALineWhoseSensorReportsAnotherNameIsAProgrammersError) {
+  std::vector<SensorEntry> registry = registryWithBumper();
+  registry.back().name = "bumpers";
+  EXPECT_THROW(makeSensors(PerceptionConfig{}, registry), sim::ProgrammerError);
 }
 
 TEST(SensorRegistryTest, PerceptionNeedsTheMapScanItsDetectorsRead) {
