@@ -1,9 +1,10 @@
 #pragma once
-// What the robot perceives in one control step: both scans, the visible
+// What the robot perceives in one control step: the sensors' scans, the visible
 // humans it tracks, the invisible humans it infers (the paper's Algorithm 1,
 // with what each came from) and the passage it detects. Plain data: the
 // planner consumes it, the episode logs it, the renderer draws it.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -72,8 +73,12 @@ struct Passage {
 };
 
 struct PerceptionResult {
-  Scan full_scan;  // walls and humans
-  Scan map_scan;   // static map only (the paper's custom laser)
+  Scan full_scan;  // walls and humans (the `lidar` sensor); the tracker reads it
+  Scan map_scan;   // static map only (the paper's custom laser); the detectors read it
+  // The readings of the sensors no detector reads, by sensor name: a new
+  // sensor's scan lands here without a field of its own. Empty with the
+  // registry's two scans.
+  std::map<std::string, Scan> extra_scans;
   std::vector<TrackedHuman> humans;  // tracked: visible now or recently
   std::vector<CornerPair> corners;
   std::vector<InvisibleHuman> invisible_humans;
