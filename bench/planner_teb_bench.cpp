@@ -11,6 +11,9 @@
 //     6 m (~30 poses, the issue's case).
 //   Algorithms/<name>: NLopt's gradient algorithms at 6 m, same budget.
 //   Storage/<m>: L-BFGS vector storage.
+//   Crowd/<n>: the default planner with n visible humans instead of the three,
+//     spread over the corridor ahead and walking both ways (issue 11's
+//     crowd case: 20 people in view).
 
 #include <benchmark/benchmark.h>
 
@@ -50,7 +53,9 @@ struct Scene {
   std::vector<PlannedHuman> humans;
   std::vector<InvisibleHuman> invisible;
 
-  Scene() {
+  // `crowd` > 0: that many humans in place of the three, in rows across the
+  // corridor from x = 3 to 12.6, walking along it both ways or across.
+  explicit Scene(int crowd = 0) {
     auto human = [](double x, double y, double vx, double vy) {
       PlannedHuman h;
       h.position = {x, y};
@@ -58,6 +63,14 @@ struct Scene {
       return h;
     };
     humans = {human(9.0, 2.8, -1.0, 0.0), human(6.0, 0.9, 0.0, 0.4), human(3.0, 1.4, 0.6, 0.0)};
+    if (crowd > 0) humans.clear();
+    for (int i = 0; i < crowd; ++i) {
+      const double x = 3.0 + 9.6 * i / crowd;
+      const double y = 1.0 + 0.8 * (i % 3);
+      const double vx = i % 2 == 0 ? -0.8 : 0.5;
+      const double vy = i % 5 == 0 ? 0.3 : 0.0;
+      humans.push_back(human(x, y, vx, vy));
+    }
     for (const Vec2& p : {Vec2(4.3, 3.95), Vec2(4.9, 3.95), Vec2(9.3, 3.95), Vec2(9.9, 3.95)}) {
       InvisibleHuman h;
       h.position = p;
@@ -81,8 +94,8 @@ std::vector<Vec2> ahead(const std::vector<Vec2>& path, const Vec2& robot) {
   return std::vector<Vec2>(path.begin() + static_cast<long>(nearest), path.end());
 }
 
-void runCycles(benchmark::State& state, const TebConfig& config) {
-  const Scene scene;
+void runCycles(benchmark::State& state, const TebConfig& config, int crowd = 0) {
+  const Scene scene(crowd);
   std::unique_ptr<TebPlanner> planner;
   sim::DiffDrive drive;
   Pose2 pose;
@@ -154,6 +167,12 @@ void CycleStopping(benchmark::State& state) {
   runCycles(state, config);
 }
 BENCHMARK(CycleStopping)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+
+void Crowd(benchmark::State& state) {
+  const TebConfig config;  // the default planner, as an episode runs it (3 m)
+  runCycles(state, config, static_cast<int>(state.range(0)));
+}
+BENCHMARK(Crowd)->Arg(10)->Arg(20)->Iterations(2000)->Unit(benchmark::kMicrosecond);
 
 void Algorithms(benchmark::State& state, const std::string& algorithm) {
   TebConfig config;
