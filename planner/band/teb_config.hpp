@@ -63,6 +63,9 @@ struct ModeConfig {
   double pass_through_distance = std::numeric_limits<double>::infinity();  // m
   double pass_through_braking = 0.3;  // m/s^2
   double hold_time = 3.0;           // s after the last passage detection
+  // The paper switches the invisible-human cost off in Pass Through; true
+  // keeps it on there (Approaching Goal still switches it off).
+  bool invisible_cost_in_pass_through = false;
   double approaching_goal_distance = 1.0;  // m: nearer, the invisible-human cost is off
 };
 

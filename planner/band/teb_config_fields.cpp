@@ -97,6 +97,8 @@ const FieldListOf<ModeConfig>& modeFields() {
     l.number("pass_through_braking", &ModeConfig::pass_through_braking, positive()).unitIs("m/s^2")
         .means("deceleration of the braking curve outside pass_through_distance")
         .from(FieldSource::Lookout, "the robot's default max_linear_accel, so that it can follow the curve");
+    l.boolean("invisible_cost_in_pass_through", &ModeConfig::invisible_cost_in_pass_through)
+        .means("keep the invisible-human cost on in Pass Through (the paper: off)");
     l.number("hold_time", &ModeConfig::hold_time, nonNegative()).unitIs("s")
         .means("Pass Through is held this long after the last passage detection")
         .from(FieldSource::ReferenceCode);

@@ -88,7 +88,9 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   for (const InvisibleHuman& human : input.invisible_humans) {
     if (human.position.allFinite() && std::isfinite(human.radius)) scene.invisible_humans.push_back(human);
   }
-  scene.invisible_humans_active = mode == PlannerMode::Normal;
+  scene.invisible_humans_active =
+      mode == PlannerMode::Normal ||
+      (mode == PlannerMode::PassThrough && config_.modes.invisible_cost_in_pass_through);
 
   // The band: the local goal, the last solution moved to the new start (or a fresh one), resized.
   const LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);

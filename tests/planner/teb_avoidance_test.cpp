@@ -175,3 +175,37 @@ TEST(TebAvoidanceTest, PassThroughCapsTheSpeed) {
 
 }  // namespace
 }  // namespace lookout::planner
+
+namespace lookout::planner {
+namespace {
+
+TEST(TebAvoidanceTest, InPassThroughTheInvisibleHumanCostActsOnlyWhenKeptOn) {
+  // The corner run with a door reported all the way (Pass Through
+  // throughout, 0.3 m/s). The paper switches the invisible-human cost off
+  // there, so the robot keeps to the path: 1 m from the corner, as cohan.
+  // With invisible_cost_in_pass_through the hidden human at (5.3, 3.45)
+  // pushes it away as in normal mode: at least 5 cm farther.
+  CornerRun corner;
+  auto run = [&](bool keep_on) {
+    LoopSetup setup = straightRun(corner.field, 2.0, 1.0, 10.0);
+    InvisibleHuman hidden;
+    hidden.position = {5.3, 3.45};
+    setup.invisible_humans.push_back(hidden);
+    setup.passage = perception::PassageKind::Door;
+    setup.time_limit = 60.0;
+    TebConfig config;
+    config.modes.invisible_cost_in_pass_through = keep_on;
+    TebPlanner planner(config, tebProfile("cohan-invisible"), testing::kPr2);
+    return runClosedLoop(planner, setup);
+  };
+  const LoopResult off = run(false);
+  const LoopResult on = run(true);
+  ASSERT_FALSE(std::isnan(off.arrival_time));
+  ASSERT_FALSE(std::isnan(on.arrival_time));
+  for (const auto& out : on.outputs) EXPECT_EQ(out.mode, PlannerMode::PassThrough);
+  EXPECT_NEAR(corner.closestToCorner(off), 1.0, 0.05);
+  EXPECT_GT(corner.closestToCorner(on), corner.closestToCorner(off) + 0.05);
+}
+
+}  // namespace
+}  // namespace lookout::planner
