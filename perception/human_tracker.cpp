@@ -56,8 +56,9 @@ const sim::FieldListOf<TrackerConfig>& trackerFields() {
     l.number("unseen_uncertainty_rate", &C::unseen_uncertainty_rate, sim::between(0.0, 10.0)).unitIs("m/s")
         .means("how fast the uncertainty of a track grows while it is unseen (the planner keeps that much more "
                "room around the predicted person): a person out of view may turn or change pace")
-        .from(FieldSource::Lookout, "half a typical change of walking speed per second; measured on the issue-11 "
-                                    "scene library");
+        .from(FieldSource::Lookout, "an engineering value, not tuned: a walker who turns or changes pace "
+                                    "drifts from a constant-velocity prediction at a fraction of a metre per "
+                                    "second");
     return l;
   }();
   return list;

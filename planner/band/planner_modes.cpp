@@ -35,6 +35,7 @@ sim::DiffDriveLimits limitsInMode(PlannerMode mode, const sim::DiffDriveLimits& 
 PlannerMode ModeSwitcher::update(double time, const perception::Passage& passage,
                                  const std::vector<perception::InvisibleHuman>& invisible_humans,
                                  double distance_to_goal) {
+  if (last_time_ && time < *last_time_) passage_points_.clear();  // a new episode
   if (passage.kind != perception::PassageKind::None) {
     // Where a person may step out: the passage's invisible humans (for a
     // wall passage the one at the wall end; its other base is the wall).
@@ -57,10 +58,7 @@ double ModeSwitcher::passageDistance(const sim::Vec2& robot) const {
 
 PlannerMode ModeSwitcher::update(double time, perception::PassageKind passage,
                                  double distance_to_goal) {
-  if (last_time_ && time < *last_time_) {
-    last_detection_.reset();
-    if (passage == perception::PassageKind::None) passage_points_.clear();
-  }
+  if (last_time_ && time < *last_time_) last_detection_.reset();
   last_time_ = time;
   if (passage != perception::PassageKind::None) last_detection_ = time;
   if (last_detection_ && time - *last_detection_ <= config_.hold_time) return PlannerMode::PassThrough;

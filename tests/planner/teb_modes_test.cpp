@@ -127,6 +127,9 @@ TEST(PassThroughSpeedTest, TheSwitcherRemembersThePassagesInvisibleHumansThrough
   EXPECT_NEAR(modes.passageDistance({0.0, 0.0}), std::sqrt(10.0), 1e-12);
   EXPECT_EQ(modes.update(2.0, perception::Passage{}, {}, 10.0), PlannerMode::PassThrough);
   EXPECT_NEAR(modes.passageDistance({2.0, 0.0}), std::sqrt(2.0), 1e-12);
+  // A time earlier than the last is a new episode: the door is forgotten.
+  EXPECT_EQ(modes.update(0.0, perception::Passage{}, {}, 10.0), PlannerMode::Normal);
+  EXPECT_TRUE(std::isinf(modes.passageDistance({2.0, 0.0})));
 }
 
 }  // namespace
