@@ -16,6 +16,21 @@ class HumanMotion {
 
   Vec2 position(double t) const;
   Vec2 velocity(double t) const;  // d position / dt
+  // Both at once (one look-up of the prediction's segment); the same values
+  // as position(t) and velocity(t), bit for bit.
+  struct Sample {
+    Vec2 position;
+    Vec2 velocity;
+  };
+  Sample sample(double t) const;
+  // A box holding every position over [0, t_end], and the largest speed over
+  // it: what a cost term needs to know that the human stays out of its reach.
+  struct Extent {
+    Vec2 low;
+    Vec2 high;
+    double max_speed = 0.0;
+  };
+  Extent extent(double t_end) const;
   double radius() const { return radius_; }
   // Unit facing direction: the direction of motion, when the human moves at
   // least min_speed; nothing otherwise (a standing human's facing is unknown).
@@ -23,11 +38,15 @@ class HumanMotion {
 
  private:
   int segmentAt(double t) const;  // -1: constant velocity from position_
+  Sample sampleOn(int segment, double t) const;
 
   Vec2 position_;
   Vec2 velocity_;
   double radius_;
   TimedTrajectory prediction_;
+  // The knots' spacing when it is uniform from prediction_[0].t (the
+  // tracker's predictions are): a first guess of the segment, then checked.
+  double knot_dt_ = 0.0;
 };
 
 }  // namespace lookout::planner

@@ -34,11 +34,12 @@ void addAdGradient(const RobotMotionAd& m, const AdDerivatives& d, double scale,
   grad.t[m.pose] += scale * d(5);
 }
 
-AdVec2 humanPositionAd(const HumanMotion& human, const Ad& t) {
-  const double t0 = t.value();
-  const Vec2 p = human.position(t0);
-  const Vec2 v = human.velocity(t0);
-  const Ad dt = t - t0;
+AdVec2 humanPositionAd(const HumanMotion& human, const Ad& t) { return humanPositionAd(human.sample(t.value()), t); }
+
+AdVec2 humanPositionAd(const HumanMotion::Sample& at_t, const Ad& t) {
+  const Vec2& p = at_t.position;
+  const Vec2& v = at_t.velocity;
+  const Ad dt = t - t.value();
   return AdVec2(p.x() + v.x() * dt, p.y() + v.y() * dt);
 }
 

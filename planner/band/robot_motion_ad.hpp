@@ -32,5 +32,7 @@ void addAdGradient(const RobotMotionAd& motion, const AdDerivatives& derivatives
 
 // A human's predicted position at the (active) time t: linear in t around t's value.
 AdVec2 humanPositionAd(const HumanMotion& human, const Ad& t);
+// The same from the human's sample at t's value (HumanMotion::sample).
+AdVec2 humanPositionAd(const HumanMotion::Sample& at_t, const Ad& t);
 
 }  // namespace lookout::planner

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "planner/band/robot_motion_ad.hpp"
+#include "planner/band/terms/human_reach.hpp"
 #include "planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -38,19 +40,29 @@ double directionalValue(const Vec2& d, const Vec2& v_robot, const Vec2& v_human,
 double DirectionalTerm::evaluate(const PlanningScene& scene, const Band& band,
                                  BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
+  // The closing speed is at most |v_r| + |v_h|, so the cost is zero beyond
+  // (2 |v_r| + |v_h| + 1) / threshold: humans that stay beyond it are skipped.
+  const BandReach reach = bandReach(band);
+  std::vector<const HumanMotion*> near;
+  for (const HumanMotion& human : scene.humans) {
+    const HumanMotion::Extent e = human.extent(reach.t_end);
+    const double beyond = (2.0 * reach.max_speed + e.max_speed + 1.0) / config_.threshold;
+    if (!staysBeyond(reach, e, beyond)) near.push_back(&human);
+  }
   double cost = 0.0;
   for (int k = 1; k < band.size(); ++k) {
     const int j = k + 1 < band.size() ? k : k - 1;  // the interval giving the velocity
     const Vec2 v_robot = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j];
     const Vec2 p = band.poses[k].position();
     const double t = band.times[k];
-    for (const HumanMotion& human : scene.humans) {
-      const Vec2 vh = human.velocity(t);
-      if (directionalValue(human.position(t) - p, v_robot, vh, config_.min_distance) <= config_.threshold) {
+    for (const HumanMotion* human : near) {
+      const HumanMotion::Sample s = human->sample(t);
+      const Vec2& vh = s.velocity;
+      if (directionalValue(s.position - p, v_robot, vh, config_.min_distance) <= config_.threshold) {
         continue;
       }
       const RobotMotionAd m = robotMotionAt(band, k);
-      const AdVec2 d = humanPositionAd(human, m.t) - m.position;  // robot to human
+      const AdVec2 d = humanPositionAd(s, m.t) - m.position;  // robot to human
       Ad distance = sqrt(d.dot(d));
       if (distance.value() < config_.min_distance) distance = Ad(config_.min_distance);
       const AdVec2 relative(m.velocity.x() - vh.x(), m.velocity.y() - vh.y());

@@ -3,6 +3,7 @@
 #include "planner/band/terms/human_safety_term.hpp"
 
 #include "planner/band/term_fields.hpp"
+#include "planner/band/terms/human_reach.hpp"
 
 namespace lookout::planner {
 
@@ -19,11 +20,16 @@ const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields() {
 
 double HumanSafetyTerm::evaluate(const PlanningScene& scene, const Band& band,
                                  BandGradient& grad) const {
+  const BandReach reach = bandReach(band);
   double cost = 0.0;
   for (const HumanMotion& human : scene.humans) {
+    // Penalised only within robot radius + human radius + min_distance, centre to centre.
+    const double beyond = scene.robot_radius + human.radius() + config_.min_distance;
+    if (staysBeyond(reach, human.extent(reach.t_end), beyond)) continue;
     for (int k = 1; k < band.size(); ++k) {
       const double t = band.times[k];
-      const Vec2 offset = band.poses[k].position() - human.position(t);
+      const HumanMotion::Sample s = human.sample(t);
+      const Vec2 offset = band.poses[k].position() - s.position;
       const double centre = offset.norm();
       const double d = centre - scene.robot_radius - human.radius();
       const double short_by = excessAbove(config_.min_distance - d, 0.0);
@@ -35,7 +41,7 @@ double HumanSafetyTerm::evaluate(const PlanningScene& scene, const Band& band,
       const Vec2 u = offset / centre;
       grad.x[k] += dc_dd * u.x();
       grad.y[k] += dc_dd * u.y();
-      grad.t[k] -= dc_dd * u.dot(human.velocity(t));
+      grad.t[k] -= dc_dd * u.dot(s.velocity);
     }
   }
   return cost;

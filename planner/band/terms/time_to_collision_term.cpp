@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "planner/band/robot_motion_ad.hpp"
+#include "planner/band/terms/human_reach.hpp"
 #include "planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -26,11 +27,10 @@ namespace {
 
 // Plain doubles first: touching now, or closing in on a course that hits
 // within the threshold? (The AutoDiff pass below only runs then.)
-bool onCollisionCourse(const Band& band, int k, const HumanMotion& human, double R, double threshold) {
+bool onCollisionCourse(const Band& band, int k, const HumanMotion::Sample& human, double R, double threshold) {
   const int j = k + 1 < band.size() ? k : k - 1;
-  const double t = band.times[k];
-  const Vec2 C = human.position(t) - band.poses[k].position();
-  const Vec2 V = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j] - human.velocity(t);
+  const Vec2 C = human.position - band.poses[k].position();
+  const Vec2 V = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j] - human.velocity;
   const double cc = C.squaredNorm(), cv = C.dot(V), vv = V.squaredNorm();
   if (cc <= R * R) return true;
   if (vv < 1e-9 || cv <= 0.0) return false;
@@ -43,15 +43,21 @@ bool onCollisionCourse(const Band& band, int k, const HumanMotion& human, double
 double TimeToCollisionTerm::evaluate(const PlanningScene& scene, const Band& band,
                                      BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
+  const BandReach reach = bandReach(band);
   double cost = 0.0;
   for (const HumanMotion& human : scene.humans) {
     const double R = scene.robot_radius + human.radius() + config_.margin;
+    // A collision within the threshold needs |C| < R + |V| threshold, and
+    // |V| <= |v_r| + |v_h|: humans that stay beyond that are skipped.
+    const HumanMotion::Extent e = human.extent(reach.t_end);
+    if (staysBeyond(reach, e, R + (reach.max_speed + e.max_speed) * config_.threshold)) continue;
     for (int k = 1; k < band.size(); ++k) {
-      if (!onCollisionCourse(band, k, human, R, config_.threshold)) continue;
+      const HumanMotion::Sample s = human.sample(band.times[k]);
+      if (!onCollisionCourse(band, k, s, R, config_.threshold)) continue;
       const RobotMotionAd m = robotMotionAt(band, k);
-      const Vec2 vh = human.velocity(m.t.value());
+      const Vec2& vh = s.velocity;
       // C from the robot to the human, V the robot's velocity relative to the human.
-      const AdVec2 C = humanPositionAd(human, m.t) - m.position;
+      const AdVec2 C = humanPositionAd(s, m.t) - m.position;
       const AdVec2 V(m.velocity.x() - vh.x(), m.velocity.y() - vh.y());
       const Ad cc = C.dot(C);
       const Ad cv = C.dot(V);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "planner/band/robot_motion_ad.hpp"
+#include "planner/band/terms/human_reach.hpp"
 #include "planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -28,19 +29,22 @@ double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
                                 BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
   const double cos_half_fov = std::cos(0.5 * config_.fov);
+  const BandReach reach = bandReach(band);
   double cost = 0.0;
   for (const HumanMotion& human : scene.humans) {
     const std::optional<Vec2> facing = human.facing(config_.min_speed);
     if (!facing) continue;
+    if (staysBeyond(reach, human.extent(reach.t_end), config_.range)) continue;  // never within range
     for (int k = 1; k < band.size(); ++k) {
       // Plain doubles first: near enough, and out of view?
-      const Vec2 offset = band.poses[k].position() - human.position(band.times[k]);
+      const HumanMotion::Sample s = human.sample(band.times[k]);
+      const Vec2 offset = band.poses[k].position() - s.position;
       const double n_value = offset.norm();
       if (n_value >= config_.range || n_value < 1e-9) continue;
       if (facing->dot(offset) / n_value >= cos_half_fov) continue;  // in view
 
       const RobotMotionAd m = robotMotionAt(band, k);
-      const AdVec2 d = m.position - humanPositionAd(human, m.t);  // human to robot
+      const AdVec2 d = m.position - humanPositionAd(s, m.t);  // human to robot
       const Ad n = sqrt(d.dot(d));
       const Ad cos_psi = (facing->x() * d.x() + facing->y() * d.y()) / n;
       const Ad value = (cos_half_fov - cos_psi) * (config_.range - n) / config_.range;
