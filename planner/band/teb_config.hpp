@@ -75,6 +75,9 @@ struct FallbackConfig {
   // A solution whose first check_poses poses (after the robot's) overlap the
   // static map is rejected, as TEB's feasibility check does.
   int check_poses = 5;
+  // m: the shifted trajectory is replayed only while its command, braked to
+  // rest, keeps the robot this far clear of the walls beyond its radius.
+  double wall_margin = 0.05;
 };
 
 // The robot's radius and limits are not here: the planner is given the

@@ -117,6 +117,10 @@ const FieldListOf<FallbackConfig>& fallbackFields() {
     l.integer("check_poses", &FallbackConfig::check_poses, between(0, 1000))
         .means("a solution whose first poses after the robot's overlap the static map is rejected")
         .from(FieldSource::ReferenceCode, "TEB's feasibility check");
+    l.number("wall_margin", &FallbackConfig::wall_margin, between(0.0, 1.0)).unitIs("m")
+        .means("the shifted trajectory is replayed only while its command, braked to rest, keeps this "
+               "clearance beyond the radius; else the robot brakes")
+        .from(FieldSource::Measured, "l_corner.yaml");
     return l;
   }();
   return list;

@@ -36,6 +36,24 @@ std::optional<LocalPlannerOutput> shiftedPlan(const StoredPlan& plan, double ela
   return out;
 }
 
+bool commandKeepsClear(const Pose2& pose, const Twist& command, const sim::DiffDriveLimits& limits,
+                       double period, const sim::DistanceField& field, double clearance) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw)) return false;
+  const double floor = std::min(clearance, field.clearance(pose.position())) - 1e-3;
+  Pose2 p = pose;
+  Twist t{towardsZero(command.v, 0.0), towardsZero(command.w, 0.0)};
+  for (int i = 0; i <= 100 && (i == 0 || t.v != 0.0 || t.w != 0.0); ++i) {
+    if (i > 0) {
+      t = {towardsZero(t.v, limits.max_linear_accel * period), towardsZero(t.w, limits.max_angular_accel * period)};
+    }
+    p.x += t.v * period * std::cos(p.yaw);
+    p.y += t.v * period * std::sin(p.yaw);
+    p.yaw = sim::wrapAngle(p.yaw + t.w * period);
+    if (field.clearance(p.position()) < floor) return false;
+  }
+  return true;
+}
+
 LocalPlannerOutput safeStop(const Pose2& pose, const Twist& twist, const sim::DiffDriveLimits& limits,
                             double period) {
   LocalPlannerOutput out;

@@ -8,6 +8,7 @@
 
 #include "planner/local_planner.hpp"
 #include "sim/diff_drive.hpp"
+#include "sim/distance_field.hpp"
 
 namespace lookout::planner {
 
@@ -22,6 +23,14 @@ struct StoredPlan {
 // and the poses still ahead, their times from now. Nothing when the plan has
 // run out.
 std::optional<LocalPlannerOutput> shiftedPlan(const StoredPlan& plan, double elapsed);
+
+// True when `command`, held one control period from `pose` and then braked
+// to rest at the limits, keeps the robot's centre at least min(clearance,
+// its clearance now) from the walls (clearance: the radius and a margin). The shifted plan is open loop: once the
+// robot has drifted from it, its twists can steer into a wall, so the
+// fallback replays it only while this holds, and brakes otherwise.
+bool commandKeepsClear(const Pose2& pose, const Twist& command, const sim::DiffDriveLimits& limits,
+                       double period, const sim::DistanceField& field, double clearance);
 
 // One control period of braking from `twist` at the acceleration limits, and
 // the braking trajectory to rest (every period).

@@ -170,6 +170,11 @@ LocalPlannerOutput TebPlanner::fallback(const LocalPlannerInput& input, const Tw
   if (last_good_ && input.time - last_good_->time <= config_.fallback.max_age) {
     shifted = shiftedPlan(*last_good_, input.time - last_good_->time);
   }
+  if (shifted && input.field != nullptr &&
+      !commandKeepsClear(input.robot.pose, shifted->command, robot_.limits, config_.control_period, *input.field,
+                         robot_.radius + config_.fallback.wall_margin)) {
+    shifted.reset();  // the replay would steer into a wall: brake instead
+  }
   if (shifted) {
     out = *shifted;
   } else {

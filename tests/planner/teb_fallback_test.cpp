@@ -12,6 +12,7 @@
 #include "planner/band/teb_planner.hpp"
 #include "sim/config_error.hpp"
 #include "sim/programmer_error.hpp"
+#include "planner_test_maps.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {
@@ -124,6 +125,29 @@ TEST(TebFallbackTest, SafeStopBrakesWithinTheLimits) {
   const LocalPlannerOutput nan = safeStop({0.0, 0.0, 0.0}, {kNaN, kNaN}, sim::DiffDriveLimits{}, 0.1);
   EXPECT_DOUBLE_EQ(nan.command.v, 0.0);
   EXPECT_DOUBLE_EQ(nan.command.w, 0.0);
+}
+
+TEST(TebFallbackTest, AReplayThatWouldBrakeIntoAWallIsRefused) {
+  // A 4 x 2 m room, 0.05 m cells, with a wall from x = 2 on (cells 40 ..).
+  sim::OccupancyGrid grid = testing::freeGrid(80, 40, 0.05);
+  testing::occupy(grid, 40, 0, 79, 39);
+  const sim::DistanceField field(grid);
+  const sim::DiffDriveLimits limits;  // 0.3 m/s^2: 0.03 m/s less each 0.1 s period
+  // 0.6 m/s held one period (0.06 m), then braked: 0.1 (0.57 + 0.54 + ... +
+  // 0.03) = 0.1 * 0.03 * (19 * 20 / 2) = 0.57 m, 0.63 m in all, straight on.
+  const Twist command{0.6, 0.0};
+  const double clearance = 0.39;  // radius 0.34 and the 0.05 m margin
+  // From x = 0.5 the robot stops at x = 1.13, 0.87 m from the wall.
+  EXPECT_TRUE(commandKeepsClear({0.5, 1.0, 0.0}, command, limits, 0.1, field, clearance));
+  // From x = 1.2 (0.8 m clear) it would stop at x = 1.83, 0.17 m from it.
+  EXPECT_FALSE(commandKeepsClear({1.2, 1.0, 0.0}, command, limits, 0.1, field, clearance));
+  // The same speed facing away from the wall is fine.
+  EXPECT_TRUE(commandKeepsClear({1.2, 1.0, M_PI}, command, limits, 0.1, field, clearance));
+  // Standing 0.3 m from the wall already: standing still keeps what it has,
+  // creeping on does not.
+  EXPECT_TRUE(commandKeepsClear({1.7, 1.0, 0.0}, {0.0, 0.0}, limits, 0.1, field, clearance));
+  EXPECT_FALSE(commandKeepsClear({1.7, 1.0, 0.0}, {0.1, 0.0}, limits, 0.1, field, clearance));
+  EXPECT_FALSE(commandKeepsClear({kNaN, 1.0, 0.0}, command, limits, 0.1, field, clearance));
 }
 
 TEST(TebFallbackTest, AtTheGoalItStops) {
