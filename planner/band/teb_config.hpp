@@ -75,9 +75,15 @@ struct FallbackConfig {
   // A solution whose first check_poses poses (after the robot's) overlap the
   // static map is rejected, as TEB's feasibility check does.
   int check_poses = 5;
-  // m: the shifted trajectory is replayed only while its command, braked to
-  // rest, keeps the robot this far clear of the walls beyond its radius.
+  // m: the shifted trajectory is replayed, and a solved command's speed kept,
+  // only while braking to rest from it keeps the robot this far clear of the
+  // walls beyond its radius (the distance field is exact to a cell, Box2D's
+  // contact has a skin).
   double wall_margin = 0.05;
+  // The solved command's speed is lowered, when it must be, until braking to
+  // rest from it keeps the robot off the walls (as DWA's admissible
+  // velocities): a swerve round a person cannot end on a wall.
+  bool admissible_speed = true;
 };
 
 // The robot's radius and limits are not here: the planner is given the

@@ -118,9 +118,12 @@ const FieldListOf<FallbackConfig>& fallbackFields() {
         .means("a solution whose first poses after the robot's overlap the static map is rejected")
         .from(FieldSource::ReferenceCode, "TEB's feasibility check");
     l.number("wall_margin", &FallbackConfig::wall_margin, between(0.0, 1.0)).unitIs("m")
-        .means("the shifted trajectory is replayed only while its command, braked to rest, keeps this "
-               "clearance beyond the radius; else the robot brakes")
+        .means("the shifted trajectory is replayed, and a solved command's speed kept, only while braking to "
+               "rest from it keeps this clearance beyond the radius")
         .from(FieldSource::Measured, "l_corner.yaml");
+    l.boolean("admissible_speed", &FallbackConfig::admissible_speed)
+        .means("the solved command's speed is lowered until braking to rest from it keeps the robot off the "
+               "walls (DWA's admissible velocities)");
     return l;
   }();
   return list;

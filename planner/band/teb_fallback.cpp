@@ -54,6 +54,21 @@ bool commandKeepsClear(const Pose2& pose, const Twist& command, const sim::DiffD
   return true;
 }
 
+double admissibleSpeed(const Pose2& pose, const Twist& command, const sim::DiffDriveLimits& limits, double period,
+                       const sim::DistanceField& field, double clearance) {
+  if (commandKeepsClear(pose, command, limits, period, field, clearance)) return command.v;
+  double good = 0.0, bad = 1.0;  // fractions of command.v
+  for (int i = 0; i < 7; ++i) {
+    const double mid = 0.5 * (good + bad);
+    if (commandKeepsClear(pose, {mid * command.v, command.w}, limits, period, field, clearance)) {
+      good = mid;
+    } else {
+      bad = mid;
+    }
+  }
+  return good * command.v;
+}
+
 LocalPlannerOutput safeStop(const Pose2& pose, const Twist& twist, const sim::DiffDriveLimits& limits,
                             double period) {
   LocalPlannerOutput out;

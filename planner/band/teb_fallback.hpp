@@ -32,6 +32,13 @@ std::optional<LocalPlannerOutput> shiftedPlan(const StoredPlan& plan, double ela
 bool commandKeepsClear(const Pose2& pose, const Twist& command, const sim::DiffDriveLimits& limits,
                        double period, const sim::DistanceField& field, double clearance);
 
+// The largest speed of the same sign as command.v, at most |command.v|, that
+// commandKeepsClear accepts with command.w (found to 1 % of |command.v| by
+// bisection); command.v itself when it is accepted. Turning in place always
+// keeps what the robot has, so 0 is the floor.
+double admissibleSpeed(const Pose2& pose, const Twist& command, const sim::DiffDriveLimits& limits, double period,
+                       const sim::DistanceField& field, double clearance);
+
 // One control period of braking from `twist` at the acceleration limits, and
 // the braking trajectory to rest (every period).
 LocalPlannerOutput safeStop(const Pose2& pose, const Twist& twist, const sim::DiffDriveLimits& limits,

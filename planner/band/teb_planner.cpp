@@ -126,6 +126,10 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   LocalPlannerOutput out;
   out.command.v = std::clamp(first.v, -limits.max_backward, limits.max_forward);
   out.command.w = std::clamp(first.w, -limits.max_turn, limits.max_turn);
+  if (config_.fallback.admissible_speed && input.field != nullptr) {
+    out.command.v = admissibleSpeed(pose, out.command, robot_.limits, config_.control_period, *input.field,
+                                    robot_.radius + config_.fallback.wall_margin);
+  }
   out.trajectory = band_.trajectory();
   out.ok = true;
   out.mode = mode;

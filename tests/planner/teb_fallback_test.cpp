@@ -150,6 +150,29 @@ TEST(TebFallbackTest, AReplayThatWouldBrakeIntoAWallIsRefused) {
   EXPECT_FALSE(commandKeepsClear({kNaN, 1.0, 0.0}, command, limits, 0.1, field, clearance));
 }
 
+TEST(TebFallbackTest, TheAdmissibleSpeedStopsShortOfTheWall) {
+  // The room of the test above. From x = 1.2 facing the wall the robot must
+  // stop by x = 1.61 (0.39 m from x = 2), 0.41 m on. Braking from v takes
+  // 0.1 v + 0.1 * 0.03 * (n (n + 1) / 2) for v = 0.03 (n + 1): 0.408 m at
+  // 0.48 m/s, 0.459 m at 0.51 m/s, so the speed lies between the two.
+  sim::OccupancyGrid grid = testing::freeGrid(80, 40, 0.05);
+  testing::occupy(grid, 40, 0, 79, 39);
+  const sim::DistanceField field(grid);
+  const sim::DiffDriveLimits limits;
+  const Pose2 pose{1.2, 1.0, 0.0};
+  const double v = admissibleSpeed(pose, {0.6, 0.0}, limits, 0.1, field, 0.39);
+  EXPECT_GT(v, 0.45);
+  EXPECT_LT(v, 0.52);
+  EXPECT_TRUE(commandKeepsClear(pose, {v, 0.0}, limits, 0.1, field, 0.39));
+  EXPECT_FALSE(commandKeepsClear(pose, {v + 0.03, 0.0}, limits, 0.1, field, 0.39));
+  // Far from the wall the command is kept as it is; facing away too.
+  EXPECT_DOUBLE_EQ(admissibleSpeed({0.5, 1.0, 0.0}, {0.6, 0.0}, limits, 0.1, field, 0.39), 0.6);
+  EXPECT_DOUBLE_EQ(admissibleSpeed({1.2, 1.0, M_PI}, {0.6, 0.0}, limits, 0.1, field, 0.39), 0.6);
+  // Backing into it: the same bound, negative.
+  const double back = admissibleSpeed({1.2, 1.0, M_PI}, {-0.6, 0.0}, limits, 0.1, field, 0.39);
+  EXPECT_NEAR(back, -v, 0.01);
+}
+
 TEST(TebFallbackTest, AtTheGoalItStops) {
   TebPlanner planner(TebConfig{}, tebProfile("smb"), testing::kPr2);
   const Straight s;
