@@ -8,6 +8,7 @@
 #include "apps/command.hpp"
 #include "apps/config_command.hpp"
 #include "apps/detect_command.hpp"
+#include "apps/maze_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/validate_command.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   lookout::apps::addRunCommand(app, action);
   lookout::apps::addValidateCommand(app, action);
   lookout::apps::addDetectCommand(app, action);
+  lookout::apps::addMazeCommand(app, action);
   lookout::apps::addSweepCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
 
