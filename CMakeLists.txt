@@ -56,7 +56,7 @@ function(lookout_layer name)
   endif()
 endfunction()
 
-set(LOOKOUT_LAYERS sim agents perception planner scenarios render experiments apps)
+set(LOOKOUT_LAYERS sim agents groundtruth perception planner scenarios render experiments apps)
 foreach(layer ${LOOKOUT_LAYERS})
   add_subdirectory(${layer})
 endforeach()

@@ -13,9 +13,20 @@ target_link_libraries(layer_probe_upward PRIVATE lookout_perception)
 add_library(layer_probe_unlinked OBJECT EXCLUDE_FROM_ALL unlinked_probe.cpp)
 target_link_libraries(layer_probe_unlinked PRIVATE lookout_agents)
 
-foreach(probe allowed upward unlinked)
+# groundtruth (floor 2, the referee) including perception, the detector it
+# judges, and agents, beside it on floor 2.
+add_library(layer_probe_groundtruth OBJECT EXCLUDE_FROM_ALL groundtruth_probe.cpp)
+target_link_libraries(layer_probe_groundtruth PRIVATE lookout_groundtruth)
+add_library(layer_probe_groundtruth_beside OBJECT EXCLUDE_FROM_ALL groundtruth_beside_probe.cpp)
+target_link_libraries(layer_probe_groundtruth_beside PRIVATE lookout_groundtruth)
+
+set(header_upward planner/profiles.hpp)
+set(header_unlinked perception/lidar.hpp)
+set(header_groundtruth perception/lidar.hpp)
+set(header_groundtruth_beside agents/crowd.hpp)
+foreach(probe allowed upward unlinked groundtruth groundtruth_beside)
   add_test(NAME layers.${probe}
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=layer_probe_${probe}
-                   -DEXPECT=${probe} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_probe.cmake)
+                   -DEXPECT=${probe} "-DHEADER=${header_${probe}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/build_probe.cmake)
   set_tests_properties(layers.${probe} PROPERTIES LABELS layers TIMEOUT 300 RESOURCE_LOCK layer_probes)
 endforeach()

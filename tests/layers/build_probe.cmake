@@ -1,7 +1,8 @@
 # Builds one layer probe and checks the compiler's answer:
 #   EXPECT=allowed   the probe compiles;
-#   EXPECT=upward    it fails on planner/profiles.hpp not being found;
-#   EXPECT=unlinked  it fails on perception/lidar.hpp not being found.
+#   any other EXPECT  it fails on HEADER not being found (upward:
+#   planner/profiles.hpp, unlinked: perception/lidar.hpp, groundtruth:
+#   perception/lidar.hpp from the referee, groundtruth_beside: agents/crowd.hpp).
 # Any other failure (a broken build) fails the test too.
 execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target ${TARGET}
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -12,11 +13,7 @@ if(EXPECT STREQUAL "allowed")
   endif()
   return()
 endif()
-if(EXPECT STREQUAL "upward")
-  set(header "planner/profiles.hpp")
-else()
-  set(header "perception/lidar.hpp")
-endif()
+set(header "${HEADER}")
 if(code EQUAL 0)
   message(FATAL_ERROR "${TARGET} compiled: a layer reached headers it must not see")
 endif()

@@ -1,0 +1,1 @@
+lookout_layer(groundtruth PUBLIC lookout_sim)
