@@ -8,6 +8,7 @@
 #include "apps/command.hpp"
 #include "apps/config_command.hpp"
 #include "apps/detect_command.hpp"
+#include "apps/eval_command.hpp"
 #include "apps/maze_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   lookout::apps::addValidateCommand(app, action);
   lookout::apps::addDetectCommand(app, action);
   lookout::apps::addMazeCommand(app, action);
+  lookout::apps::addEvalCommand(app, action);
   lookout::apps::addSweepCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
 

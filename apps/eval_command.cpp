@@ -1,0 +1,108 @@
+#include "apps/eval_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "experiments/eval/eval_run.hpp"
+#include "experiments/eval/eval_tables.hpp"
+#include "sim/input_error.hpp"
+#include "sim/ros_map.hpp"
+#include "sim/text_file.hpp"
+
+namespace lookout::apps {
+
+namespace {
+
+enum class Table { Detection, Passages };
+
+struct EvalOptions {
+  std::vector<std::string> maps;
+  int mazes = 0;
+  int maze_size = 6;
+  int poses = 100;
+  std::uint64_t seed = 1;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string out;
+};
+
+void writeTables(const std::string& out, const std::string& stem, const std::string& md, const std::string& csv,
+                 const std::string& json) {
+  const std::filesystem::path dir(out);
+  sim::writeTextFile((dir / (stem + ".md")).string(), md);
+  sim::writeTextFile((dir / (stem + ".csv")).string(), csv);
+  sim::writeTextFile((dir / (stem + ".json")).string(), json);
+}
+
+int runEvalCommand(const EvalOptions& o, Table table) {
+  if (o.poses < 1 || o.poses > 1000000) throw sim::InputError("lookout eval", 0, "--poses", "must be 1 to 1000000");
+  if (o.jobs < 1) throw sim::InputError("lookout eval", 0, "--jobs", "must be at least 1");
+  if (o.mazes < 0 || o.mazes > 1000) throw sim::InputError("lookout eval", 0, "--mazes", "must be 0 to 1000");
+  if (o.maze_size < 2 || o.maze_size > 40) throw sim::InputError("lookout eval", 0, "--maze-size", "must be 2 to 40");
+  if (o.maps.empty() && o.mazes == 0) throw sim::InputError("lookout eval", 0, "MAP", "give map files, --mazes M, or both");
+  // Every map loads before anything is written.
+  for (const std::string& map : o.maps) sim::loadRosMap(map);
+  std::error_code error;
+  std::filesystem::create_directories(o.out, error);
+  if (error) throw sim::InputError(o.out, 0, "--out", "cannot create the output folder: " + error.message());
+
+  experiments::EvalPlan plan;
+  plan.maps = experiments::evalMaps(o.maps, {o.mazes, o.maze_size, o.seed}, o.out);
+  plan.poses = o.poses;
+  plan.seed = o.seed;
+  plan.jobs = o.jobs;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<experiments::PoseVerdict> verdicts = experiments::runEval(plan);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::string md;
+  if (table == Table::Detection) {
+    const auto rows = experiments::detectionRows(verdicts);
+    md = experiments::detectionMarkdown(rows);
+    writeTables(o.out, "table1", md, experiments::detectionCsv(rows), experiments::detectionJson(rows));
+  } else {
+    const auto rows = experiments::passageRows(verdicts);
+    md = experiments::passageMarkdown(rows);
+    writeTables(o.out, "table2", md, experiments::passageCsv(rows), experiments::passageJson(rows));
+  }
+  sim::writeTextFile((std::filesystem::path(o.out) / "poses.csv").string(), experiments::posesCsv(verdicts));
+  std::printf("%s\n%zu poses on %zu maps in %.2f s with %d jobs (%.0f poses/s); tables in %s\n", md.c_str(),
+              verdicts.size(), plan.maps.size(), wall_s, o.jobs, verdicts.size() / std::max(wall_s, 1e-9),
+              o.out.c_str());
+  return 0;
+}
+
+void addTableCommand(CLI::App& eval, const char* name, const char* help, Table table, CommandAction& action) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command = eval.add_subcommand(name, help);
+  command->add_option("maps", options->maps, "ROS map_server YAML files (each its own map set)");
+  command->add_option("--mazes", options->mazes, "Mazes of each style to generate and add (sets maze_<style>)")
+      ->capture_default_str();
+  command->add_option("--maze-size", options->maze_size,
+                      "Cells a side of a rectangular maze; the other styles get size / 2 + 1 (rings, hexagon side)")
+      ->capture_default_str();
+  command->add_option("--poses", options->poses, "Random robot poses per map")->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the poses and the mazes")->capture_default_str();
+  command->add_option("--jobs", options->jobs, "Threads (over poses)")->capture_default_str();
+  command->add_option("--out", options->out, "Output folder")->required();
+  command->callback([options, table, &action] { action = [options, table] { return runEvalCommand(*options, table); }; });
+}
+
+}  // namespace
+
+void addEvalCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* eval = app.add_subcommand("eval", "Judge the detectors against the automatic ground truth (Tables I and II).");
+  eval->require_subcommand(1);
+  addTableCommand(*eval, "detection",
+                  "Table I: invisible humans labelled true / overlap / false, accuracy, accuracy with overlaps, recall",
+                  Table::Detection, action);
+  addTableCommand(*eval, "passages",
+                  "Table II: the passage ahead (door / pillar / wall / none) against the detector's, with a confusion table",
+                  Table::Passages, action);
+}
+
+}  // namespace lookout::apps
