@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "experiments/eval/eval_pictures.hpp"
 #include "experiments/eval/eval_run.hpp"
 #include "experiments/eval/eval_tables.hpp"
 #include "sim/input_error.hpp"
@@ -26,6 +27,7 @@ struct EvalOptions {
   int maze_size = 6;
   int poses = 100;
   std::uint64_t seed = 1;
+  int pictures = 25;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out;
 };
@@ -70,6 +72,10 @@ int runEvalCommand(const EvalOptions& o, Table table) {
     writeTables(o.out, "table2", md, experiments::passageCsv(rows), experiments::passageJson(rows));
   }
   sim::writeTextFile((std::filesystem::path(o.out) / "poses.csv").string(), experiments::posesCsv(verdicts));
+  const int drawn = o.pictures == 0 ? 0 : experiments::drawFailures(plan, verdicts, o.out, o.pictures,
+                                                   table == Table::Detection ? experiments::FailureKind::Detection
+                                                                             : experiments::FailureKind::Passage);
+  if (drawn > 0) std::printf("%d pictures of failed poses in %s/failures\n", drawn, o.out.c_str());
   std::printf("%s\n%zu poses on %zu maps in %.2f s with %d jobs (%.0f poses/s); tables in %s\n", md.c_str(),
               verdicts.size(), plan.maps.size(), wall_s, o.jobs, verdicts.size() / std::max(wall_s, 1e-9),
               o.out.c_str());
@@ -87,6 +93,9 @@ void addTableCommand(CLI::App& eval, const char* name, const char* help, Table t
       ->capture_default_str();
   command->add_option("--poses", options->poses, "Random robot poses per map")->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the poses and the mazes")->capture_default_str();
+  command->add_option("--pictures", options->pictures,
+                      "Pictures of failed poses to draw into OUT/failures (the first N in pose order; -1: all)")
+      ->capture_default_str();
   command->add_option("--jobs", options->jobs, "Threads (over poses)")->capture_default_str();
   command->add_option("--out", options->out, "Output folder")->required();
   command->callback([options, table, &action] { action = [options, table] { return runEvalCommand(*options, table); }; });

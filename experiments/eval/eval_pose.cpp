@@ -13,9 +13,8 @@ int PoseVerdict::found() const {
   return static_cast<int>(std::count_if(emergence.begin(), emergence.end(), [](const JudgedEmergence& e) { return e.found; }));
 }
 
-bool PoseVerdict::failed() const {
-  return count(groundtruth::HumanLabel::False) > 0 || found() < static_cast<int>(emergence.size()) ||
-         passage_detected != passage_truth.kind;
+bool PoseVerdict::failedDetection() const {
+  return count(groundtruth::HumanLabel::False) > 0 || found() < static_cast<int>(emergence.size());
 }
 
 PoseVerdict judgePose(const perception::Perception& perception, const sim::DistanceField& field,

@@ -45,8 +45,11 @@ struct PoseVerdict {
 
   int count(groundtruth::HumanLabel label) const;
   int found() const;
-  // A false detection, a missed emergence point or a wrong passage.
-  bool failed() const;
+  // Table I's failure: a false detection or a missed emergence point.
+  bool failedDetection() const;
+  // Table II's: the detector's passage kind is not the referee's.
+  bool failedPassage() const { return passage_detected != passage_truth.kind; }
+  bool failed() const { return failedDetection() || failedPassage(); }
 };
 
 PoseVerdict judgePose(const perception::Perception& perception, const sim::DistanceField& field,

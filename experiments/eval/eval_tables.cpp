@@ -181,14 +181,15 @@ std::string passageJson(const std::vector<PassageRow>& rows) {
 }
 
 std::string posesCsv(const std::vector<PoseVerdict>& verdicts) {
-  std::string out = "set,map,x,y,yaw,detections,true,overlap,false,emergence_points,found,passage_truth,passage_detected,failed\n";
+  std::string out = "set,map,x,y,yaw,detections,true,overlap,false,emergence_points,found,passage_truth,passage_detected,failed_detection,failed_passage\n";
   char line[1024];
   for (const PoseVerdict& v : verdicts) {
-    std::snprintf(line, sizeof line, "%s,%s,%.4f,%.4f,%.4f,%zu,%d,%d,%d,%zu,%d,%s,%s,%d\n", v.map_set.c_str(),
+    std::snprintf(line, sizeof line, "%s,%s,%.4f,%.4f,%.4f,%zu,%d,%d,%d,%zu,%d,%s,%s,%d,%d\n", v.map_set.c_str(),
                   v.map.c_str(), v.pose.x, v.pose.y, v.pose.yaw, v.humans.size(), v.count(HumanLabel::True),
                   v.count(HumanLabel::Overlap), v.count(HumanLabel::False), v.emergence.size(), v.found(),
                   groundtruth::passageKindNames().name(v.passage_truth.kind),
-                  groundtruth::passageKindNames().name(v.passage_detected), v.failed() ? 1 : 0);
+                  groundtruth::passageKindNames().name(v.passage_detected), v.failedDetection() ? 1 : 0,
+                  v.failedPassage() ? 1 : 0);
     out += line;
   }
   return out;

@@ -50,7 +50,7 @@ std::string passageMarkdown(const std::vector<PassageRow>& rows);
 std::string passageCsv(const std::vector<PassageRow>& rows);
 std::string passageJson(const std::vector<PassageRow>& rows);
 
-// One line per pose: map, pose, counts, the two passages, failed.
+// One line per pose: map, pose, counts, the two passages, whether it failed Table I's test and Table II's.
 std::string posesCsv(const std::vector<PoseVerdict>& verdicts);
 
 }  // namespace lookout::experiments

@@ -24,9 +24,9 @@ std::string twoRooms() { return std::string(LOOKOUT_TEST_MAPS_DIR) + "/two_rooms
 TEST(LookoutEval, DetectionWritesTableOneTheSameForAnyJobs) {
   TempDir dir;
   const std::string one = (dir.path() / "one").string(), two = (dir.path() / "two").string();
-  Result r = lookout("eval detection " + twoRooms() + " --mazes 1 --maze-size 3 --poses 6 --seed 4 --jobs 1 --out " + one);
+  Result r = lookout("eval detection " + twoRooms() + " --mazes 1 --maze-size 3 --poses 6 --seed 4 --pictures 0 --jobs 1 --out " + one);
   ASSERT_EQ(r.code, 0) << r.output;
-  r = lookout("eval detection " + twoRooms() + " --mazes 1 --maze-size 3 --poses 6 --seed 4 --jobs 2 --out " + two);
+  r = lookout("eval detection " + twoRooms() + " --mazes 1 --maze-size 3 --poses 6 --seed 4 --pictures 0 --jobs 2 --out " + two);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* name : {"table1.md", "table1.csv", "table1.json", "poses.csv"}) {
     EXPECT_EQ(readFile(fs::path(one) / name), readFile(fs::path(two) / name)) << name;
@@ -63,6 +63,27 @@ TEST(LookoutEval, MissingMapExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(lookout("eval detection " + twoRooms() + " --poses 0 --out " + out.string()).code, 2);
   EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+
+namespace {
+
+// With --seed 4 and one maze of each style of size 3, several of the 30
+// poses get the wrong passage (see poses.csv's failed_passage); --pictures 2
+// draws the first two of them, named by their poses.csv line.
+TEST(LookoutEval, PicturesOfTheFirstFailures) {
+  TempDir dir;
+  const Result r = lookout("eval passages " + twoRooms() + " --mazes 1 --maze-size 3 --poses 6 --seed 4 --pictures 2 --out " +
+                           dir.path().string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  int pictures = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path() / "failures")) {
+    EXPECT_EQ(entry.path().extension(), ".png");
+    EXPECT_NE(entry.path().filename().string().find("_truth-"), std::string::npos);
+    ++pictures;
+  }
+  EXPECT_EQ(pictures, 2);
 }
 
 }  // namespace
