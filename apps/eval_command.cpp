@@ -28,6 +28,7 @@ struct EvalOptions {
   int poses = 100;
   std::uint64_t seed = 1;
   int pictures = 25;
+  std::string placement = "gap_line";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out;
 };
@@ -45,6 +46,9 @@ int runEvalCommand(const EvalOptions& o, Table table) {
   if (o.jobs < 1) throw sim::InputError("lookout eval", 0, "--jobs", "must be at least 1");
   if (o.mazes < 0 || o.mazes > 1000) throw sim::InputError("lookout eval", 0, "--mazes", "must be 0 to 1000");
   if (o.maze_size < 2 || o.maze_size > 40) throw sim::InputError("lookout eval", 0, "--maze-size", "must be 2 to 40");
+  if (!perception::placementNames().find(o.placement)) {
+    throw sim::InputError("lookout eval", 0, "--placement", "must be gap_line or nearest_hidden, got '" + o.placement + "'");
+  }
   if (o.maps.empty() && o.mazes == 0) throw sim::InputError("lookout eval", 0, "MAP", "give map files, --mazes M, or both");
   // Every map loads before anything is written.
   for (const std::string& map : o.maps) sim::loadRosMap(map);
@@ -57,6 +61,7 @@ int runEvalCommand(const EvalOptions& o, Table table) {
   plan.poses = o.poses;
   plan.seed = o.seed;
   plan.jobs = o.jobs;
+  plan.perception.invisible.placement = *perception::placementNames().find(o.placement);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<experiments::PoseVerdict> verdicts = experiments::runEval(plan);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -95,6 +100,9 @@ void addTableCommand(CLI::App& eval, const char* name, const char* help, Table t
   command->add_option("--seed", options->seed, "Seed of the poses and the mazes")->capture_default_str();
   command->add_option("--pictures", options->pictures,
                       "Pictures of failed poses to draw into OUT/failures (the first N in pose order; -1: all)")
+      ->capture_default_str();
+  command->add_option("--placement", options->placement,
+                      "Where a corner's invisible human goes: gap_line (the paper's Algorithm 1) or nearest_hidden")
       ->capture_default_str();
   command->add_option("--jobs", options->jobs, "Threads (over poses)")->capture_default_str();
   command->add_option("--out", options->out, "Output folder")->required();

@@ -16,6 +16,7 @@
 
 #include <cmath>
 
+#include "perception/hidden_spot_search.hpp"
 #include "perception/lidar.hpp"
 #include "sim/field_checks.hpp"
 
@@ -53,9 +54,27 @@ const sim::FieldListOf<InvisibleHumanConfig>& invisibleHumanFields() {
     l.number("walk_start", &C::walk_start, sim::nonNegative()).unitIs("m")
         .means("where P starts, measured from V1 towards V2")
         .from(FieldSource::Paper, "at V1 (0); reference code h_rad");
+    l.choice("placement", &C::placement, placementNames())
+        .means("gap_line: Algorithm 1, the disc slid along V1V2; nearest_hidden: the spot nearest V1 where the "
+               "disc fits the map and is hidden in the scan, searched on rings around V1")
+        .from(FieldSource::Paper, "gap_line (the paper's); nearest_hidden measured with lookout eval (issue 12)");
+    l.number("search_radius", &C::search_radius, sim::positive()).unitIs("m")
+        .means("nearest_hidden: how far from V1 to search").from(FieldSource::Lookout, "1.5 m, past a jamb's pocket");
+    l.number("search_step", &C::search_step, sim::positive()).unitIs("m")
+        .means("nearest_hidden: the spacing of the candidate spots").from(FieldSource::Lookout, "5 cm, a map cell");
+    l.number("hidden_margin", &C::hidden_margin, sim::nonNegative()).unitIs("m")
+        .means("nearest_hidden: the disc must stay hidden with this much added to its radius, so that the spot "
+               "nearest the view is not seen between two scan rays")
+        .from(FieldSource::Lookout, "0.1 m, measured with lookout eval detection (issue 12)");
     return l;
   }();
   return list;
+}
+
+const sim::NameTable<Placement>& placementNames() {
+  static const sim::NameTable<Placement> table{{Placement::GapLine, "gap_line"},
+                                               {Placement::NearestHidden, "nearest_hidden"}};
+  return table;
 }
 
 InvisibleHumanDetector::InvisibleHumanDetector(const InvisibleHumanConfig& config) : config_(config) {
@@ -146,7 +165,10 @@ void InvisibleHumanDetector::detect(const Scan& map_scan, const sim::DistanceFie
   result.corners = findCorners(map_scan);
   result.invisible_humans.clear();
   for (int i = 0; i < static_cast<int>(result.corners.size()); ++i) {
-    if (auto human = locate(result.corners[i], map_scan, field)) {
+    auto human = config_.placement == Placement::GapLine
+                     ? locate(result.corners[i], map_scan, field)
+                     : nearestHiddenSpot(result.corners[i], map_scan, field, config_);
+    if (human) {
       human->corner = i;
       result.invisible_humans.push_back(*human);
     }

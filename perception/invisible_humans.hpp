@@ -14,8 +14,17 @@
 #include "perception/perception_result.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/field_list.hpp"
+#include "sim/name_table.hpp"
 
 namespace lookout::perception {
+
+// Where a corner's human goes. gap_line: the paper's Algorithm 1, a disc
+// slid along V1V2. nearest_hidden (Lookout, issue 12): the spot nearest to
+// V1 where the disc fits the map and is hidden in the scan, searched on
+// rings around V1; it finds the pocket just inside a door jamb that the gap
+// line misses. See hidden_spot_search.hpp.
+enum class Placement { GapLine, NearestHidden };
+const sim::NameTable<Placement>& placementNames();
 
 struct InvisibleHumanConfig {
   // Corner detection (section II-A).
@@ -31,6 +40,11 @@ struct InvisibleHumanConfig {
   double human_radius = 0.3;  // m
   double epsilon = 0.15;      // m
   double walk_start = 0.0;    // m
+
+  Placement placement = Placement::GapLine;  // the paper's
+  double search_radius = 1.5;                // m around V1 (nearest_hidden)
+  double search_step = 0.05;                 // m between candidate spots (nearest_hidden)
+  double hidden_margin = 0.1;                // m added to the radius for the hidden test (nearest_hidden)
 };
 
 // The keys of `perception.invisible_humans`.
