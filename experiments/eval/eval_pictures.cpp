@@ -60,6 +60,8 @@ int drawFailures(const EvalPlan& plan, const std::vector<PoseVerdict>& verdicts,
         scenarios::EpisodeInfo info;
         info.scenario_name = map.name;
         info.grid = grid.get();
+        // No start or goal at a single pose: put their markers far off the picture.
+        info.start = info.goal = sim::Pose2{1e6, 1e6, 0.0};
         info.render.width = info.render.height = 640;
         info.render.camera = scenarios::CameraMode::Follow;
         info.render.follow_extent = 12.0;

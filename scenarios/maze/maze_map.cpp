@@ -121,6 +121,9 @@ void writeMazeMap(const Maze& maze, const std::string& yaml_path) {
   std::filesystem::path image = path;
   image.replace_extension(".pgm");
   const MazeImage drawn = drawMaze(maze);
+  std::error_code made;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), made);
+  if (made) throw sim::InputError(yaml_path, 0, "--out", "cannot create the folder: " + made.message());
   try {
     sim::writeTextFile(image.string(), pgmBytes(drawn.image));
   } catch (const std::exception& e) {

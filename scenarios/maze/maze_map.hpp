@@ -23,7 +23,7 @@ std::string mazeYaml(const Maze& maze, const MazeImage& drawn, const std::string
 std::string pgmBytes(const sim::GrayImage& image);
 
 // Writes PATH.yaml's image (same stem, .pgm) and then the YAML, each whole or
-// not at all; yaml_path must end in .yaml. Throws sim::InputError (the path,
+// not at all, making the folder if need be; yaml_path must end in .yaml. Throws sim::InputError (the path,
 // --out) when it does not or a file cannot be written (the image is then
 // removed).
 void writeMazeMap(const Maze& maze, const std::string& yaml_path);
