@@ -11,6 +11,7 @@
 #include "experiments/eval/eval_pictures.hpp"
 #include "experiments/eval/eval_run.hpp"
 #include "experiments/eval/eval_tables.hpp"
+#include "scenarios/maze/maze.hpp"
 #include "sim/input_error.hpp"
 #include "sim/ros_map.hpp"
 #include "sim/text_file.hpp"
@@ -28,6 +29,7 @@ struct EvalOptions {
   int poses = 100;
   std::uint64_t seed = 1;
   int pictures = 25;
+  std::string areas;
   std::string placement = "gap_line";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out;
@@ -50,14 +52,24 @@ int runEvalCommand(const EvalOptions& o, Table table) {
     throw sim::InputError("lookout eval", 0, "--placement", "must be gap_line or nearest_hidden, got '" + o.placement + "'");
   }
   if (o.maps.empty() && o.mazes == 0) throw sim::InputError("lookout eval", 0, "MAP", "give map files, --mazes M, or both");
-  // Every map loads before anything is written.
+  // Every map loads, and the areas file reads, before anything is written
+  // (the areas are checked against the maps' names, mazes' included).
   for (const std::string& map : o.maps) sim::loadRosMap(map);
+  if (!o.areas.empty()) {
+    std::vector<experiments::EvalMap> names;
+    for (const std::string& map : o.maps) names.push_back({"", map, map, {}});
+    for (const std::string& style : scenarios::mazeStyleNames().names()) {
+      for (int k = 0; k < o.mazes; ++k) names.push_back({"", style + "_" + std::to_string(k) + ".yaml", "", {}});
+    }
+    experiments::readPoseAreas(o.areas, names);
+  }
   std::error_code error;
   std::filesystem::create_directories(o.out, error);
   if (error) throw sim::InputError(o.out, 0, "--out", "cannot create the output folder: " + error.message());
 
   experiments::EvalPlan plan;
   plan.maps = experiments::evalMaps(o.maps, {o.mazes, o.maze_size, o.seed}, o.out);
+  if (!o.areas.empty()) experiments::readPoseAreas(o.areas, plan.maps);
   plan.poses = o.poses;
   plan.seed = o.seed;
   plan.jobs = o.jobs;
@@ -101,6 +113,8 @@ void addTableCommand(CLI::App& eval, const char* name, const char* help, Table t
   command->add_option("--pictures", options->pictures,
                       "Pictures of failed poses to draw into OUT/failures (the first N in pose order; -1: all)")
       ->capture_default_str();
+  command->add_option("--areas", options->areas,
+                      "CSV of boxes MAP,x0,y0,x1,y1 (MAP a file stem, or maze_STYLE_K): a map's poses only there");
   command->add_option("--placement", options->placement,
                       "Where a corner's invisible human goes: gap_line (the paper's Algorithm 1) or nearest_hidden")
       ->capture_default_str();

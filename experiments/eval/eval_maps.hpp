@@ -14,11 +14,25 @@
 
 namespace lookout::experiments {
 
+// A box [x0, x1] x [y0, y1] (m) where a map's poses may be drawn.
+struct PoseArea {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool contains(const sim::Vec2& p) const { return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1; }
+};
+
 struct EvalMap {
   std::string set;   // the table's row
   std::string path;  // the map's YAML
   std::string name;  // as the tables name it: the path given, or mazes/STYLE_K.yaml (relative to the output)
+  std::vector<PoseArea> areas;  // empty: anywhere the robot fits
 };
+
+// An areas file: one box per line, `MAP,x0,y0,x1,y1`, MAP a map's file stem
+// (or maze_STYLE_K for maze K of a style); blank lines and lines starting
+// with '#' skipped. Gives each named map its boxes; throws sim::InputError
+// (the file, the line) for a malformed line, an empty box, or a MAP that is
+// none of the maps.
+void readPoseAreas(const std::string& path, std::vector<EvalMap>& maps);
 
 struct MazeSet {
   int per_style = 0;  // mazes of each style
@@ -33,7 +47,9 @@ std::vector<EvalMap> evalMaps(const std::vector<std::string>& files, const MazeS
 // `count` poses on the map, drawn from Rng(seed) after discarding nothing
 // else; throws sim::InputError (the map, "--poses") when no free cell fits
 // the robot.
+// With areas, only cells whose centre lies in one of them are drawn from.
 std::vector<sim::Pose2> samplePoses(const sim::DistanceField& field, int count, std::uint64_t seed,
-                                    const std::string& map_path, double robot_radius = 0.34);
+                                    const std::string& map_path, double robot_radius = 0.34,
+                                    const std::vector<PoseArea>& areas = {});
 
 }  // namespace lookout::experiments

@@ -13,7 +13,7 @@ std::vector<PoseVerdict> runEval(const EvalPlan& plan) {
   for (std::size_t m = 0; m < plan.maps.size(); ++m) {
     const EvalMap& map = plan.maps[m];
     const sim::DistanceField field(sim::loadRosMap(map.path));
-    const std::vector<sim::Pose2> poses = samplePoses(field, plan.poses, plan.seed + 7919 * m, map.path);
+    const std::vector<sim::Pose2> poses = samplePoses(field, plan.poses, plan.seed + 7919 * m, map.path, 0.34, map.areas);
     std::vector<PoseVerdict> verdicts(poses.size());
     std::atomic<std::size_t> next{0};
     auto work = [&] {

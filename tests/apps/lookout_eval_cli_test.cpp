@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -84,6 +85,43 @@ TEST(LookoutEval, PicturesOfTheFirstFailures) {
     ++pictures;
   }
   EXPECT_EQ(pictures, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// two_rooms' left room is x in [0.1, 4.0]: with a box x in [0.5, 3.5] every
+// pose lies in it. A malformed line is refused with its file and line, and
+// nothing is written.
+TEST(LookoutEval, AreasFileConfinesThePoses) {
+  TempDir dir;
+  const std::string areas = dir.write("areas.csv", "# left room\ntwo_rooms,0.5,0.5,3.5,4.5\n");
+  const fs::path out = dir.path() / "out";
+  Result r = lookout("eval detection " + twoRooms() + " --areas " + areas + " --poses 20 --pictures 0 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream poses(readFile(out / "poses.csv"));
+  std::string line;
+  std::getline(poses, line);  // the header
+  int rows = 0;
+  for (; std::getline(poses, line); ++rows) {
+    std::stringstream fields(line);
+    std::string set, map, x, y;
+    std::getline(fields, set, ',');
+    std::getline(fields, map, ',');
+    std::getline(fields, x, ',');
+    std::getline(fields, y, ',');
+    EXPECT_GE(std::stod(x), 0.5);
+    EXPECT_LE(std::stod(x), 3.5 + 0.05);  // a pose lies in its cell, whose centre is in the box
+  }
+  EXPECT_EQ(rows, 20);
+  const std::string bad = dir.write("bad.csv", "two_rooms,0.5,0.5,3.5,4.5\ntwo_rooms,1,2,three,4\n");
+  const fs::path out2 = dir.path() / "out2";
+  r = lookout("eval detection " + twoRooms() + " --areas " + bad + " --mazes 1 --out " + out2.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bad.csv"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(":2"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out2));
 }
 
 }  // namespace
