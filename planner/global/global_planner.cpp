@@ -141,7 +141,7 @@ GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
       path.goal_snapped ? grid_.grid().cellCenter(goal_cell % width, goal_cell / width) : goal;
 
   // A* on the cells.
-  const GridSearchResult search = searchGrid(grid_, start_cell, goal_cell);
+  const GridSearchResult search = search_.search(grid_, start_cell, goal_cell);
   path.expanded_cells = search.expanded;
   if (!search.found) {
     path.reason = describe("the goal", path.goal) + " cannot be reached from " +

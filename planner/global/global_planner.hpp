@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/global/grid_search.hpp"
 #include "planner/global/inflated_grid.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/field_list.hpp"
@@ -61,6 +62,8 @@ class GlobalPlanner {
   GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config,
                 const sim::RobotDescription& robot);
 
+  // Reuses the search's memory between calls, so one planner must not plan
+  // from two threads at once (each episode has its own).
   GlobalPath plan(const Vec2& start, const Vec2& goal) const;
 
   const InflatedGrid& inflatedGrid() const { return grid_; }
@@ -71,6 +74,7 @@ class GlobalPlanner {
   GlobalPlannerConfig config_;
   sim::RobotDescription robot_;
   InflatedGrid grid_;
+  mutable GridSearch search_;  // the A* nodes, kept between plans
 };
 
 }  // namespace lookout::planner

@@ -3,7 +3,16 @@
 // cost and the heuristic). Flat per-cell arrays and a binary heap of cell
 // indices with decrease-key; ties in f go to the deeper node (larger g), which
 // keeps the search narrow in open space without losing optimality.
+//
+// Memory is kept between searches: a GridSearch allocates its per-cell nodes
+// once, and each search bumps a generation counter instead of clearing them
+// (a node whose stamp is not the current generation reads as unvisited). On
+// a 481k-cell map, allocating and zeroing them at every plan cost about as
+// much as the search itself (page faults, system time). The search visits
+// cells in the same order either way, so its results are the same.
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "planner/global/inflated_grid.hpp"
@@ -17,7 +26,37 @@ struct GridSearchResult {
   int expanded = 0;        // cells taken off the heap
 };
 
-// start and goal are cell indices of traversable cells.
+class GridSearch {
+ public:
+  // start and goal are cell indices of traversable cells of grid. The
+  // nodes are (re)allocated when the grid's size differs from the last one's.
+  GridSearchResult search(const InflatedGrid& grid, int start, int goal);
+
+ private:
+  struct Node {
+    double g;
+    double f;
+    int parent;
+    int slot;  // position in heap_, -1 when not open
+    std::uint32_t generation;
+    bool closed;
+  };
+
+  void beginSearch(std::size_t cells);
+  Node& node(int cell);  // the cell's node, reset when it is from an older search
+  bool before(int a, int b) const;
+  void pushOrDecrease(int cell);
+  int pop();
+  void siftUp(int slot);
+  void siftDown(int slot);
+  void place(int slot, int cell);
+
+  std::vector<Node> nodes_;
+  std::vector<int> heap_;
+  std::uint32_t generation_ = 0;
+};
+
+// One search with its own memory (tests, one-off plans).
 GridSearchResult searchGrid(const InflatedGrid& grid, int start, int goal);
 
 }  // namespace lookout::planner
