@@ -4,11 +4,15 @@
 //   PhysicsAndHumans: the Box2D world and the humans alone (no sensing or
 //     planning), the door scenario's map with its human walking a loop.
 //   DoorEpisode/<profile>: the whole door scenario with that planner (canonical run).
+//   HospitalEpisode/<profile>: one robot along the hospital section's
+//     corridor (bench/scenarios/hospital.yaml, the map in ../shared/maps),
+//     nobody else: the Stage peer's map and laser (bench/peers/).
 
 #include <benchmark/benchmark.h>
 
 
 #include "agents/crowd.hpp"
+#include "planner/global/global_planner.hpp"
 #include "scenarios/episode.hpp"
 #include "scenarios/scenario_loader.hpp"
 #include "sim/distance_field.hpp"
@@ -53,8 +57,19 @@ void PhysicsAndHumans(benchmark::State& state) {
 }
 BENCHMARK(PhysicsAndHumans)->Unit(benchmark::kMillisecond);
 
-void DoorEpisode(benchmark::State& state, const std::string& profile) {
-  const scenarios::Scenario scenario = scenarios::loadScenario(doorPath());
+// The global planner's faster settings (issue 15): the goal field, and a
+// replan only when the robot is 0.5 m off the path or 10 s after the last.
+void useFastGlobalPlanning(scenarios::Scenario& scenario) {
+  planner::GlobalPlannerConfig& global = scenario.planner.params.global;
+  global.search = planner::GlobalSearch::GoalField;
+  global.replan_stray_distance = 0.5;
+  global.replan_safety_period = 10.0;
+}
+
+void runEpisodes(benchmark::State& state, const std::string& path, const std::string& profile,
+                 bool fast_global = false) {
+  scenarios::Scenario scenario = scenarios::loadScenario(path);
+  if (fast_global) useFastGlobalPlanning(scenario);
   scenarios::EpisodeOptions options;
   options.planner = profile;
   options.canonical = true;  // the scenario as written, as when these figures were first taken
@@ -66,14 +81,37 @@ void DoorEpisode(benchmark::State& state, const std::string& profile) {
     const scenarios::Summary summary = episode.run();
     cpu += threadSeconds() - start;
     simulated += summary.sim_time_s;
-    if (!summary.reached_goal) state.SkipWithError("the door scenario did not reach its goal");
+    if (!summary.reached_goal) state.SkipWithError("the scenario did not reach its goal");
   }
   state.counters["rtf"] = simulated / cpu;
+}
+
+void DoorEpisode(benchmark::State& state, const std::string& profile) { runEpisodes(state, doorPath(), profile); }
+
+std::string hospitalPath() { return std::string(LOOKOUT_SOURCE_DIR) + "/bench/scenarios/hospital.yaml"; }
+
+void HospitalEpisode(benchmark::State& state, const std::string& profile) { runEpisodes(state, hospitalPath(), profile); }
+
+// The same with the goal field and replanning only off the path.
+void HospitalEpisodeFastGlobal(benchmark::State& state, const std::string& profile) {
+  runEpisodes(state, hospitalPath(), profile, true);
+}
+
+void DoorEpisodeFastGlobal(benchmark::State& state, const std::string& profile) {
+  runEpisodes(state, doorPath(), profile, true);
 }
 BENCHMARK_CAPTURE(DoorEpisode, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(DoorEpisode, smb, std::string("smb"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(DoorEpisode, cohan, std::string("cohan"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(DoorEpisode, cohan_invisible, std::string("cohan-invisible"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(HospitalEpisode, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(HospitalEpisode, cohan_invisible, std::string("cohan-invisible"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(HospitalEpisodeFastGlobal, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(HospitalEpisodeFastGlobal, cohan_invisible, std::string("cohan-invisible"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(DoorEpisodeFastGlobal, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(DoorEpisodeFastGlobal, cohan_invisible, std::string("cohan-invisible"))
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

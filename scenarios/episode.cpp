@@ -33,9 +33,8 @@ std::vector<double> humanRadii(const Scenario& scenario) {
   return radii;
 }
 
-// The part of the global path still ahead: from the point nearest the robot on.
-std::vector<sim::Vec2> pathAhead(const std::vector<sim::Vec2>& path, const sim::Vec2& robot) {
-  if (path.empty()) return {};
+// The index of the global path's point nearest the robot (0 for an empty path).
+size_t nearestPoint(const std::vector<sim::Vec2>& path, const sim::Vec2& robot) {
   size_t nearest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < path.size(); ++i) {
@@ -45,7 +44,13 @@ std::vector<sim::Vec2> pathAhead(const std::vector<sim::Vec2>& path, const sim::
       nearest = i;
     }
   }
-  return std::vector<sim::Vec2>(path.begin() + static_cast<long>(nearest), path.end());
+  return nearest;
+}
+
+// The part of the global path still ahead: from the point nearest the robot on.
+std::vector<sim::Vec2> pathAhead(const std::vector<sim::Vec2>& path, const sim::Vec2& robot) {
+  if (path.empty()) return {};
+  return std::vector<sim::Vec2>(path.begin() + static_cast<long>(nearestPoint(path, robot)), path.end());
 }
 
 }  // namespace
@@ -70,7 +75,8 @@ struct Episode::State {
 
   std::vector<sim::Vec2> global_path;
   std::vector<sim::Vec2> human_positions;  // reused at every physics step
-  double last_replan = -1e9;
+  double last_replan = -1e9;  // the last time a replan was due
+  double last_plan = -1e9;    // the last time the global planner ran
   int record_index = 0;
 
   State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map, sim::DistanceField static_field,
@@ -104,10 +110,20 @@ struct Episode::State {
     return circles;
   }
 
+  // At every replan_period; with replan_stray_distance > 0 only when the
+  // robot left the path or the safety period ran out. The path is planned on
+  // the static map, which no obstacle enters during an episode, and the
+  // goal is fixed, so straying is the one reason left.
   void replanIfDue(double time, const sim::Pose2& pose) {
     if (time - last_replan < scenario.planner.replan_period && !global_path.empty()) return;
-    const planner::GlobalPath path = global_planner.plan(pose.position(), scenario.robot.goal.position());
     last_replan = time;
+    const planner::GlobalPlannerConfig& rule = scenario.planner.params.global;
+    if (rule.replan_stray_distance > 0.0 && !global_path.empty() && time - last_plan < rule.replan_safety_period) {
+      const sim::Vec2 nearest = global_path[nearestPoint(global_path, pose.position())];
+      if ((nearest - pose.position()).norm() <= rule.replan_stray_distance) return;
+    }
+    const planner::GlobalPath path = global_planner.plan(pose.position(), scenario.robot.goal.position());
+    last_plan = time;
     if (path.found) global_path = path.points;
   }
 

@@ -90,10 +90,21 @@ std::vector<Vec2> turningPoints(const InflatedGrid& grid, const std::vector<int>
 
 }  // namespace
 
+const sim::NameTable<GlobalSearch>& globalSearchNames() {
+  static const sim::NameTable<GlobalSearch> table = {{GlobalSearch::AStar, "astar"},
+                                                     {GlobalSearch::GoalField, "goal_field"}};
+  return table;
+}
+
 const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
   using C = GlobalPlannerConfig;
   static const sim::FieldListOf<C> list = [] {
     sim::FieldListOf<C> l("The global path: A* on the grid inflated by the robot's radius, with a wall cost.");
+    l.choice("search", &C::search, globalSearchNames())
+        .means("astar: A* from the robot at every plan; goal_field: one Dijkstra from the goal, then every "
+               "plan follows it down (least cost either way, ties may differ; on hospital_section "
+               "an episode's 58 replans cost 1.4 ms each against A*'s 4.1 ms)")
+        .from(sim::FieldSource::Measured, "bench/planner_global_bench.cpp");
     l.number("cost_distance", &C::cost_distance, sim::nonNegative()).unitIs("m")
         .means("beyond this clearance a step costs no extra");
     l.number("cost_weight", &C::cost_weight, sim::nonNegative())
@@ -103,6 +114,12 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
     l.boolean("shortcut", &C::shortcut).means("shorten the A* path by line of sight");
     l.number("resample_step", &C::resample_step, sim::between(0.0, 10.0)).unitIs("m")
         .means("the largest spacing of the output points; 0: no resampling");
+    l.number("replan_stray_distance", &C::replan_stray_distance, sim::nonNegative()).unitIs("m")
+        .means("0: replan at every planner.replan_period (the map the path is planned on does not change "
+               "in an episode); > 0: at those times replan only when the robot is farther than this from "
+               "the path ahead, or replan_safety_period has passed since the last plan");
+    l.number("replan_safety_period", &C::replan_safety_period, sim::positive()).unitIs("s")
+        .means("with replan_stray_distance > 0: the longest time between two plans");
     return l;
   }();
   return list;
@@ -140,8 +157,19 @@ GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
   path.goal =
       path.goal_snapped ? grid_.grid().cellCenter(goal_cell % width, goal_cell / width) : goal;
 
-  // A* on the cells.
-  const GridSearchResult search = search_.search(grid_, start_cell, goal_cell);
+  // A* on the cells, or down the goal field (searched when the goal moved).
+  GridSearchResult search;
+  if (config_.search == GlobalSearch::AStar) {
+    search = search_.search(grid_, start_cell, goal_cell);
+  } else {
+    if (goal_cell != field_goal_cell_) {
+      search.expanded = search_.searchAll(grid_, goal_cell);
+      field_goal_cell_ = goal_cell;
+    }
+    const int expanded = search.expanded;
+    search = search_.pathTo(start_cell);
+    search.expanded = expanded;
+  }
   path.expanded_cells = search.expanded;
   if (!search.found) {
     path.reason = describe("the goal", path.goal) + " cannot be reached from " +

@@ -11,6 +11,12 @@
 // passes between to be traversable (no cut corners). Heuristic: the octile
 // distance, admissible since every factor is >= 1.
 //
+// Search: A* from the start at every plan (the default), or the goal field:
+// one Dijkstra from the goal over every reachable cell when the goal cell
+// changes, then each plan follows the field down from the start (no search).
+// Both give a path of the least cost; where several paths tie they may pick
+// different ones, so the goal field changes logs.
+//
 // "No path" is an expected outcome, not an error: found = false and a reason.
 
 #include <string>
@@ -24,12 +30,18 @@
 
 namespace lookout::planner {
 
+enum class GlobalSearch { AStar, GoalField };
+
 struct GlobalPlannerConfig {
+  GlobalSearch search = GlobalSearch::AStar;
   double cost_distance = 1.0;  // m: beyond this clearance no extra cost
   double cost_weight = 2.0;    // extra step-cost factor at zero clearance
   double snap_radius = 0.5;  // m: a start or goal inside the inflated walls moves this far at most
   bool shortcut = true;      // shorten the A* path by line of sight
   double resample_step = 0.1;  // m, the largest spacing of the output points (<= 0: no resampling)
+  // When the episode replans (read by scenarios::Episode at every planner.replan_period):
+  double replan_stray_distance = 0.0;  // m: > 0: replan only when the robot is this far from the path
+  double replan_safety_period = 10.0;  // s: with the above, replan at least this often anyway
 };
 
 // The `planner.global` keys.
@@ -50,7 +62,7 @@ struct GlobalPath {
   Vec2 goal = Vec2::Zero();   // the goal as planned to (moved when snapped)
   bool start_snapped = false;
   bool goal_snapped = false;
-  int expanded_cells = 0;  // A* work, for benchmarks
+  int expanded_cells = 0;  // search work, for benchmarks (goal field: 0 when the field was reused)
 };
 
 class GlobalPlanner {
@@ -74,7 +86,8 @@ class GlobalPlanner {
   GlobalPlannerConfig config_;
   sim::RobotDescription robot_;
   InflatedGrid grid_;
-  mutable GridSearch search_;  // the A* nodes, kept between plans
+  mutable GridSearch search_;  // the A* nodes, kept between plans, or the goal field
+  mutable int field_goal_cell_ = -1;  // the goal field's source; -1 before the first
 };
 
 }  // namespace lookout::planner

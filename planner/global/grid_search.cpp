@@ -121,8 +121,10 @@ GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goa
   const int goal_x = goal % width;
   const int goal_y = goal / width;
 
-  // Octile distance to the goal, in metres: the cost of the best obstacle-free path.
+  // Octile distance to the goal, in metres: the cost of the best obstacle-free
+  // path. Without a goal (searchAll) zero: Dijkstra.
   auto heuristic = [&](int cx, int cy) {
+    if (goal < 0) return 0.0;
     const int dx = std::abs(cx - goal_x);
     const int dy = std::abs(cy - goal_y);
     return resolution * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
@@ -165,14 +167,25 @@ GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goa
     }
   }
 
-  const Node& end = node(goal);
-  if (!end.closed) return result;
+  if (goal < 0) return result;
+  GridSearchResult path = pathTo(goal);
+  if (!path.found) return result;
+  std::reverse(path.cells.begin(), path.cells.end());
+  path.expanded = result.expanded;
+  return path;
+}
+
+int GridSearch::searchAll(const InflatedGrid& grid, int source) {
+  return search(grid, source, -1).expanded;
+}
+
+GridSearchResult GridSearch::pathTo(int cell) const {
+  GridSearchResult result;
+  const Node& n = nodes_[static_cast<std::size_t>(cell)];
+  if (n.generation != generation_ || !n.closed) return result;
   result.found = true;
-  result.cost = end.g;
-  for (int cell = goal; cell != -1; cell = nodes_[static_cast<std::size_t>(cell)].parent) {
-    result.cells.push_back(cell);
-  }
-  std::reverse(result.cells.begin(), result.cells.end());
+  result.cost = n.g;
+  for (int c = cell; c != -1; c = nodes_[static_cast<std::size_t>(c)].parent) result.cells.push_back(c);
   return result;
 }
 

@@ -32,6 +32,14 @@ class GridSearch {
   // nodes are (re)allocated when the grid's size differs from the last one's.
   GridSearchResult search(const InflatedGrid& grid, int start, int goal);
 
+  // The distance-to-source field: Dijkstra from source over every cell it
+  // reaches (the step cost is symmetric, so from the goal it is the cost to
+  // go). Returns the cells expanded. Until the next search, pathTo reads it.
+  int searchAll(const InflatedGrid& grid, int source);
+  // From cell down the field to the source of the last searchAll: the cell
+  // path cell..source and its cost; found = false when cell was not reached.
+  GridSearchResult pathTo(int cell) const;
+
  private:
   struct Node {
     double g;

@@ -124,6 +124,39 @@ TEST(GlobalPlannerTest, WallWithOneGapForcesTheHandComputedDetour) {
   EXPECT_GE(minClearanceAlong(unshortened.points, field), 0.1);
 }
 
+TEST(GlobalPlannerTest, TheGoalFieldGivesTheLeastCostPathsAndSearchesOncePerGoal) {
+  // The wall with one gap of the test above: from (20, 5) to (20, 25) the
+  // least cost is (16 sqrt2 + 12) * 0.1 m. From a second start, cell (3, 3):
+  // (3, 3) -> (8, 8) 5 diagonals, (8, 8) -> (8, 17) 9 straights, (8, 17) ->
+  // (20, 25) 8 diagonals and 4 straights: (13 sqrt2 + 13) * 0.1 m. The
+  // field is searched at the first plan only (all 28 x 28 - inflated cells),
+  // and a new goal searches again.
+  sim::OccupancyGrid grid = freeGrid(30, 30, 0.1);
+  occupy(grid, 0, 15, 4, 15);
+  occupy(grid, 10, 15, 29, 15);
+  const sim::DistanceField field(grid);
+  GlobalPlannerConfig config = lengthOnly();
+  config.search = GlobalSearch::GoalField;
+  const GlobalPlanner planner(field, config, small());
+  const Vec2 goal(2.05, 2.55);
+  const GlobalPath first = planner.plan({2.05, 0.55}, goal);
+  const GlobalPath second = planner.plan({0.35, 0.35}, goal);
+  const GlobalPath moved = planner.plan({0.35, 0.35}, {2.05, 2.45});
+
+  ASSERT_TRUE(first.found) << first.reason;
+  ASSERT_TRUE(second.found) << second.reason;
+  EXPECT_NEAR(first.raw_cost, (16 * kSqrt2 + 12) * 0.1, 1e-9);
+  EXPECT_NEAR(second.raw_cost, (13 * kSqrt2 + 13) * 0.1, 1e-9);
+  EXPECT_GT(first.expanded_cells, 500);  // every reachable cell: 28 x 28 less the wall's 3 rows
+  EXPECT_EQ(second.expanded_cells, 0);
+  EXPECT_GT(moved.expanded_cells, 500);
+  EXPECT_GE(minClearanceAlong(second.points, field), 0.1);
+  EXPECT_NEAR((second.points.back() - goal).norm(), 0.0, 1e-12);
+  // A* agrees on the cost.
+  const GlobalPath astar = GlobalPlanner(field, lengthOnly(), small()).plan({0.35, 0.35}, goal);
+  EXPECT_NEAR(astar.raw_cost, second.raw_cost, 1e-9);
+}
+
 TEST(GlobalPlannerTest, DiagonalStepsDoNotCutBlockedCorners) {
   // 14 x 14 cells of 0.1 m, radius 0.1. Obstacle cells on the anti-diagonal
   // cx + cy = 13 every third cell: (1, 12), (4, 9), (7, 6), (10, 3), (13, 0).
