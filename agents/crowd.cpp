@@ -2,9 +2,21 @@
 // afterPhysics (one snapshot), so the forces do not depend on the order in
 // which humans are visited; the world is then touched in config order, which
 // keeps Box2D's replay deterministic.
+//
+// The pair force is summed over every other human, or, for a human with a
+// cut-off (human_cutoff > 0), over those within it, found through a uniform
+// grid and summed in index order as well. The cut-off radius: the push is
+// A exp((r_i + r_j - b) / B), and b, the ellipse's semi-minor axis, is
+// smallest when the two close head-on: b = sqrt(|d| (|d| - |y|)) with
+// |y| = closing speed * step_time, at most 2 * 1.3 * 1.3 m/s * 1 s = 3.4 m
+// (max_speed_factor times the paper's walking speed). At |d| = 5 m that is
+// b = sqrt(5 * 1.6) = 2.83 m, so with A = 2.1, B = 0.3, r_i + r_j = 0.6 a
+// dropped push is at most 2.1 exp(-2.23 / 0.3) = 1.2e-3 m/s^2 (at walking
+// pace, y = 0, b = |d|: 2.1 exp(-4.4 / 0.3) = 9e-7).
 
 #include "agents/crowd.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -71,6 +83,15 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     advanceRoute(human, dt, state);
   }
 
+  // The neighbour grid, when someone has a cut-off (cells of the largest).
+  double cutoff = 0.0;
+  for (const HumanConfig& human : configs_) cutoff = std::max(cutoff, human.social.human_cutoff);
+  if (cutoff > 0.0) {
+    positions_.clear();
+    for (const HumanState& state : states_) positions_.push_back(state.position);
+    neighbours_.build(positions_, cutoff);
+  }
+
   // Social force, then the velocity for this step.
   const Disc robot_disc{robot_position, robot.radius, robot.velocity};
   for (int i = 0; i < size(); ++i) {
@@ -86,15 +107,21 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     const Disc self{state.position, human.radius, state.velocity};
     const Vec2 heading = headingOf(state);
     f.driving = drivingForce(desiredVelocity(human, state), state.velocity, p.relaxation_time);
-    for (int j = 0; j < size(); ++j) {
-      if (j == i) continue;
+    auto pushedBy = [&](int j) {
+      if (j == i) return;
       const Disc other{states_[j].position, configs_[j].radius, states_[j].velocity};
       f.humans += discRepulsion(self, heading, other, p.human_strength, p.human_range, p);
+    };
+    if (p.human_cutoff > 0.0) {
+      neighbours_.within(state.position, p.human_cutoff, nearby_);
+      for (const int j : nearby_) pushedBy(j);
+    } else {
+      for (int j = 0; j < size(); ++j) pushedBy(j);
     }
     if (state.sees_robot) {
       f.robot = discRepulsion(self, heading, robot_disc, p.robot_strength, p.robot_range, p);
     }
-    f.walls = wallRepulsion(field_, state.position, human.radius, p.wall_strength, p.wall_range);
+    f.walls = wallRepulsion(field_, state.position, human.radius, p.wall_strength, p.wall_range, p.wall_cutoff);
     Vec2 velocity = state.velocity + f.total() * dt;
     if (!velocity.allFinite()) velocity = Vec2::Zero();  // never hand Box2D a NaN
     velocity = capSpeed(velocity, p.max_speed_factor * human.preferred_speed);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "agents/human.hpp"
+#include "agents/neighbour_grid.hpp"
 #include "agents/social_force.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/robot_description.hpp"
@@ -45,6 +46,9 @@ class Crowd {
   std::vector<HumanState> states_;
   std::vector<sim::BodyId> bodies_;
   std::vector<ForceTerms> forces_;
+  std::vector<Vec2> positions_;    // the snapshot's positions, for the grid
+  NeighbourGrid neighbours_;       // of positions_, when a human has a cut-off
+  std::vector<int> nearby_;        // one query's answer, reused
   sim::World& world_;
   const sim::DistanceField& field_;
   Vec2 last_robot_position_ = Vec2::Zero();

@@ -44,6 +44,16 @@ const sim::FieldListOf<SocialForceParams>& socialForceFields() {
     l.number("anisotropy", &P::anisotropy, sim::between(0.0, 1.0))
         .means("lambda: the weight of forces from behind (1: as from ahead)")
         .from(FieldSource::Literature, kSocialForceSources);
+    l.number("human_cutoff", &P::human_cutoff, nonNegative()).unitIs("m")
+        .means("0: every other human pushes; > 0: only those within this centre distance, found through a "
+               "grid (O(N)). 5 m bounds a dropped push by 2e-3 m/s^2 at closing speeds up to 3.4 m/s "
+               "(agents/crowd.cpp)")
+        .from(FieldSource::Lookout);
+    l.number("wall_cutoff", &P::wall_cutoff, nonNegative()).unitIs("m")
+        .means("0: the walls always push; > 0: not when the clearance is beyond this, told in constant "
+               "time (the exact search costs more the farther the walls). 1.5 m drops at most "
+               "25 exp(-1.2 / 0.08) = 8e-6 m/s^2 with the default wall_strength and wall_range")
+        .from(FieldSource::Lookout);
     l.number("step_time", &P::step_time, nonNegative()).unitIs("s")
         .means("Delta t of Helbing and Molnar's elliptical potential, here on the relative velocity; 0: circular")
         .from(FieldSource::Literature, "Johansson et al. (2007)");

@@ -58,12 +58,28 @@ Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, dou
 }
 
 Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double radius,
-                   double strength, double range) {
+                   double strength, double range, double cutoff) {
+  // One nearest-square look-up for both the clearance and the direction
+  // (DistanceField::clearance and awayFromObstacle would each make it): the
+  // same values as those two calls.
   if (!field.grid().contains(position)) return Vec2::Zero();
-  const double clearance = field.clearance(position);
-  if (!std::isfinite(clearance)) return Vec2::Zero();
-  const Vec2 away = field.awayFromObstacle(position);
-  return strength * boundedExp((radius - clearance) / range) * away;
+  const sim::CellIndex cell = field.grid().cellOf(position);
+  if (!field.grid().inBounds(cell.x(), cell.y()) || field.grid().at(cell.x(), cell.y()) != sim::Cell::Free) {
+    return Vec2::Zero();  // clearance 0 and no direction: no push
+  }
+  // The exact clearance is at least the centre-to-centre distance to the
+  // nearest obstacle cell less a cell's diagonal (half of it from the point
+  // to its cell's centre, half from the obstacle's centre to its square).
+  if (cutoff > 0.0 &&
+      field.cellDistance(cell.x(), cell.y()) - std::sqrt(2.0) * field.grid().resolution() > cutoff) {
+    return Vec2::Zero();
+  }
+  const sim::DistanceField::SquareHit hit = field.nearestSquare(position);
+  if (!hit.found || !(hit.distance > 0.0)) return Vec2::Zero();  // no walls, or away undefined
+  const Vec2 offset = position - hit.closest;
+  const double norm = offset.norm();
+  if (!(norm > 0.0)) return Vec2::Zero();
+  return strength * boundedExp((radius - hit.distance) / range) * Vec2(offset / norm);
 }
 
 }  // namespace lookout::agents

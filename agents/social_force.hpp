@@ -49,8 +49,11 @@ Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, dou
 
 // Repulsion of the walls: A exp((r - c) / B) along awayFromObstacle, with c
 // the clearance of the human's centre. Zero where the field has no obstacle
-// or outside its grid (no walls there).
+// or outside its grid (no walls there). With cutoff > 0 also zero where the
+// walls are surely farther than cutoff, told by the field's stored nearest
+// obstacle cell in constant time before the exact (slower the farther the
+// walls) nearest-square search.
 Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double radius,
-                   double strength, double range);
+                   double strength, double range, double cutoff = 0.0);
 
 }  // namespace lookout::agents

@@ -1,0 +1,34 @@
+#pragma once
+// A uniform grid of points for neighbour queries: every point within a radius
+// of a query point, in increasing index order, so that a sum over them adds in
+// the same order as a loop over all points would (results do not depend on
+// the cell size). Rebuilt from scratch for each snapshot; O(N) to build and
+// O(neighbours) per query at a fixed density.
+
+#include <vector>
+
+#include "sim/geometry.hpp"
+
+namespace lookout::agents {
+
+using sim::Vec2;
+
+class NeighbourGrid {
+ public:
+  // cell_size > 0, in m: the radius of the queries to come is best near it.
+  void build(const std::vector<Vec2>& points, double cell_size);
+
+  // Indices of the points within radius of p (distance <= radius), sorted.
+  void within(const Vec2& p, double radius, std::vector<int>& out) const;
+
+ private:
+  const std::vector<Vec2>* points_ = nullptr;
+  double cell_size_ = 1.0;
+  Vec2 origin_ = Vec2::Zero();
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<int> cell_start_;  // per cell: first slot in order_ (size cells + 1)
+  std::vector<int> order_;       // point indices grouped by cell, increasing within a cell
+};
+
+}  // namespace lookout::agents
