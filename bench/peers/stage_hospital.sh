@@ -10,6 +10,7 @@
 # then runs it headless (`stage -g`) with one Pioneer, a laser like Lookout's
 # map scan (270 deg, 1081 rays, 7 m) and Stage's own `wander` controller for
 # SIM_SECONDS simulated seconds (default 600) as fast as it can, and
+# (the Pioneer keeps its 16 sonars; wander drives on the laser, ranger:1).
 # Lookout's HospitalEpisode benchmarks (build/bench/scenarios_episode_bench)
 # right after, on the same core. Prints each one's real-time factor:
 # simulated seconds per CPU second.
@@ -43,7 +44,7 @@ quit_time $sim_seconds
 paused 0
 resolution 0.0375
 speedup -1
-threads 0
+threads 1
 define lookoutlaser ranger ( sensor ( range [ 0.0 7.0 ] fov 270.0 samples 1081 ) color "blue" size [ 0.1 0.1 0.1 ] )
 floorplan ( name "hospital" size [ 40.725 16.6125 0.8 ] pose [ 20.3625 8.30625 0 0 ] bitmap "hospital_section.png" )
 pioneer2dx ( name "r0" pose [ 1.5 11.0 0 0 ] lookoutlaser ( pose [ 0 0 0 0 ] ) ctrl "wander" localization "gps" )
