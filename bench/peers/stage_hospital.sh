@@ -9,10 +9,10 @@
 # GL headers). Builds Stage into $STAGE_BUILD (default /tmp/lookout-stage),
 # then runs it headless (`stage -g`) with one Pioneer, a laser like Lookout's
 # map scan (270 deg, 1081 rays, 7 m) and Stage's own `wander` controller for
-# SIM_SECONDS simulated seconds (default 600) as fast as it can, and
-# (the Pioneer keeps its 16 sonars; wander drives on the laser, ranger:1).
-# Lookout's HospitalEpisode benchmarks (build/bench/scenarios_episode_bench)
-# right after, on the same core. Prints each one's real-time factor:
+# SIM_SECONDS simulated seconds (default 600) as fast as it can (the Pioneer
+# keeps its 16 sonars; wander drives on the laser, ranger:1), and Lookout's
+# HospitalEpisode benchmarks (build/bench/scenarios_episode_bench) right
+# after, on the same core. Prints each one's real-time factor:
 # simulated seconds per CPU second.
 set -euo pipefail
 
