@@ -15,39 +15,39 @@ constexpr const char* kSocialForceSources =
 
 const sim::FieldListOf<SocialForceParams>& socialForceFields() {
   using sim::FieldSource;
-  using sim::nonNegative;
-  using sim::positive;
+  using sim::aboveUpTo;
+  using sim::between;
   using P = SocialForceParams;
   static const sim::FieldListOf<P> list = [] {
     sim::FieldListOf<P> l("Helbing and Molnar's social force model: a driving term towards the desired velocity, "
                           "the repulsion A exp((r_self + r_other - b) / B) of other humans and of the robot once "
                           "seen, and the repulsion of the walls.");
-    l.number("relaxation_time", &P::relaxation_time, positive()).unitIs("s")
+    l.number("relaxation_time", &P::relaxation_time, aboveUpTo(0.0, 10.0)).unitIs("s")
         .means("tau: the velocity relaxes towards the desired one in about this")
         .from(FieldSource::Literature, kSocialForceSources);
-    l.number("human_strength", &P::human_strength, nonNegative()).unitIs("m/s^2")
+    l.number("human_strength", &P::human_strength, between(0.0, 100.0)).unitIs("m/s^2")
         .means("A for other humans").from(FieldSource::Literature, kSocialForceSources);
-    l.number("human_range", &P::human_range, positive()).unitIs("m")
+    l.number("human_range", &P::human_range, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("B for other humans").from(FieldSource::Literature, kSocialForceSources);
-    l.number("robot_strength", &P::robot_strength, nonNegative()).unitIs("m/s^2")
+    l.number("robot_strength", &P::robot_strength, between(0.0, 100.0)).unitIs("m/s^2")
         .means("A for the robot, only once the human sees it")
         .from(FieldSource::Lookout, "the form of Helbing and Molnar (1995); no source names a value for a robot");
-    l.number("robot_range", &P::robot_range, positive()).unitIs("m")
+    l.number("robot_range", &P::robot_range, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("B for the robot")
         .from(FieldSource::Lookout, "the form of Helbing and Molnar (1995); no source names a value for a robot");
-    l.number("wall_strength", &P::wall_strength, nonNegative()).unitIs("m/s^2")
+    l.number("wall_strength", &P::wall_strength, between(0.0, 100.0)).unitIs("m/s^2")
         .means("A for walls, along the distance field's way out")
         .from(FieldSource::Literature, "Helbing et al. (2000): 2000 N / 80 kg");
-    l.number("wall_range", &P::wall_range, positive()).unitIs("m")
+    l.number("wall_range", &P::wall_range, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("B for walls: short, so that two humans still pass each other in a 2 m corridor")
         .from(FieldSource::Literature, "Helbing et al. (2000)");
     l.number("anisotropy", &P::anisotropy, sim::between(0.0, 1.0))
         .means("lambda: the weight of forces from behind (1: as from ahead)")
         .from(FieldSource::Literature, kSocialForceSources);
-    l.number("step_time", &P::step_time, nonNegative()).unitIs("s")
+    l.number("step_time", &P::step_time, between(0.0, 10.0)).unitIs("s")
         .means("Delta t of Helbing and Molnar's elliptical potential, here on the relative velocity; 0: circular")
         .from(FieldSource::Literature, "Johansson et al. (2007)");
-    l.number("evasion", &P::evasion, nonNegative())
+    l.number("evasion", &P::evasion, between(0.0, 10.0))
         .means("sideways share of a disc's repulsion, to pass it on the right: breaks the head-on standstill of "
                "the pure model")
         .from(FieldSource::Lookout, "not in Helbing and Molnar (1995)");
@@ -67,7 +67,7 @@ const sim::FieldListOf<HumanConfig>& humanReactionFields() {
                           "the social force that moves it.");
     l.angle("field_of_view_deg", &H::field_of_view, sim::aboveUpTo(0.0, 360.0)).unitIs("deg")
         .means("full angle, centred on the human's heading: the robot is seen inside it (with a line of sight)");
-    l.number("sight_range", &H::sight_range, sim::positive()).unitIs("m")
+    l.number("sight_range", &H::sight_range, sim::aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("the robot is seen only this close, centre to centre");
     l.fieldsOf(&H::social, socialForceFields());
     return l;

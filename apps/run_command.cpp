@@ -13,6 +13,7 @@
 
 #include "apps/new_folders.hpp"
 #include "apps/run_rendering.hpp"
+#include "apps/stop_signals.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
@@ -97,6 +98,10 @@ int runScenario(const RunOptions& options) {
   auto progress = std::make_shared<Progress>(!options.quiet);
   episode_options.progress = [progress](double t, double limit) { (*progress)(t, limit); };
 
+  // Ctrl-C and SIGTERM end the run at its next control step; what it wrote
+  // is removed as for any failure (below) and the exit code is 130 or 143.
+  StopSignals signals;
+  episode_options.cancel = StopSignals::flag();
   scenarios::Episode episode(scenario, episode_options);
 
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs") / scenario.name
@@ -117,7 +122,14 @@ int runScenario(const RunOptions& options) {
   episode.addObserver(&log);
   RunRendering rendering(options.video, options.frames);
   rendering.attach(episode);
-  const scenarios::Summary summary = episode.run();
+  scenarios::Summary summary;
+  try {
+    summary = episode.run();
+  } catch (const scenarios::Cancelled&) {
+    progress.reset();
+    std::fprintf(stderr, "interrupted: the run was stopped before its end; what it had written is removed\n");
+    return StopSignals::exitCode();
+  }
   progress.reset();
   scenarios::writeSummaryJson(summary, (out / "summary.json").string());
   rendering.writePlots(out.string());

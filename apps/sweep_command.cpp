@@ -1,15 +1,13 @@
 #include "apps/sweep_command.hpp"
 
-#include <signal.h>
-#include <time.h>
-
-#include <atomic>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "apps/stop_signals.hpp"
 #include "apps/sweep_progress.hpp"
 #include "experiments/run_results.hpp"
 #include "experiments/sweep_outputs.hpp"
@@ -45,53 +43,6 @@ struct MergeArgs {
   bool quiet = false;
 };
 
-// Ctrl-C and SIGTERM ask the runs to stop; the handler only stores a flag.
-// A second signal more than a second after the first ends the process at
-// once. Sooner, it is the same request delivered twice: `timeout` and a
-// cluster's job killer signal both the process and its process group.
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-std::atomic<long long> g_first_signal_ms{0};
-static_assert(std::atomic<long long>::is_always_lock_free, "a signal handler may store only a lock-free atomic");
-
-long long monotonicMilliseconds() {
-  struct timespec now {};
-  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
-  return static_cast<long long>(now.tv_sec) * 1000 + now.tv_nsec / 1000000;
-}
-
-extern "C" void onStopSignal(int signal) {
-  const long long now = monotonicMilliseconds();
-  if (g_stop.load() && now - g_first_signal_ms.load() > 1000) {
-    ::signal(signal, SIG_DFL);  // both async-signal-safe
-    ::raise(signal);
-    return;
-  }
-  if (!g_stop.load()) g_first_signal_ms.store(now);
-  g_signal.store(signal);
-  g_stop.store(true);
-}
-
-class StopSignals {
- public:
-  StopSignals() {
-    struct sigaction action {};
-    action.sa_handler = onStopSignal;
-    action.sa_flags = SA_RESTART;  // no EINTR in the workers' writes
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
-
 experiments::SweepSpec specOf(const SweepArgs& args) {
   experiments::SweepSpec spec;
   if (!args.spec_file.empty()) {
@@ -125,21 +76,22 @@ int runSweepCommand(const SweepArgs& args) {
   options.videos = args.videos;
   const experiments::LoadedSweep sweep = experiments::loadSweep(spec);
 
-  g_stop = false;
-  options.cancel = &g_stop;
+  options.cancel = StopSignals::flag();
   SweepProgressLine line(!args.quiet);
   options.progress = [&line](const experiments::SweepProgress& p) { line.update(p); };
   experiments::SweepOutcome outcome;
+  int stop_code = 0;
   {
     StopSignals signals;
     outcome = experiments::runSweep(sweep, args.out, options);
+    stop_code = StopSignals::exitCode();
   }
   line.finish();
   if (outcome.cancelled) {
     const int done = outcome.progress.skipped + outcome.progress.done;
     std::fprintf(stderr, "interrupted: %d of %d runs are complete in %s; run the same command again to go on\n", done,
                  outcome.progress.total, args.out.c_str());
-    return 128 + (g_signal.load() != 0 ? g_signal.load() : SIGINT);
+    return stop_code;
   }
   const auto results = experiments::readResults(sweep.plan, args.out);
   std::vector<experiments::RunResult> mine;

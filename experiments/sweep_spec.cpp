@@ -9,6 +9,7 @@
 #include "planner/profiles.hpp"
 #include "scenarios/yaml_fields.hpp"
 #include "sim/input_error.hpp"
+#include "sim/yaml_problem.hpp"
 
 namespace lookout::experiments {
 
@@ -99,7 +100,7 @@ SweepSpec readSweepFile(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw sim::InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
+    throw sim::InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + sim::yamlProblem(e));
   }
   scenarios::FieldReader f(root, path, "");
   SweepSpec spec;
@@ -144,9 +145,10 @@ SweepSpec readSweepFile(const std::string& path) {
   if (f.has("grid")) {
     const YAML::Node grid = f.node("grid");
     if (!grid.IsMap()) f.failAt(grid, "grid", "expected a mapping of dotted keys to lists of values");
+    scenarios::checkKeys(grid, path, "grid");
     for (auto it = grid.begin(); it != grid.end(); ++it) {
       GridAxis axis;
-      axis.key = it->first.Scalar();
+      axis.key = scenarios::keyName(it->first, path, "grid");
       axis.file = path;
       axis.line = scenarios::lineOf(it->first);
       const YAML::Node values = it->second;

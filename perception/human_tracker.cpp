@@ -42,17 +42,20 @@ const sim::FieldListOf<TrackerConfig>& trackerFields() {
     l.integer("min_beams", &C::min_beams, sim::between(1, 100000))
         .means("full-scan rays that must hit a human (whose centre is inside the field of view and range) for it "
                "to be visible");
-    l.number("forget_time", &C::forget_time, sim::nonNegative()).unitIs("s")
+    l.number("forget_time", &C::forget_time, sim::between(0.0, 600.0)).unitIs("s")
         .means("a track unseen for longer is dropped; until then it is reported with its last estimate; 0: only "
                "the humans in sight");
-    l.number("position_noise_stddev", &C::position_noise_stddev, sim::nonNegative()).unitIs("m")
+    l.number("position_noise_stddev", &C::position_noise_stddev, sim::between(0.0, 10.0)).unitIs("m")
         .means("Gaussian noise on each observed coordinate");
     l.number("velocity_smoothing", &C::velocity_smoothing, sim::aboveUpTo(0.0, 1.0))
         .means("weight of the newest finite difference in the velocity estimate (1: no smoothing)");
-    l.number("prediction_horizon", &C::prediction_horizon, sim::nonNegative()).unitIs("s")
+    l.number("prediction_horizon", &C::prediction_horizon, sim::between(0.0, 60.0)).unitIs("s")
         .means("length of each track's constant-velocity prediction for the planner; 0: the current pose only");
-    l.number("prediction_dt", &C::prediction_dt, sim::positive()).unitIs("s")
+    l.number("prediction_dt", &C::prediction_dt, sim::between(0.001, 10.0)).unitIs("s")
         .means("time between the predicted poses");
+    // Each track's prediction is this many poses, every control cycle.
+    l.relation("prediction_horizon", "must be at most 1000 prediction_dt steps",
+               [](const C& c) { return c.prediction_horizon / c.prediction_dt <= 1000.0; });
     l.number("unseen_uncertainty_rate", &C::unseen_uncertainty_rate, sim::between(0.0, 10.0)).unitIs("m/s")
         .means("how fast the uncertainty of a track grows while it is unseen (the planner keeps that much more "
                "room around the predicted person): a person out of view may turn or change pace")

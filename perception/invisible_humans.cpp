@@ -31,10 +31,10 @@ const sim::FieldListOf<InvisibleHumanConfig>& invisibleHumanFields() {
     l.angle("front_half_angle_deg", &C::front_half_angle, sim::aboveUpTo(0.0, 180.0)).unitIs("deg")
         .means("both rays of a corner pair must have |angle| (robot frame) below this")
         .from(FieldSource::Paper, "\"in front of the robot\", the front half (DESIGN.md); reference code 1.3 rad");
-    l.number("detection_radius", &C::detection_radius, sim::positive()).unitIs("m")
+    l.number("detection_radius", &C::detection_radius, sim::aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("the corner (the nearer end point of a pair) must be this close")
         .from(FieldSource::Paper, "5 m, as the reference code");
-    l.number("gap_threshold", &C::gap_threshold, sim::positive()).unitIs("m")
+    l.number("gap_threshold", &C::gap_threshold, sim::aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("consecutive end points of the map scan farther apart than this form a pair (V1 the nearer, V2 "
                "the farther)")
         .from(FieldSource::Paper, "0.5 m, taken as the Euclidean distance (DESIGN.md)");
@@ -42,15 +42,15 @@ const sim::FieldListOf<InvisibleHumanConfig>& invisibleHumanFields() {
         .means("the reference code's gap test instead: |dx| >= gap or |dy| >= gap (end points in the sensor "
                "frame), and more than 0.15 m apart")
         .from(FieldSource::Paper, "off: the paper's Euclidean distance; on: the reference code's test");
-    l.number("alpha", &C::alpha, sim::positive()).unitIs("m")
+    l.number("alpha", &C::alpha, sim::between(0.001, 10.0)).unitIs("m")
         .means("alpha, the step of P along V1V2")
         .from(FieldSource::Paper, "0.2 m (section IV), as the reference code");
-    l.number("human_radius", &C::human_radius, sim::positive()).unitIs("m")
+    l.number("human_radius", &C::human_radius, sim::aboveUpTo(0.0, 2.0)).unitIs("m")
         .means("h_rad, the hidden human's radius").from(FieldSource::Paper, "0.3 m, as the reference code");
-    l.number("epsilon", &C::epsilon, sim::nonNegative()).unitIs("m")
+    l.number("epsilon", &C::epsilon, sim::between(0.0, 2.0)).unitIs("m")
         .means("eps, the offset on the radius: H sits d = h_rad + eps from V1V2, on the hidden side")
         .from(FieldSource::Paper, "h_rad / 2; reference code 0 (d = h_rad)");
-    l.number("walk_start", &C::walk_start, sim::nonNegative()).unitIs("m")
+    l.number("walk_start", &C::walk_start, sim::between(0.0, 100.0)).unitIs("m")
         .means("where P starts, measured from V1 towards V2")
         .from(FieldSource::Paper, "at V1 (0); reference code h_rad");
     return l;

@@ -26,13 +26,13 @@ const sim::FieldListOf<LidarConfig>& lidarFields() {
     l.angle("fov_deg", &C::fov, sim::aboveUpTo(0.0, 360.0)).unitIs("deg")
         .means("full angle, centred on the sensor's heading")
         .from(FieldSource::ReferenceCode, "the custom laser's 270 deg; the full scan the same");
-    l.number("range_max", &C::range_max, sim::positive()).unitIs("m")
+    l.number("range_max", &C::range_max, sim::aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("a ray that hits nothing reads this")
         .from(FieldSource::Lookout, "the full scan's 10 m; the map scan's 7 m is the reference code's");
     l.pose("mount", &C::mount, true).unitIs("m, m, rad")
         .means("the sensor's pose in the robot frame")
         .from(FieldSource::Lookout, "on the base");
-    l.number("range_noise_stddev", &C::range_noise_stddev, sim::nonNegative()).unitIs("m")
+    l.number("range_noise_stddev", &C::range_noise_stddev, sim::between(0.0, 10.0)).unitIs("m")
         .means("Gaussian noise on every hit of the full scan (the map scan has none); noisy ranges are clamped "
                "to [0, range_max]")
         .from(FieldSource::Lookout, "the full scan's 0.01; the map scan's 0");

@@ -19,19 +19,19 @@ const sim::FieldListOf<PassageConfig>& passageFields() {
                           "triangle with the robot at the apex mean a door, or a pillar when the map scan's centre "
                           "ray stops short of the base; one invisible human with a wall at about the same distance "
                           "on the mirrored side means a wall passage.");
-    l.number("side_tolerance", &C::side_tolerance, sim::nonNegative()).unitIs("m")
+    l.number("side_tolerance", &C::side_tolerance, sim::between(0.0, 20.0)).unitIs("m")
         .means("the triangle's equal sides (robot to each of the two nearest invisible humans) may differ by less "
                "than this")
         .from(FieldSource::ReferenceCode, "0.1 m; paper: \"approximately equal\", no value");
-    l.number("min_base", &C::min_base, sim::nonNegative()).unitIs("m")
+    l.number("min_base", &C::min_base, sim::between(0.0, 20.0)).unitIs("m")
         .means("the triangle's base (between the two humans) at least this")
         .from(FieldSource::Paper, "1.6 m: a 0.3 m human and a 0.5 m robot side by side; reference code: no lower "
                                   "limit (0)");
-    l.number("max_base", &C::max_base, sim::positive()).unitIs("m")
+    l.number("max_base", &C::max_base, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
         .means("the triangle's base at most this").from(FieldSource::Paper, "3 m; reference code: below 3 m");
-    l.number("min_side", &C::min_side, sim::nonNegative()).unitIs("m")
+    l.number("min_side", &C::min_side, sim::between(0.0, 20.0)).unitIs("m")
         .means("the equal sides at least this").from(FieldSource::Paper, "0.8 m; reference code: no lower limit (0)");
-    l.number("max_side", &C::max_side, sim::positive()).unitIs("m")
+    l.number("max_side", &C::max_side, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
         .means("the equal sides at most this")
         .from(FieldSource::Paper, "2 m; reference code: the nearer human within 2 m");
     l.boolean("code_door_test", &C::code_door_test)
@@ -39,10 +39,10 @@ const sim::FieldListOf<PassageConfig>& passageFields() {
                "door_centre_range; off: the paper's, a pillar when the centre ray is shorter than the triangle's "
                "perpendicular bisector (apex to base midpoint)")
         .from(FieldSource::Paper, "off: the paper's test; on: the reference code's");
-    l.number("door_centre_range", &C::door_centre_range, sim::nonNegative()).unitIs("m")
+    l.number("door_centre_range", &C::door_centre_range, sim::between(0.0, 20.0)).unitIs("m")
         .means("with code_door_test: a door when the centre ray is longer than this")
         .from(FieldSource::ReferenceCode, "1.33 m");
-    l.number("wall_range_tolerance", &C::wall_range_tolerance, sim::nonNegative()).unitIs("m")
+    l.number("wall_range_tolerance", &C::wall_range_tolerance, sim::between(0.0, 20.0)).unitIs("m")
         .means("wall passage: the mirrored ray's range and the invisible human's distance differ by less than this")
         .from(FieldSource::Paper, "1 m, as the reference code");
     l.number("wall_max_distance", &C::wall_max_distance, sim::upToInfinity(0.0)).unitIs("m")

@@ -9,6 +9,10 @@ namespace lookout::scenarios {
 
 namespace {
 
+// A building's crowd: the band planner is measured with 20 people in view
+// (bench/), and every person is a body stepped at each physics step.
+constexpr size_t kMaxHumans = 200;
+
 void readRoute(const YAML::Node& node, const std::string& file, const std::string& key,
                agents::HumanConfig& human, std::vector<int>& lines) {
   if (!node.IsSequence()) throw sim::InputError(file, lineOf(node), key, "expected a list of waypoints");
@@ -35,6 +39,10 @@ void readRoute(const YAML::Node& node, const std::string& file, const std::strin
 void readHumans(const YAML::Node& node, const std::string& file, Scenario& scenario) {
   if (!node.IsDefined() || node.IsNull()) return;
   if (!node.IsSequence()) throw sim::InputError(file, lineOf(node), "humans", "expected a list of humans");
+  if (node.size() > kMaxHumans) {
+    throw sim::InputError(file, lineOf(node[kMaxHumans]), "humans[" + std::to_string(kMaxHumans) + "]",
+                          "at most " + std::to_string(kMaxHumans) + " humans in one scenario");
+  }
   for (size_t i = 0; i < node.size(); ++i) {
     const std::string key = "humans[" + std::to_string(i) + "]";
     FieldReader f(node[i], file, key);

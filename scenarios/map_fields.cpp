@@ -16,7 +16,7 @@ void readWall(const YAML::Node& item, const std::string& file, const std::string
     throw sim::InputError(file, lineOf(item), key,
                           "a wall is one of {segment: ...}, {box: ...}, {polygon: [[x, y], ...]}");
   }
-  const std::string kind = item.begin()->first.as<std::string>();
+  const std::string kind = keyName(item.begin()->first, file, key);
   const YAML::Node body = item.begin()->second;
   if (kind == "segment") {
     sim::WallSegment segment;

@@ -8,6 +8,7 @@ namespace lookout::scenarios {
 
 using sim::FieldListOf;
 using sim::FieldSource;
+using sim::aboveUpTo;
 using sim::between;
 using sim::nonNegative;
 using sim::positive;
@@ -42,6 +43,9 @@ const FieldListOf<SimulationSpec>& simulationFields() {
         .means("which contact ends the episode");
     l.relation("control_rate", "the control period must be at least one physics time step",
                [](const S& s) { return s.control_rate * s.time_step <= 1.0; });
+    // 10^7 physics steps run in about an hour; a day at the finest step would not end.
+    l.relation("time_limit", "must be at most 10000000 physics steps (time_limit / time_step)",
+               [](const S& s) { return s.time_limit / s.time_step <= 1e7; });
     return l;
   }();
   return list;
@@ -55,7 +59,7 @@ const FieldListOf<RenderSettings>& renderFields() {
     l.integer("height", &R::height, between(16, 8192)).unitIs("px").means("image height, even");
     l.number("fps", &R::fps, between(0.5, 240.0)).unitIs("1/s").means("frames per simulated second");
     l.choice("camera", &R::camera, cameraModeNames()).means("fit: the whole map; follow: centred on the robot");
-    l.number("follow_extent", &R::follow_extent, positive()).unitIs("m").means("shown across the image when following");
+    l.number("follow_extent", &R::follow_extent, aboveUpTo(0.0, 1000.0)).unitIs("m").means("shown across the image when following");
     l.integer("samples", &R::samples, between(1, 8)).means("multisampling factor (supersampling without MSAA)");
     l.relation("width", "must be even (H.264 in yuv420p needs even sizes)", [](const R& r) { return r.width % 2 == 0; });
     l.relation("height", "must be even (H.264 in yuv420p needs even sizes)",
@@ -129,7 +133,7 @@ const FieldListOf<RobotSpec>& robotFields() {
     FieldListOf<R> l("The robot: start, goal, footprint, limits; its sensors under `sensors:`.");
     l.pose("start", &R::start, true).unitIs("m, rad").means("start pose, required");
     l.pose("goal", &R::goal, true).unitIs("m, rad").means("goal pose, required");
-    l.number("goal_tolerance", &R::goal_tolerance, positive()).unitIs("m")
+    l.number("goal_tolerance", &R::goal_tolerance, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("the episode ends with success when the centre is this close to the goal");
     l.number("radius", &R::radius, between(0.05, 5.0)).unitIs("m").means("circular footprint")
         .from(FieldSource::Paper, "the PR2's 0.34 m");
@@ -143,9 +147,9 @@ const FieldListOf<MapSpec>& mapFields() {
   using M = MapSpec;
   static const FieldListOf<M> list = [] {
     FieldListOf<M> l("The static map: a ROS map file, walls written in the scenario, or both.");
-    l.number("resolution", &M::resolution, positive()).unitIs("m")
+    l.number("resolution", &M::resolution, between(1e-4, 10.0)).unitIs("m")
         .means("cell size of the grid the walls are drawn on (walls only)");
-    l.number("margin", &M::margin, nonNegative()).unitIs("m").means("free border around the walls (walls only)");
+    l.number("margin", &M::margin, between(0.0, 100.0)).unitIs("m").means("free border around the walls (walls only)");
     return l;
   }();
   return list;

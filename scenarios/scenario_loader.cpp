@@ -4,7 +4,9 @@
 #include <fstream>
 
 #include "scenarios/scenario_fields.hpp"
+#include "sim/field_list.hpp"
 #include "sim/ros_map.hpp"
+#include "sim/yaml_problem.hpp"
 
 namespace lookout::scenarios {
 
@@ -17,7 +19,7 @@ YAML::Node loadRoot(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw sim::InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
+    throw sim::InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + sim::yamlProblem(e));
   }
 }
 
@@ -68,7 +70,7 @@ void applyOverride(YAML::Node root, const Override& o, const std::string& path) 
   try {
     value = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    overrideFails(o, path, "the value '" + o.value + "' is not valid YAML: " + e.msg);
+    overrideFails(o, path, "the value '" + o.value + "' is not valid YAML: " + sim::yamlProblem(e));
   }
   YAML::Node node = root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -141,6 +143,34 @@ void checkDisc(const Scenario& scenario, const sim::DistanceField& field, const 
   }
 }
 
+// Two bodies that start overlapping would be pushed apart by the physics at
+// the first step, or never (a crowd at one point).
+void checkApart(const Scenario& scenario, const sim::Vec2& a, double radius_a, const sim::Vec2& b,
+                double radius_b, int line, const std::string& key, const std::string& what) {
+  const double gap = (a - b).norm() - radius_a - radius_b;
+  if (gap < 0.0) {
+    throw sim::InputError(scenario.path, line, key,
+                          what + " (centres " + sim::numberText((a - b).norm()) + " m apart, radii " +
+                              sim::numberText(radius_a) + " m and " + sim::numberText(radius_b) + " m)");
+  }
+}
+
+void checkStartsApart(const Scenario& scenario) {
+  const RobotSpec& robot = scenario.robot;
+  for (size_t i = 0; i < scenario.humans.size(); ++i) {
+    const agents::HumanConfig& human = scenario.humans[i];
+    const std::string key = "humans[" + std::to_string(i) + "].start";
+    const int line = scenario.lines.human_start[i];
+    checkApart(scenario, human.start, human.radius, robot.start.position(), robot.radius, line, key,
+               "human '" + human.name + "' starts overlapping the robot");
+    for (size_t j = 0; j < i; ++j) {
+      const agents::HumanConfig& other = scenario.humans[j];
+      checkApart(scenario, human.start, human.radius, other.start, other.radius, line, key,
+                 "human '" + human.name + "' starts overlapping human '" + other.name + "'");
+    }
+  }
+}
+
 }  // namespace
 
 void validatePlacement(const Scenario& scenario, const sim::DistanceField& field) {
@@ -160,6 +190,7 @@ void validatePlacement(const Scenario& scenario, const sim::DistanceField& field
                 key + ".route[" + std::to_string(k) + "]", who + "'s waypoint " + std::to_string(k));
     }
   }
+  checkStartsApart(scenario);
 }
 
 }  // namespace lookout::scenarios

@@ -44,7 +44,7 @@ StaticMap buildStaticMap(const Scenario& scenario);
 
 // Checks what can only be checked on the map: the robot's start and goal, and
 // each human's start and waypoints, must leave the disc clear of walls and
-// lie on the map.
+// lie on the map; no two of the robot and the humans may start overlapping.
 void validatePlacement(const Scenario& scenario, const sim::DistanceField& field);
 
 }  // namespace lookout::scenarios

@@ -33,7 +33,7 @@ void readTrigger(const YAML::Node& node, const std::string& file, const std::str
     throw sim::InputError(file, lineOf(node), key, "a trigger is one of: " + triggerForms());
   }
   const YAML::Node name_node = named ? node : node.begin()->first;
-  const std::string name = name_node.as<std::string>();
+  const std::string name = name_node.Scalar();
   const std::string at = named ? key : key + "." + name;
   const int line = lineOf(name_node);
   const agents::TriggerEntry* entry = agents::findTrigger(name);

@@ -21,6 +21,26 @@ std::string describe(double value) {
 
 }  // namespace
 
+std::string keyName(const YAML::Node& key, const std::string& file, const std::string& path) {
+  if (!key.IsScalar()) {
+    throw sim::InputError(file, lineOf(key), path.empty() ? "(top level)" : path,
+                          "a key must be a plain name, not a list or a mapping");
+  }
+  return key.Scalar();
+}
+
+// yaml-cpp keeps both entries of a key written twice and finds only the first:
+// the second would be silently ignored.
+void checkKeys(const YAML::Node& map, const std::string& file, const std::string& path) {
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = keyName(it->first, file, path);
+    if (!seen.insert(key).second) {
+      throw sim::InputError(file, lineOf(it->first), path.empty() ? key : path + "." + key, "key given twice");
+    }
+  }
+}
+
 double readNumber(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsScalar()) {
     throw sim::InputError(file, lineOf(node), key, "expected a number");
@@ -49,6 +69,7 @@ FieldReader::FieldReader(const YAML::Node& node, std::string file, std::string p
     throw sim::InputError(file_, lineOf(node_), path_.empty() ? "(top level)" : path_,
                           "expected a mapping of keys to values");
   }
+  if (node_.IsMap()) checkKeys(node_, file_, path_);
 }
 
 std::string FieldReader::keyPath(const std::string& key) const {
@@ -216,7 +237,7 @@ void FieldReader::integer(const std::string& key, int& out, const sim::Range& ra
 void FieldReader::finish() const {
   if (!node_.IsMap()) return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string key = keyName(it->first, file_, path_);
     if (known_.count(key) == 0) {
       std::string list;
       for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;

@@ -67,6 +67,12 @@ class FieldReader {
   mutable std::set<std::string> known_;
 };
 
+// A mapping's key as a name; throws when the key is a list or a mapping.
+std::string keyName(const YAML::Node& key, const std::string& file, const std::string& path);
+// Throws on a key that is not a plain name or that the mapping gives twice.
+// Every FieldReader checks its mapping so.
+void checkKeys(const YAML::Node& map, const std::string& file, const std::string& path);
+
 // Free-standing conversions with the same error rules, for list items.
 double readNumber(const YAML::Node& node, const std::string& file, const std::string& key);
 sim::Vec2 readPoint(const YAML::Node& node, const std::string& file, const std::string& key);

@@ -54,15 +54,15 @@ namespace lookout::sim {
 const FieldListOf<DiffDriveLimits>& diffDriveLimitsFields() {
   static const FieldListOf<DiffDriveLimits> list = [] {
     FieldListOf<DiffDriveLimits> l("The base's speed and acceleration limits (the paper's PR2).");
-    l.number("max_forward", &DiffDriveLimits::max_forward, positive()).unitIs("m/s")
+    l.number("max_forward", &DiffDriveLimits::max_forward, aboveUpTo(0.0, 10.0)).unitIs("m/s")
         .means("forward speed").from(FieldSource::Paper);
-    l.number("max_backward", &DiffDriveLimits::max_backward, nonNegative()).unitIs("m/s")
+    l.number("max_backward", &DiffDriveLimits::max_backward, between(0.0, 10.0)).unitIs("m/s")
         .means("backward speed, a magnitude; 0: the base cannot reverse").from(FieldSource::Paper);
-    l.number("max_turn", &DiffDriveLimits::max_turn, positive()).unitIs("rad/s")
+    l.number("max_turn", &DiffDriveLimits::max_turn, aboveUpTo(0.0, 20.0)).unitIs("rad/s")
         .means("turn rate, a magnitude").from(FieldSource::Paper);
-    l.number("max_linear_accel", &DiffDriveLimits::max_linear_accel, positive()).unitIs("m/s^2")
+    l.number("max_linear_accel", &DiffDriveLimits::max_linear_accel, aboveUpTo(0.0, 20.0)).unitIs("m/s^2")
         .means("linear acceleration and braking").from(FieldSource::Paper);
-    l.number("max_angular_accel", &DiffDriveLimits::max_angular_accel, positive()).unitIs("rad/s^2")
+    l.number("max_angular_accel", &DiffDriveLimits::max_angular_accel, aboveUpTo(0.0, 100.0)).unitIs("rad/s^2")
         .means("angular acceleration").from(FieldSource::Paper);
     return l;
   }();

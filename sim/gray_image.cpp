@@ -30,7 +30,8 @@ constexpr long long kMaxPixels = kMaxGridCells;
 
 void checkSize(const std::string& path, long long width, long long height) {
   if (width <= 0 || height <= 0) fail(path, "image has no pixels");
-  if (width * height > kMaxPixels) {
+  // Each side first: the product of two sides read as 2^32 overflows.
+  if (width > kMaxPixels || height > kMaxPixels || width * height > kMaxPixels) {
     fail(path, "image is too large (" + std::to_string(width) + " x " + std::to_string(height) +
                    " pixels, at most " + std::to_string(kMaxPixels) + ")");
   }
@@ -120,9 +121,23 @@ struct PngRows {
   std::vector<png_bytep> rows;
 };
 
+// libpng's message, kept for Lookout's own error instead of libpng printing
+// it to stderr (its default handlers do).
+struct PngMessage {
+  char text[160] = {};
+};
+
+void keepPngError(png_structp png, png_const_charp message) {
+  auto* kept = static_cast<PngMessage*>(png_get_error_ptr(png));
+  if (kept != nullptr && message != nullptr) std::snprintf(kept->text, sizeof kept->text, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void ignorePngWarning(png_structp, png_const_charp) {}
+
 // Returns false on any libpng error (reported through longjmp).
-bool decodePng(std::FILE* file, PngRows& out, bool& too_large) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+bool decodePng(std::FILE* file, PngRows& out, bool& too_large, PngMessage& message) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, keepPngError, ignorePngWarning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -167,8 +182,11 @@ GrayImage readPng(const std::string& path) {
   if (!file) fail(path, "cannot open image file");
   PngRows raw;
   bool too_large = false;
-  if (!decodePng(file.get(), raw, too_large)) {
-    fail(path, too_large ? "image is too large" : "not a readable PNG image");
+  PngMessage message;
+  if (!decodePng(file.get(), raw, too_large, message)) {
+    if (too_large) fail(path, "image is too large");
+    const std::string detail = message.text[0] != 0 ? std::string(" (libpng: ") + message.text + ")" : "";
+    fail(path, "not a readable PNG image" + detail);
   }
   checkSize(path, raw.width, raw.height);
   GrayImage image;
@@ -190,7 +208,7 @@ GrayImage readPng(const std::string& path) {
 }
 
 bool encodePng(std::FILE* file, const GrayImage& image, std::vector<png_bytep>& rows) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, keepPngError, ignorePngWarning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info) {

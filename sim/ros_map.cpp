@@ -10,12 +10,21 @@
 #include <filesystem>
 #include <set>
 
+#include "sim/field_list.hpp"
 #include "sim/gray_image.hpp"
 #include "sim/input_error.hpp"
+#include "sim/yaml_problem.hpp"
 
 namespace lookout::sim {
 
 namespace {
+
+// A map cell between 0.1 mm and 10 m (as map.resolution for walls): finer
+// would need more cells than a grid holds for any room; coarser has no room
+// in one cell.
+constexpr double kMinResolution = 1e-4;
+constexpr double kMaxResolution = 10.0;
+constexpr double kMaxOrigin = 1e5;
 
 int lineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
@@ -67,7 +76,7 @@ class MapYamlReader {
     } catch (const YAML::BadFile&) {
       throw InputError(path_, 0, "", "map file not found or not readable");
     } catch (const YAML::ParserException& e) {
-      throw InputError(path_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+      throw InputError(path_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + yamlProblem(e));
     }
     if (!root.IsMap()) throw InputError(path_, lineOf(root), "", "a map file must be a YAML mapping");
 
@@ -85,10 +94,16 @@ class MapYamlReader {
       } else if (key == "resolution") {
         info.resolution = number(value, key);
         if (info.resolution <= 0.0) fail(value, key, "must be > 0");
+        if (info.resolution < kMinResolution || info.resolution > kMaxResolution) {
+          fail(value, key, "must be between 0.0001 and 10 (metres per cell), got " + numberText(info.resolution));
+        }
       } else if (key == "origin") {
         if (!value.IsSequence() || value.size() != 3)
           fail(value, key, "must be a list [x, y, yaw]");
         info.origin = Vec2(number(value[0], key), number(value[1], key));
+        if (info.origin.cwiseAbs().maxCoeff() > kMaxOrigin) {
+          fail(value, key, "x and y must be within 100 km (100000 m) of the world's origin");
+        }
         if (number(value[2], key) != 0.0)
           fail(value[2], key, "a rotated map (nonzero origin yaw) is not supported");
       } else if (key == "negate") {

@@ -7,7 +7,7 @@ namespace lookout::agents {
 const sim::FieldListOf<AtTimeParams>& AtTime::fieldList() {
   static const sim::FieldListOf<AtTimeParams> list = [] {
     sim::FieldListOf<AtTimeParams> l("at_time's time.");
-    l.number(kName, &AtTimeParams::time_s, sim::nonNegative()).unitIs("s")
+    l.number(kName, &AtTimeParams::time_s, sim::between(0.0, 86400.0)).unitIs("s")
         .means("the human walks from the first step at or after this time (moved by variation.humans.trigger_time)");
     return l;
   }();

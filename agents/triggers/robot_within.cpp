@@ -8,7 +8,7 @@ const sim::FieldListOf<RobotWithinParams>& RobotWithin::fieldList() {
   static const sim::FieldListOf<RobotWithinParams> list = [] {
     sim::FieldListOf<RobotWithinParams> l("robot_within's distance.");
     // Positive: the robot's centre can never reach the human's own.
-    l.number(kName, &RobotWithinParams::distance_m, sim::positive()).unitIs("m")
+    l.number(kName, &RobotWithinParams::distance_m, sim::aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("the human walks once the robot's centre is this close to the human's, centre to centre "
                "(moved by variation.humans.trigger_distance)");
     return l;

@@ -14,6 +14,7 @@ namespace {
 
 using sim::FieldListOf;
 using sim::FieldSource;
+using sim::aboveUpTo;
 using sim::atLeast;
 using sim::between;
 using sim::nonNegative;
@@ -22,12 +23,12 @@ using sim::positive;
 const FieldListOf<BandConfig>& bandFields() {
   static const FieldListOf<BandConfig> list = [] {
     FieldListOf<BandConfig> l("The band: poses and time intervals from the robot to a local goal.");
-    l.number("lookahead", &BandConfig::lookahead, positive()).unitIs("m")
+    l.number("lookahead", &BandConfig::lookahead, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("distance along the global path to the local goal")
         .from(FieldSource::ReferenceCode, "TEB's max_global_plan_lookahead_dist");
-    l.number("dt_ref", &BandConfig::dt_ref, positive()).unitIs("s")
+    l.number("dt_ref", &BandConfig::dt_ref, aboveUpTo(0.0, 10.0)).unitIs("s")
         .means("reference time interval between poses").from(FieldSource::ReferenceCode, "TEB's dt_ref");
-    l.number("dt_hysteresis", &BandConfig::dt_hysteresis, nonNegative()).unitIs("s")
+    l.number("dt_hysteresis", &BandConfig::dt_hysteresis, between(0.0, 10.0)).unitIs("s")
         .means("a pose is inserted above dt_ref + this, removed below dt_ref - this")
         .from(FieldSource::ReferenceCode, "TEB's dt_hysteresis");
     l.integer("min_poses", &BandConfig::min_poses, between(3, 1000))
@@ -35,18 +36,18 @@ const FieldListOf<BandConfig>& bandFields() {
         .from(FieldSource::ReferenceCode, "TEB's min_samples");
     l.integer("max_poses", &BandConfig::max_poses, between(3, 1000)).means("most poses in the band")
         .from(FieldSource::Lookout);
-    l.number("dt_min", &BandConfig::dt_min, positive()).unitIs("s")
+    l.number("dt_min", &BandConfig::dt_min, aboveUpTo(0.0, 10.0)).unitIs("s")
         .means("lower bound of every interval in the solve");
-    l.number("dt_max", &BandConfig::dt_max, positive()).unitIs("s")
+    l.number("dt_max", &BandConfig::dt_max, aboveUpTo(0.0, 10.0)).unitIs("s")
         .means("upper bound of every interval in the solve: a longer one would let a human slip between two "
                "poses unseen by the human terms");
-    l.number("reinit_distance", &BandConfig::reinit_distance, positive()).unitIs("m")
+    l.number("reinit_distance", &BandConfig::reinit_distance, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("a local goal this far from the last band's end starts a fresh band");
-    l.number("fresh_band_deviation", &BandConfig::fresh_band_deviation, positive()).unitIs("m")
+    l.number("fresh_band_deviation", &BandConfig::fresh_band_deviation, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("a warm-started band farther than this from the global path is solved alongside a fresh band "
                "from the path, and the cheaper one kept")
         .from(FieldSource::Measured, "the corridor's planner failures");
-    l.number("goal_tolerance", &BandConfig::goal_tolerance, positive()).unitIs("m")
+    l.number("goal_tolerance", &BandConfig::goal_tolerance, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("this close to the goal the band planner stops the robot");
     l.relation("dt_hysteresis", "must be less than dt_ref",
                [](const BandConfig& c) { return c.dt_hysteresis < c.dt_ref; });
@@ -73,11 +74,11 @@ const FieldListOf<OptimizerConfig>& optimizerFields() {
         .from(FieldSource::ReferenceCode, "TEB's no_outer_iterations");
     l.integer("max_evaluations", &OptimizerConfig::max_evaluations, between(1, 100000))
         .means("cost evaluations per solve, at most");
-    l.number("ftol_rel", &OptimizerConfig::ftol_rel, nonNegative())
+    l.number("ftol_rel", &OptimizerConfig::ftol_rel, between(0.0, 1.0))
         .means("relative cost tolerance that ends a solve; 0 is NLopt's \"off\"");
-    l.number("xtol_rel", &OptimizerConfig::xtol_rel, nonNegative())
+    l.number("xtol_rel", &OptimizerConfig::xtol_rel, between(0.0, 1.0))
         .means("relative step tolerance that ends a solve; 0 is NLopt's \"off\"");
-    l.number("max_time_ms", &OptimizerConfig::max_time_ms, nonNegative()).unitIs("ms")
+    l.number("max_time_ms", &OptimizerConfig::max_time_ms, between(0.0, 60000.0)).unitIs("ms")
         .means("wall time per solve (NLopt's maxtime); 0 = no limit: a time limit makes runs depend on the "
                "machine");
     return l;
@@ -88,21 +89,21 @@ const FieldListOf<OptimizerConfig>& optimizerFields() {
 const FieldListOf<ModeConfig>& modeFields() {
   static const FieldListOf<ModeConfig> list = [] {
     FieldListOf<ModeConfig> l("Pass Through and Approaching Goal (paper section III).");
-    l.number("pass_through_speed", &ModeConfig::pass_through_speed, positive()).unitIs("m/s")
+    l.number("pass_through_speed", &ModeConfig::pass_through_speed, aboveUpTo(0.0, 10.0)).unitIs("m/s")
         .means("speed cap while passing through a passage")
         .from(FieldSource::Paper, "0.3; reference code 0.2");
     l.number("pass_through_distance", &ModeConfig::pass_through_distance, sim::upToInfinity(0.0)).unitIs("m")
         .means("within this distance of the passage's invisible humans the robot is held to pass_through_speed; "
                "farther, on a braking curve that reaches it there; .inf: the cap at every distance (the paper)");
-    l.number("pass_through_braking", &ModeConfig::pass_through_braking, positive()).unitIs("m/s^2")
+    l.number("pass_through_braking", &ModeConfig::pass_through_braking, aboveUpTo(0.0, 20.0)).unitIs("m/s^2")
         .means("deceleration of the braking curve outside pass_through_distance")
         .from(FieldSource::Lookout, "the robot's default max_linear_accel, so that it can follow the curve");
     l.boolean("invisible_cost_in_pass_through", &ModeConfig::invisible_cost_in_pass_through)
         .means("keep the invisible-human cost on in Pass Through (the paper: off)");
-    l.number("hold_time", &ModeConfig::hold_time, nonNegative()).unitIs("s")
+    l.number("hold_time", &ModeConfig::hold_time, between(0.0, 600.0)).unitIs("s")
         .means("Pass Through is held this long after the last passage detection")
         .from(FieldSource::ReferenceCode);
-    l.number("approaching_goal_distance", &ModeConfig::approaching_goal_distance, nonNegative()).unitIs("m")
+    l.number("approaching_goal_distance", &ModeConfig::approaching_goal_distance, between(0.0, 100.0)).unitIs("m")
         .means("nearer the goal, the invisible-human cost is off").from(FieldSource::Paper);
     return l;
   }();
@@ -112,7 +113,7 @@ const FieldListOf<ModeConfig>& modeFields() {
 const FieldListOf<FallbackConfig>& fallbackFields() {
   static const FieldListOf<FallbackConfig> list = [] {
     FieldListOf<FallbackConfig> l("What to do when a solve fails or gives a non-finite band.");
-    l.number("max_age", &FallbackConfig::max_age, nonNegative()).unitIs("s")
+    l.number("max_age", &FallbackConfig::max_age, between(0.0, 60.0)).unitIs("s")
         .means("the last good trajectory, shifted, is used this long after it was planned");
     l.integer("check_poses", &FallbackConfig::check_poses, between(0, 1000))
         .means("a solution whose first poses after the robot's overlap the static map is rejected")

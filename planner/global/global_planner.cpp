@@ -94,11 +94,11 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
   using C = GlobalPlannerConfig;
   static const sim::FieldListOf<C> list = [] {
     sim::FieldListOf<C> l("The global path: A* on the grid inflated by the robot's radius, with a wall cost.");
-    l.number("cost_distance", &C::cost_distance, sim::nonNegative()).unitIs("m")
+    l.number("cost_distance", &C::cost_distance, sim::between(0.0, 10.0)).unitIs("m")
         .means("beyond this clearance a step costs no extra");
-    l.number("cost_weight", &C::cost_weight, sim::nonNegative())
+    l.number("cost_weight", &C::cost_weight, sim::between(0.0, 1000.0))
         .means("extra step-cost factor at zero clearance, falling linearly to 0 at cost_distance");
-    l.number("snap_radius", &C::snap_radius, sim::nonNegative()).unitIs("m")
+    l.number("snap_radius", &C::snap_radius, sim::between(0.0, 10.0)).unitIs("m")
         .means("a start or goal inside the inflated walls moves this far at most to a free cell");
     l.boolean("shortcut", &C::shortcut).means("shorten the A* path by line of sight");
     l.number("resample_step", &C::resample_step, sim::between(0.0, 10.0)).unitIs("m")

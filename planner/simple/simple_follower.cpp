@@ -37,35 +37,37 @@ bool chordClear(const sim::DistanceField& field, const Vec2& a, const Vec2& b, d
 
 const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
   using sim::FieldSource;
-  using sim::nonNegative;
-  using sim::positive;
+  using sim::aboveUpTo;
+  using sim::between;
   using C = SimpleFollowerConfig;
   static const sim::FieldListOf<C> list = [] {
     sim::FieldListOf<C> l("The simple profile: pure pursuit with turn-in-place, a goal slow-down and a stop for "
                           "humans ahead. Its speed limits come from robot.limits.");
-    l.number("lookahead", &C::lookahead, positive()).unitIs("m")
+    l.number("lookahead", &C::lookahead, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("the carrot's distance along the path from the robot's projection onto it");
-    l.number("min_lookahead", &C::min_lookahead, positive()).unitIs("m")
+    l.number("min_lookahead", &C::min_lookahead, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("the lookahead halves down to this while the chord to the carrot passes closer than the radius "
                "plus clearance_margin to a wall (pure pursuit cuts corners by up to lookahead / 3)");
-    l.number("clearance_margin", &C::clearance_margin, nonNegative()).unitIs("m")
+    l.number("clearance_margin", &C::clearance_margin, between(0.0, 10.0)).unitIs("m")
         .means("added to the robot's radius for the chord's clearance");
     l.angle("turn_in_place_angle_deg", &C::turn_in_place_angle, sim::aboveUpTo(0.0, 180.0)).unitIs("deg")
         .means("a carrot further off the heading turns the robot in place");
-    l.number("turn_gain", &C::turn_gain, positive()).unitIs("1/s")
+    l.number("turn_gain", &C::turn_gain, aboveUpTo(0.0, 100.0)).unitIs("1/s")
         .means("rad/s of turn per rad of heading error, turning in place");
-    l.number("goal_tolerance", &C::goal_tolerance, positive()).unitIs("m")
+    l.number("goal_tolerance", &C::goal_tolerance, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("this close to the path's end the robot stops");
-    l.number("goal_decel", &C::goal_decel, positive()).unitIs("m/s^2")
+    l.number("goal_decel", &C::goal_decel, aboveUpTo(0.0, 20.0)).unitIs("m/s^2")
         .means("speed at most sqrt(2 goal_decel distance-to-goal)");
-    l.number("slow_distance", &C::slow_distance, positive()).unitIs("m")
+    l.number("slow_distance", &C::slow_distance, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("a human nearer ahead, surface to surface, slows the robot");
-    l.number("stop_distance", &C::stop_distance, nonNegative()).unitIs("m")
+    l.number("stop_distance", &C::stop_distance, between(0.0, 100.0)).unitIs("m")
         .means("a human nearer ahead, surface to surface, stops the robot");
-    l.number("corridor_margin", &C::corridor_margin, nonNegative()).unitIs("m")
+    l.number("corridor_margin", &C::corridor_margin, between(0.0, 10.0)).unitIs("m")
         .means("added to the robot's radius on each side of the path: a human inside is ahead");
-    l.number("plan_horizon", &C::plan_horizon, positive()).unitIs("s").means("length of the reported trajectory");
-    l.number("plan_dt", &C::plan_dt, positive()).unitIs("s").means("time between the reported trajectory's poses");
+    l.number("plan_horizon", &C::plan_horizon, aboveUpTo(0.0, 60.0)).unitIs("s").means("length of the reported trajectory");
+    l.number("plan_dt", &C::plan_dt, between(0.001, 10.0)).unitIs("s").means("time between the reported trajectory's poses");
+    l.relation("plan_horizon", "must be at most 1000 plan_dt steps",
+               [](const C& c) { return c.plan_horizon / c.plan_dt <= 1000.0; });
     l.relation("min_lookahead", "must not exceed lookahead", [](const C& c) { return c.min_lookahead <= c.lookahead; });
     l.relation("stop_distance", "must be less than slow_distance",
                [](const C& c) { return c.stop_distance < c.slow_distance; });

@@ -92,7 +92,7 @@ TEST(HumanChecks, TheFileRulesHoldForAHumanBuiltInCode) {
     checkHuman(bad, 0, field);
     FAIL() << "no error";
   } catch (const sim::ConfigError& e) {
-    EXPECT_STREQ(e.what(), "humans[0].reaction.sight_range: must be greater than 0, got -1");
+    EXPECT_STREQ(e.what(), "humans[0].reaction.sight_range: must be in (0, 100], got -1");
   }
 }
 

@@ -215,7 +215,7 @@ TEST(LidarTest, RejectsConfigsItCannotUse) {
     Lidar lidar(config);
     FAIL() << "no error";
   } catch (const sim::ConfigError& e) {
-    EXPECT_EQ(e.rule(), "must not be negative, got -0.01");
+    EXPECT_EQ(e.rule(), "must be between 0 and 10, got -0.01");
   }
 }
 

@@ -77,10 +77,10 @@ sim::InputError refused(const std::string& trigger) {
 TEST(TriggerFields, EachKindsRuleIsTheFilesRule) {
   auto e = refused("{at_time: -1}");
   EXPECT_EQ(e.key(), "humans[0].trigger.at_time");
-  EXPECT_EQ(e.rule(), "must not be negative, got -1");
+  EXPECT_EQ(e.rule(), "must be between 0 and 86400, got -1");
   e = refused("{robot_within: 0}");
   EXPECT_EQ(e.key(), "humans[0].trigger.robot_within");
-  EXPECT_EQ(e.rule(), "must be greater than 0, got 0");
+  EXPECT_EQ(e.rule(), "must be in (0, 100], got 0");
   e = refused("{robot_crosses: [[1, 1], [1, 1]]}");
   EXPECT_EQ(e.key(), "humans[0].trigger.robot_crosses");
   EXPECT_EQ(e.rule(), "the line needs two different end points");
@@ -111,7 +111,7 @@ TEST(TriggerFields, AKindIsNamedOnceWithItsValueIfItTakesOne) {
     e = refused(neither);
     EXPECT_EQ(e.key(), "humans[0].trigger");
     EXPECT_EQ(e.rule(),
-              "a trigger is one of: immediately, {at_time: >= 0}, {robot_within: > 0}, "
+              "a trigger is one of: immediately, {at_time: in [0, 86400]}, {robot_within: in (0, 100]}, "
               "{robot_crosses: [[x1, y1], [x2, y2]], two different ends}");
   }
 }

@@ -15,7 +15,7 @@ const sim::FieldListOf<AccelerationTermConfig>& accelerationTermFields() {
   static const sim::FieldListOf<AccelerationTermConfig> list = [] {
     FieldListOf<AccelerationTermConfig> l("Accelerations within the robot's limits.");
     weightField(l, "linear and angular alike");
-    l.number("margin", &AccelerationTermConfig::margin, nonNegative()).unitIs("m/s^2, rad/s^2")
+    l.number("margin", &AccelerationTermConfig::margin, between(0.0, 10.0)).unitIs("m/s^2, rad/s^2")
         .means("the penalty starts this far below the limit");
     return l;
   }();

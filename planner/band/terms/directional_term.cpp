@@ -14,10 +14,10 @@ const sim::FieldListOf<DirectionalTermConfig>& directionalTermFields() {
   static const sim::FieldListOf<DirectionalTermConfig> list = [] {
     FieldListOf<DirectionalTermConfig> l(
         "CoHAN: (max((v_r - v_h) . d_rh / |d_rh|, 0) + |v_r| + 1) / |d_rh|, penalised above the threshold.");
-    l.number("threshold", &DirectionalTermConfig::threshold, nonNegative()).unitIs("1/s")
+    l.number("threshold", &DirectionalTermConfig::threshold, between(0.0, 1000.0)).unitIs("1/s")
         .means("penalised above this").from(FieldSource::ReferenceCode);
     weightField(l, "of the directional penalty");
-    l.number("min_distance", &DirectionalTermConfig::min_distance, positive()).unitIs("m")
+    l.number("min_distance", &DirectionalTermConfig::min_distance, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("|d_rh| clamped from below");
     return l;
   }();

@@ -9,7 +9,7 @@ namespace lookout::planner {
 const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields() {
   static const sim::FieldListOf<HumanSafetyTermConfig> list = [] {
     FieldListOf<HumanSafetyTermConfig> l("CoHAN: distance to each visible human's predicted pose.");
-    l.number("min_distance", &HumanSafetyTermConfig::min_distance, nonNegative()).unitIs("m")
+    l.number("min_distance", &HumanSafetyTermConfig::min_distance, between(0.0, 10.0)).unitIs("m")
         .means("penalised below this distance, robot surface to human disc").from(FieldSource::Paper);
     weightField(l, "of the safety penalty");
     return l;

@@ -23,23 +23,23 @@ const sim::FieldListOf<InvisibleHumanTermConfig>& invisibleHumanTermFields() {
     l.choice("formulation", &InvisibleHumanTermConfig::formulation, formulationNames())
         .means("paper: equation (6); stopping: V (reaction_time + v_n / braking) / d, which does not reward "
                "postponing");
-    l.number("braking", &InvisibleHumanTermConfig::braking, positive()).unitIs("m/s^2")
+    l.number("braking", &InvisibleHumanTermConfig::braking, aboveUpTo(0.0, 20.0)).unitIs("m/s^2")
         .means("stopping: the robot's assumed braking; not the base limit (0.3): with threshold 1 it acts "
                "within 2.5 m at 0.7 m/s")
         .from(FieldSource::Measured, "corridor.yaml");
-    l.number("stopping_threshold", &InvisibleHumanTermConfig::stopping_threshold, nonNegative())
+    l.number("stopping_threshold", &InvisibleHumanTermConfig::stopping_threshold, between(0.0, 1000.0))
         .means("stopping: penalised above this ratio of distances").from(FieldSource::Measured, "corridor.yaml");
-    l.number("human_speed", &InvisibleHumanTermConfig::human_speed, positive()).unitIs("m/s")
+    l.number("human_speed", &InvisibleHumanTermConfig::human_speed, aboveUpTo(0.0, 10.0)).unitIs("m/s")
         .means("V, the hidden human's assumed speed").from(FieldSource::ReferenceCode, "1.5; paper 1.3");
-    l.number("deceleration", &InvisibleHumanTermConfig::deceleration, nonNegative()).unitIs("m/s^2")
+    l.number("deceleration", &InvisibleHumanTermConfig::deceleration, between(0.0, 20.0)).unitIs("m/s^2")
         .means("a, the hidden human's assumed deceleration")
         .from(FieldSource::ReferenceCode, "0.68; paper at most 2.94 (0.3 g)");
-    l.number("reaction_time", &InvisibleHumanTermConfig::reaction_time, nonNegative()).unitIs("s")
+    l.number("reaction_time", &InvisibleHumanTermConfig::reaction_time, between(0.0, 60.0)).unitIs("s")
         .means("within it the cost is V / d").from(FieldSource::Paper);
-    l.number("threshold", &InvisibleHumanTermConfig::threshold, nonNegative())
+    l.number("threshold", &InvisibleHumanTermConfig::threshold, between(0.0, 1000.0))
         .means("paper: penalised above this").from(FieldSource::ReferenceCode);
     weightField(l, "of the invisible-human penalty");
-    l.number("min_distance", &InvisibleHumanTermConfig::min_distance, positive()).unitIs("m")
+    l.number("min_distance", &InvisibleHumanTermConfig::min_distance, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("d clamped from below");
     return l;
   }();

@@ -12,7 +12,7 @@ const sim::FieldListOf<KinematicsTermConfig>& kinematicsTermFields() {
   static const sim::FieldListOf<KinematicsTermConfig> list = [] {
     FieldListOf<KinematicsTermConfig> l("Non-holonomic kinematics: consecutive poses on a common arc.");
     weightField(l, "the arc condition (TEB's weight_kinematics_nh)");
-    l.number("forward_drive_weight", &KinematicsTermConfig::forward_drive_weight, nonNegative())
+    l.number("forward_drive_weight", &KinematicsTermConfig::forward_drive_weight, between(0.0, 1e6))
         .means("against driving backwards").from(FieldSource::ReferenceCode, "TEB's weight_kinematics_forward_drive");
     return l;
   }();

@@ -12,9 +12,9 @@ namespace lookout::planner {
 const sim::FieldListOf<TimeToCollisionTermConfig>& timeToCollisionTermFields() {
   static const sim::FieldListOf<TimeToCollisionTermConfig> list = [] {
     FieldListOf<TimeToCollisionTermConfig> l("CoHAN: time to collision with each visible human.");
-    l.number("threshold", &TimeToCollisionTermConfig::threshold, positive()).unitIs("s")
+    l.number("threshold", &TimeToCollisionTermConfig::threshold, aboveUpTo(0.0, 60.0)).unitIs("s")
         .means("penalised below this time to collision").from(FieldSource::Paper);
-    l.number("margin", &TimeToCollisionTermConfig::margin, nonNegative()).unitIs("m")
+    l.number("margin", &TimeToCollisionTermConfig::margin, between(0.0, 10.0)).unitIs("m")
         .means("added to the sum of the radii");
     weightField(l, "of the time-to-collision penalty");
     return l;

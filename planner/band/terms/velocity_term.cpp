@@ -13,7 +13,7 @@ const sim::FieldListOf<VelocityTermConfig>& velocityTermFields() {
   static const sim::FieldListOf<VelocityTermConfig> list = [] {
     FieldListOf<VelocityTermConfig> l("Speeds within the robot's limits.");
     weightField(l, "linear and angular alike");
-    l.number("margin", &VelocityTermConfig::margin, nonNegative()).unitIs("m/s, rad/s")
+    l.number("margin", &VelocityTermConfig::margin, between(0.0, 10.0)).unitIs("m/s, rad/s")
         .means("the penalty starts this far below the limit");
     return l;
   }();

@@ -14,10 +14,10 @@ const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields() {
     FieldListOf<VisibilityTermConfig> l("CoHAN: stay in a human's field of view when close.");
     l.angle("fov_deg", &VisibilityTermConfig::fov, sim::aboveUpTo(0.0, 360.0)).unitIs("deg")
         .means("the human's whole field of view");
-    l.number("range", &VisibilityTermConfig::range, positive()).unitIs("m")
+    l.number("range", &VisibilityTermConfig::range, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("centre to centre: farther, no cost");
     weightField(l, "of the visibility penalty");
-    l.number("min_speed", &VisibilityTermConfig::min_speed, nonNegative()).unitIs("m/s")
+    l.number("min_speed", &VisibilityTermConfig::min_speed, between(0.0, 10.0)).unitIs("m/s")
         .means("a slower human's facing is unknown: no cost");
     return l;
   }();
