@@ -153,7 +153,15 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   std::string profiles;
   for (const auto& name : planner::plannerProfileNames()) profiles += (profiles.empty() ? "" : ", ") + name;
   command->add_option("--planner", options->planner, "Planner profile, overriding the scenario's: " + profiles);
-  CLI::Option* seed = command->add_option("--seed", options->seed, "Seed of the episode's random generator");
+  // CLI11 alone reads -1 as 2^64 - 1 and saturates a longer number.
+  const CLI::Validator whole_seed(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+        return digits ? "" : "'" + text + "' is not a seed (a whole number, 0 to 10^19)";
+      },
+      "SEED");
+  CLI::Option* seed =
+      command->add_option("--seed", options->seed, "Seed of the episode's random generator")->check(whole_seed);
   command->add_option("--out", options->out, "Output folder (default runs/SCENARIO_NAME)");
   command->add_option("--video", options->video, "Write an MP4 video of the run");
   command->add_option("--frames", options->frames, "Write PNG frames into this folder");

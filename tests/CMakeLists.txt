@@ -69,3 +69,19 @@ set_tests_properties(cluster.slurm_sweep PROPERTIES
   TIMEOUT 900
   RUN_SERIAL TRUE
   LABELS cluster)
+
+# The bad-input corpus (tests/corpus/: cases/ and manifest.tsv, written by
+# make_corpus.py): every case's exit code and message, a timeout each, and
+# nothing left behind. A second test checks the committed corpus is what the
+# script writes.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME corpus.bad_input
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py $<TARGET_FILE:lookout> --jobs 2
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME corpus.matches_make_corpus
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/make_corpus.py --check)
+  set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 600 PROCESSORS 2)
+else()
+  add_test(NAME corpus.bad_input COMMAND sh -c "echo 'no python3: cannot run tests/corpus'; exit 77")
+  set_tests_properties(corpus.bad_input PROPERTIES SKIP_RETURN_CODE 77)
+endif()

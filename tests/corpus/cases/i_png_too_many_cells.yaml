@@ -1,0 +1,5 @@
+image: i_png_too_many_cells.png
+resolution: 0.5
+origin: [0.0, 0.0, 0.0]
+occupied_thresh: 0.65
+free_thresh: 0.196

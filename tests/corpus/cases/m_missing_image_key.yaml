@@ -1,0 +1,4 @@
+resolution: 0.5
+origin: [0.0, 0.0, 0.0]
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,6 @@
+image: free.pgm
+resolution: 0.5
+origin: [0.0, 0.0, 0.0]
+occupied_thresh: 0.65
+free_thresh: 0.196
+occupied_tresh: 0.6

@@ -1,0 +1,2 @@
+scenarios: [room.yaml]
+scenarios: [room.yaml]

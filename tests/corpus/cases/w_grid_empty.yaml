@@ -1,0 +1,3 @@
+scenarios: [room.yaml]
+grid:
+  robot.radius: []

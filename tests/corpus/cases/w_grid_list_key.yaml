@@ -1,0 +1,4 @@
+scenarios: [room.yaml]
+grid:
+  ? [a]
+  : [1]

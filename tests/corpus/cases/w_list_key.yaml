@@ -1,0 +1,3 @@
+scenarios: [room.yaml]
+? [a]
+: 1

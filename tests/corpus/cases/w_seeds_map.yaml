@@ -1,0 +1,2 @@
+scenarios: [room.yaml]
+seeds: {a: 1}

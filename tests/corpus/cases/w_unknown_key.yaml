@@ -1,0 +1,2 @@
+scenarios: [room.yaml]
+seed: 3
