@@ -9,6 +9,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# A second build for reliability (scripts/sanitize, scripts/fuzz), never the
+# default one: AddressSanitizer and UndefinedBehaviorSanitizer on every
+# object, and with LOOKOUT_FUZZ (clang) libFuzzer's coverage too, so that the
+# same objects serve the sanitized tests and the fuzz targets.
+option(LOOKOUT_SANITIZE "Build with ASan and UBSan" OFF)
+option(LOOKOUT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies LOOKOUT_SANITIZE)" OFF)
+if(LOOKOUT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LOOKOUT_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  set(LOOKOUT_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(LOOKOUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Debian packages, installed by scripts/setup.
 find_package(box2d REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -63,3 +81,6 @@ endforeach()
 add_subdirectory(tests)
 add_subdirectory(tests/layers)
 add_subdirectory(bench)
+if(LOOKOUT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

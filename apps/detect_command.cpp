@@ -5,10 +5,7 @@
 
 #include "apps/detect_command.hpp"
 
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +15,7 @@
 #include "perception/perception.hpp"
 #include "sim/distance_field.hpp"
 #include "sim/input_error.hpp"
+#include "sim/pose_file.hpp"
 #include "sim/ros_map.hpp"
 
 namespace lookout::apps {
@@ -35,57 +33,6 @@ struct DetectOptions {
   bool json = false;
   bool scan = false;
 };
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-// "x,y,yaw" as three finite numbers, the yaw kept in (-pi, pi]; false when
-// it is not.
-bool parsePose(const std::string& text, Pose2& pose) {
-  double v[3];
-  std::size_t at = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = i < 2 ? text.find(',', at) : text.size();
-    if (comma == std::string::npos) return false;
-    const std::string field = trim(text.substr(at, comma - at));
-    if (field.empty()) return false;
-    char* end = nullptr;
-    v[i] = std::strtod(field.c_str(), &end);
-    if (end != field.c_str() + field.size() || !std::isfinite(v[i])) return false;
-    at = comma + 1;
-  }
-  pose = Pose2{v[0], v[1], sim::wrapAngle(v[2])};
-  return true;
-}
-
-// The poses of a CSV file, x,y,yaw per line. Blank lines, lines starting with
-// '#' and a first line "x,y,yaw" are skipped.
-std::vector<Pose2> readPoses(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw sim::InputError(path, 0, "", "cannot open the pose file");
-  std::vector<Pose2> poses;
-  std::string line;
-  bool first = true;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const std::string text = trim(line);
-    if (text.empty() || text[0] == '#') continue;
-    if (first && (text == "x,y,yaw" || text == "x, y, yaw")) {
-      first = false;
-      continue;
-    }
-    first = false;
-    Pose2 pose;
-    if (!parsePose(text, pose)) {
-      throw sim::InputError(path, number, "pose", "expects x,y,yaw (three numbers), got '" + text + "'");
-    }
-    poses.push_back(pose);
-  }
-  if (poses.empty()) throw sim::InputError(path, 0, "", "holds no pose");
-  return poses;
-}
 
 // Why the detector cannot run at this pose, or "" when it can.
 std::string poseProblem(const sim::OccupancyGrid& grid, const Pose2& pose) {
@@ -154,10 +101,10 @@ int runDetect(const DetectOptions& options) {
   // The poses, then the map: both fail as input errors before any output.
   std::vector<Pose2> poses;
   if (!options.poses_file.empty()) {
-    poses = readPoses(options.poses_file);
+    poses = sim::readPoseFile(options.poses_file);
   } else if (!options.pose.empty()) {
     Pose2 pose;
-    if (!parsePose(options.pose, pose)) {
+    if (!sim::parsePose(options.pose, pose)) {
       throw sim::InputError("", 0, "--pose", "expects X,Y,YAW (three numbers), got '" + options.pose + "'");
     }
     poses.push_back(pose);
