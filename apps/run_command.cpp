@@ -13,6 +13,7 @@
 
 #include "apps/new_folders.hpp"
 #include "apps/run_rendering.hpp"
+#include "apps/stop_signals.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
@@ -97,6 +98,10 @@ int runScenario(const RunOptions& options) {
   auto progress = std::make_shared<Progress>(!options.quiet);
   episode_options.progress = [progress](double t, double limit) { (*progress)(t, limit); };
 
+  // Ctrl-C and SIGTERM end the run at its next control step; what it wrote
+  // is removed as for any failure (below) and the exit code is 130 or 143.
+  StopSignals signals;
+  episode_options.cancel = StopSignals::flag();
   scenarios::Episode episode(scenario, episode_options);
 
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs") / scenario.name
@@ -117,7 +122,14 @@ int runScenario(const RunOptions& options) {
   episode.addObserver(&log);
   RunRendering rendering(options.video, options.frames);
   rendering.attach(episode);
-  const scenarios::Summary summary = episode.run();
+  scenarios::Summary summary;
+  try {
+    summary = episode.run();
+  } catch (const scenarios::Cancelled&) {
+    progress.reset();
+    std::fprintf(stderr, "interrupted: the run was stopped before its end; what it had written is removed\n");
+    return StopSignals::exitCode();
+  }
   progress.reset();
   scenarios::writeSummaryJson(summary, (out / "summary.json").string());
   rendering.writePlots(out.string());
@@ -141,7 +153,15 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   std::string profiles;
   for (const auto& name : planner::plannerProfileNames()) profiles += (profiles.empty() ? "" : ", ") + name;
   command->add_option("--planner", options->planner, "Planner profile, overriding the scenario's: " + profiles);
-  CLI::Option* seed = command->add_option("--seed", options->seed, "Seed of the episode's random generator");
+  // CLI11 alone reads -1 as 2^64 - 1 and saturates a longer number.
+  const CLI::Validator whole_seed(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+        return digits ? "" : "'" + text + "' is not a seed (a whole number, 0 to 10^19)";
+      },
+      "SEED");
+  CLI::Option* seed =
+      command->add_option("--seed", options->seed, "Seed of the episode's random generator")->check(whole_seed);
   command->add_option("--out", options->out, "Output folder (default runs/SCENARIO_NAME)");
   command->add_option("--video", options->video, "Write an MP4 video of the run");
   command->add_option("--frames", options->frames, "Write PNG frames into this folder");

@@ -105,20 +105,20 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
                "plan follows it down (least cost either way, ties may differ; on hospital_section "
                "an episode's 58 replans cost 1.4 ms each against A*'s 4.1 ms)")
         .from(sim::FieldSource::Measured, "bench/planner_global_bench.cpp");
-    l.number("cost_distance", &C::cost_distance, sim::nonNegative()).unitIs("m")
+    l.number("cost_distance", &C::cost_distance, sim::between(0.0, 10.0)).unitIs("m")
         .means("beyond this clearance a step costs no extra");
-    l.number("cost_weight", &C::cost_weight, sim::nonNegative())
+    l.number("cost_weight", &C::cost_weight, sim::between(0.0, 1000.0))
         .means("extra step-cost factor at zero clearance, falling linearly to 0 at cost_distance");
-    l.number("snap_radius", &C::snap_radius, sim::nonNegative()).unitIs("m")
+    l.number("snap_radius", &C::snap_radius, sim::between(0.0, 10.0)).unitIs("m")
         .means("a start or goal inside the inflated walls moves this far at most to a free cell");
     l.boolean("shortcut", &C::shortcut).means("shorten the A* path by line of sight");
     l.number("resample_step", &C::resample_step, sim::between(0.0, 10.0)).unitIs("m")
         .means("the largest spacing of the output points; 0: no resampling");
-    l.number("replan_stray_distance", &C::replan_stray_distance, sim::nonNegative()).unitIs("m")
+    l.number("replan_stray_distance", &C::replan_stray_distance, sim::between(0.0, 10000.0)).unitIs("m")
         .means("0: replan at every planner.replan_period (the map the path is planned on does not change "
                "in an episode); > 0: at those times replan only when the robot is farther than this from "
                "the path ahead, or replan_safety_period has passed since the last plan");
-    l.number("replan_safety_period", &C::replan_safety_period, sim::positive()).unitIs("s")
+    l.number("replan_safety_period", &C::replan_safety_period, sim::aboveUpTo(0.0, 3600.0)).unitIs("s")
         .means("with replan_stray_distance > 0: the longest time between two plans");
     return l;
   }();
