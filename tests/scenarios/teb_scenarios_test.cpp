@@ -250,5 +250,32 @@ TEST(TebScenariosTest, TheStoppingFormulationNeedsNoPassThroughToGoThroughDoors)
   EXPECT_FALSE(watch.pass_through);
 }
 
+
+TEST(TebScenariosTest, ASwerveRoundAPersonDoesNotEndOnAWall) {
+  // Two runs the soak (scripts/soak, seeds from 1001) found touching a wall
+  // while the band planner turned away from a person: cohan leaving the
+  // room-exit corridor and smb in the head-on doorway, both seed 1001 with
+  // the scene's variation drawn. Each touched once with
+  // planner.teb.fallback.admissible_speed off, and touches nothing with it
+  // on: the command is slowed until braking from it stays 0.05 m clear.
+  const struct {
+    const char* scenario;
+    const char* profile;
+  } cases[] = {{"room_exit", "cohan"}, {"doorway", "smb"}};
+  for (const auto& c : cases) {
+    for (const bool admissible : {false, true}) {
+      Scenario scenario = loadScenario(library(c.scenario));
+      scenario.planner.params.teb.fallback.admissible_speed = admissible;
+      EpisodeOptions options;
+      options.planner = c.profile;
+      options.seed = 1001;
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_TRUE(s.reached_goal) << c.scenario << " " << c.profile << " admissible " << admissible;
+      EXPECT_EQ(s.contacts.robot_wall, admissible ? 0 : 1) << c.scenario << " " << c.profile << " admissible "
+                                                           << admissible;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lookout::scenarios
