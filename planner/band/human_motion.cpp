@@ -79,7 +79,9 @@ HumanMotion::Extent HumanMotion::extent(double t_end) const {
     if (knot.t <= 0.0 || knot.t >= end) continue;
     e.low = e.low.cwiseMin(knot.pose.position());
     e.high = e.high.cwiseMax(knot.pose.position());
-    if (i + 1 < prediction_.size()) e.max_speed = std::max(e.max_speed, sample(knot.t).velocity.norm());
+    if (i + 1 < prediction_.size()) {
+      e.max_speed = std::max(e.max_speed, sampleOn(static_cast<int>(i), knot.t).velocity.norm());
+    }
   }
   return e;
 }

@@ -34,8 +34,6 @@ void addAdGradient(const RobotMotionAd& m, const AdDerivatives& d, double scale,
   grad.t[m.pose] += scale * d(5);
 }
 
-AdVec2 humanPositionAd(const HumanMotion& human, const Ad& t) { return humanPositionAd(human.sample(t.value()), t); }
-
 AdVec2 humanPositionAd(const HumanMotion::Sample& at_t, const Ad& t) {
   const Vec2& p = at_t.position;
   const Vec2& v = at_t.velocity;

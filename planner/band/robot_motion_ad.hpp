@@ -30,9 +30,8 @@ RobotMotionAd robotMotionAt(const Band& band, int k);
 void addAdGradient(const RobotMotionAd& motion, const AdDerivatives& derivatives, double scale,
                    BandGradient& grad);
 
-// A human's predicted position at the (active) time t: linear in t around t's value.
-AdVec2 humanPositionAd(const HumanMotion& human, const Ad& t);
-// The same from the human's sample at t's value (HumanMotion::sample).
+// A human's predicted position at the (active) time t, linear in t around
+// t's value, from the human's sample there (HumanMotion::sample(t.value())).
 AdVec2 humanPositionAd(const HumanMotion::Sample& at_t, const Ad& t);
 
 }  // namespace lookout::planner

@@ -16,6 +16,18 @@ double towardsZero(double x, double step) {
   return x < 0.0 ? -magnitude : magnitude;
 }
 
+// One control period of braking at the limits.
+Twist braked(const Twist& t, const sim::DiffDriveLimits& limits, double period) {
+  return {towardsZero(t.v, limits.max_linear_accel * period), towardsZero(t.w, limits.max_angular_accel * period)};
+}
+
+// The pose one period on at twist t.
+void advance(Pose2& p, const Twist& t, double period) {
+  p.x += t.v * period * std::cos(p.yaw);
+  p.y += t.v * period * std::sin(p.yaw);
+  p.yaw = sim::wrapAngle(p.yaw + t.w * period);
+}
+
 }  // namespace
 
 std::optional<LocalPlannerOutput> shiftedPlan(const StoredPlan& plan, double elapsed) {
@@ -43,12 +55,8 @@ bool commandKeepsClear(const Pose2& pose, const Twist& command, const sim::DiffD
   Pose2 p = pose;
   Twist t{towardsZero(command.v, 0.0), towardsZero(command.w, 0.0)};
   for (int i = 0; i <= 100 && (i == 0 || t.v != 0.0 || t.w != 0.0); ++i) {
-    if (i > 0) {
-      t = {towardsZero(t.v, limits.max_linear_accel * period), towardsZero(t.w, limits.max_angular_accel * period)};
-    }
-    p.x += t.v * period * std::cos(p.yaw);
-    p.y += t.v * period * std::sin(p.yaw);
-    p.yaw = sim::wrapAngle(p.yaw + t.w * period);
+    if (i > 0) t = braked(t, limits, period);
+    advance(p, t, period);
     if (field.clearance(p.position()) < floor) return false;
   }
   return true;
@@ -72,8 +80,7 @@ double admissibleSpeed(const Pose2& pose, const Twist& command, const sim::DiffD
 LocalPlannerOutput safeStop(const Pose2& pose, const Twist& twist, const sim::DiffDriveLimits& limits,
                             double period) {
   LocalPlannerOutput out;
-  out.command = {towardsZero(twist.v, limits.max_linear_accel * period),
-                 towardsZero(twist.w, limits.max_angular_accel * period)};
+  out.command = braked(twist, limits, period);
   // The braking, integrated period by period until at rest (bounded).
   const bool finite_pose = std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.yaw);
   if (!finite_pose) return out;
@@ -81,11 +88,8 @@ LocalPlannerOutput safeStop(const Pose2& pose, const Twist& twist, const sim::Di
   Twist t{towardsZero(twist.v, 0.0), towardsZero(twist.w, 0.0)};
   out.trajectory.push_back({p, 0.0});
   for (int i = 1; i <= 100 && (t.v != 0.0 || t.w != 0.0); ++i) {
-    t = {towardsZero(t.v, limits.max_linear_accel * period),
-         towardsZero(t.w, limits.max_angular_accel * period)};
-    p.x += t.v * period * std::cos(p.yaw);
-    p.y += t.v * period * std::sin(p.yaw);
-    p.yaw = sim::wrapAngle(p.yaw + t.w * period);
+    t = braked(t, limits, period);
+    advance(p, t, period);
     out.trajectory.push_back({p, i * period});
   }
   return out;
