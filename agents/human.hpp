@@ -33,8 +33,8 @@ struct SocialForceParams {
   double step_time = 1.0;         // s, Delta t
   double evasion = 0.5;           // sideways share of a disc's repulsion
   double max_speed_factor = 1.3;  // times the preferred speed
-  double human_cutoff = 0.0;      // m: other humans farther than this push not at all (0: all push)
-  double wall_cutoff = 0.0;       // m: walls farther than this push not at all (0: always push)
+  double human_cutoff = 5.0;      // m: other humans farther than this push not at all (0: all push)
+  double wall_cutoff = 1.5;       // m: walls farther than this push not at all (0: always push)
 };
 
 // The social-force keys (written flat in a human's `reaction:` block).

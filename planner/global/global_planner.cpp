@@ -103,7 +103,9 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
     l.choice("search", &C::search, globalSearchNames())
         .means("astar: A* from the robot at every plan; goal_field: one Dijkstra from the goal, then every "
                "plan follows it down (least cost either way, ties may differ; on hospital_section "
-               "an episode's 58 replans cost 1.4 ms each against A*'s 4.1 ms)")
+               "an episode's 58 replans cost 1.4 ms each against A*'s 4.1 ms; the library's 760 runs with "
+               "goal_field and replan_stray_distance 0.5 gave the same distances, collisions and times "
+               "within the seeds' spread: README)")
         .from(sim::FieldSource::Measured, "bench/planner_global_bench.cpp");
     l.number("cost_distance", &C::cost_distance, sim::between(0.0, 10.0)).unitIs("m")
         .means("beyond this clearance a step costs no extra");
@@ -117,7 +119,8 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
     l.number("replan_stray_distance", &C::replan_stray_distance, sim::between(0.0, 10000.0)).unitIs("m")
         .means("0: replan at every planner.replan_period (the map the path is planned on does not change "
                "in an episode); > 0: at those times replan only when the robot is farther than this from "
-               "the path ahead, or replan_safety_period has passed since the last plan");
+               "the path ahead, or replan_safety_period has passed since the last plan")
+        .from(sim::FieldSource::Measured, "the library sweep, README");
     l.number("replan_safety_period", &C::replan_safety_period, sim::aboveUpTo(0.0, 3600.0)).unitIs("s")
         .means("with replan_stray_distance > 0: the longest time between two plans");
     return l;

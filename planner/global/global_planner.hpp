@@ -33,14 +33,14 @@ namespace lookout::planner {
 enum class GlobalSearch { AStar, GoalField };
 
 struct GlobalPlannerConfig {
-  GlobalSearch search = GlobalSearch::AStar;
+  GlobalSearch search = GlobalSearch::GoalField;
   double cost_distance = 1.0;  // m: beyond this clearance no extra cost
   double cost_weight = 2.0;    // extra step-cost factor at zero clearance
   double snap_radius = 0.5;  // m: a start or goal inside the inflated walls moves this far at most
   bool shortcut = true;      // shorten the A* path by line of sight
   double resample_step = 0.1;  // m, the largest spacing of the output points (<= 0: no resampling)
   // When the episode replans (read by scenarios::Episode at every planner.replan_period):
-  double replan_stray_distance = 0.0;  // m: > 0: replan only when the robot is this far from the path
+  double replan_stray_distance = 0.5;  // m: > 0: replan only when the robot is this far from the path
   double replan_safety_period = 10.0;  // s: with the above, replan at least this often anyway
 };
 

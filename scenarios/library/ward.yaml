@@ -40,7 +40,7 @@ humans:
       - [29.0, 6.9]
     # 4.2 m up the cross corridor (3.2 s) while the robot covers about 1.9 m:
     # it is 2-3 m from the junction when the visitor turns into the corridor.
-    trigger: {robot_crosses: [[9.8, 6.1], [9.8, 8.3]]}
+    trigger: {robot_crosses: [[10.0, 6.1], [10.0, 8.3]]}
   - name: patient
     start: [27.0, 7.8]
     speed: 0.7

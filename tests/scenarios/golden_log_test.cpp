@@ -66,9 +66,9 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
-                         ::testing::Values(Golden{"door", 0x25ab9e553c5cae88ull},
-                                           Golden{"corridor", 0xc41dfddafda94436ull},
-                                           Golden{"office", 0x8b3a13f47eeaed08ull}),
+                         ::testing::Values(Golden{"door", 0xaa5b19e2901a2915ull},
+                                           Golden{"corridor", 0x76e9554041664daaull},
+                                           Golden{"office", 0x61492aadc32af243ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace

@@ -75,7 +75,9 @@ class SuddenEmergence : public ::testing::TestWithParam<Emergence> {};
 // The scenes' triggers were set so that the canonical smb run first sees
 // each hidden person at 2.5-2.9 m (l_corner 2.59, t_junction 2.64,
 // side_doors 2.82 and 2.78, pillars 2.48, doorway 2.76, room_exit 2.47,
-// ward 2.55 and 2.87, corridor 2.51 when this was written); the test holds
+// ward 2.55 and 2.87, corridor 2.51 when this was written; the
+// ward visitor's trigger moved from x = 9.8 to 10.0 when the global path
+// stopped being replanned every second: 2.42 and 2.83 since); the test holds
 // them to the 1.5-3 m, so a change that lets the robot see round a
 // corner earlier, or a scene edit that gives a person away, fails here.
 TEST_P(SuddenEmergence, TheRobotFirstSeesTheHiddenPersonOneAndAHalfToThreeMetresAway) {

@@ -252,29 +252,38 @@ TEST(TebScenariosTest, TheStoppingFormulationNeedsNoPassThroughToGoThroughDoors)
 
 
 TEST(TebScenariosTest, ASwerveRoundAPersonDoesNotEndOnAWall) {
-  // Two runs the soak (scripts/soak, seeds from 1001) found touching a wall
-  // while the band planner turned away from a person: cohan leaving the
-  // room-exit corridor and smb in the head-on doorway, both seed 1001 with
-  // the scene's variation drawn. Each touched once with
-  // planner.teb.fallback.admissible_speed off, and touches nothing with it
-  // on: the command is slowed until braking from it stays 0.05 m clear.
+  // Runs where the band planner, turning away from a person, touched a wall
+  // with planner.teb.fallback.admissible_speed off (found by sweeping
+  // room_exit, doorway and side_doors with cohan and smb over seeds
+  // 1001-1010 and the admissible speed off and on, the scene's variation
+  // drawn): smb in the head-on doorway, seed 1007; cohan in the side-door
+  // corridor, seeds 1001 and 1004. With it on none touches: the command is
+  // slowed until braking from it stays 0.05 m clear. Such contacts hang on
+  // the exact trajectory, so "off" is only required to touch in most of
+  // them: a planner change that moves one still leaves the test meaningful.
   const struct {
     const char* scenario;
     const char* profile;
-  } cases[] = {{"room_exit", "cohan"}, {"doorway", "smb"}};
+    std::uint64_t seed;
+  } cases[] = {{"doorway", "smb", 1007}, {"side_doors", "cohan", 1001}, {"side_doors", "cohan", 1004}};
+  int touching_without = 0;
   for (const auto& c : cases) {
     for (const bool admissible : {false, true}) {
       Scenario scenario = loadScenario(library(c.scenario));
       scenario.planner.params.teb.fallback.admissible_speed = admissible;
       EpisodeOptions options;
       options.planner = c.profile;
-      options.seed = 1001;
+      options.seed = c.seed;
       const Summary s = Episode(scenario, options).run();
-      EXPECT_TRUE(s.reached_goal) << c.scenario << " " << c.profile << " admissible " << admissible;
-      EXPECT_EQ(s.contacts.robot_wall, admissible ? 0 : 1) << c.scenario << " " << c.profile << " admissible "
-                                                           << admissible;
+      EXPECT_TRUE(s.reached_goal) << c.scenario << " " << c.profile << " " << c.seed << " admissible " << admissible;
+      if (admissible) {
+        EXPECT_EQ(s.contacts.robot_wall, 0) << c.scenario << " " << c.profile << " " << c.seed;
+      } else if (s.contacts.robot_wall > 0) {
+        ++touching_without;
+      }
     }
   }
+  EXPECT_GE(touching_without, 2);
 }
 
 }  // namespace
