@@ -31,6 +31,7 @@ struct EvalOptions {
   int pictures = 25;
   std::string areas;
   std::string placement = "gap_line";
+  std::string passage_rule;  // empty: the detector's default
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string out;
 };
@@ -50,6 +51,9 @@ int runEvalCommand(const EvalOptions& o, Table table) {
   if (o.maze_size < 2 || o.maze_size > 40) throw sim::InputError("lookout eval", 0, "--maze-size", "must be 2 to 40");
   if (!perception::placementNames().find(o.placement)) {
     throw sim::InputError("lookout eval", 0, "--placement", "must be gap_line or nearest_hidden, got '" + o.placement + "'");
+  }
+  if (!o.passage_rule.empty() && !perception::passageRuleNames().find(o.passage_rule)) {
+    throw sim::InputError("lookout eval", 0, "--passage-rule", "must be paper or corners, got '" + o.passage_rule + "'");
   }
   if (o.maps.empty() && o.mazes == 0) throw sim::InputError("lookout eval", 0, "MAP", "give map files, --mazes M, or both");
   // Every map loads, and the areas file reads, before anything is written
@@ -74,6 +78,7 @@ int runEvalCommand(const EvalOptions& o, Table table) {
   plan.seed = o.seed;
   plan.jobs = o.jobs;
   plan.perception.invisible.placement = *perception::placementNames().find(o.placement);
+  if (!o.passage_rule.empty()) plan.perception.passage.rule = *perception::passageRuleNames().find(o.passage_rule);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<experiments::PoseVerdict> verdicts = experiments::runEval(plan);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -118,6 +123,9 @@ void addTableCommand(CLI::App& eval, const char* name, const char* help, Table t
   command->add_option("--placement", options->placement,
                       "Where a corner's invisible human goes: gap_line (the paper's Algorithm 1) or nearest_hidden")
       ->capture_default_str();
+  command->add_option("--passage-rule", options->passage_rule,
+                      "The passage detector's rule: paper (section III-B's triangle) or corners (Lookout's); "
+                      "default: the detector's (perception.passages.rule)");
   command->add_option("--jobs", options->jobs, "Threads (over poses)")->capture_default_str();
   command->add_option("--out", options->out, "Output folder")->required();
   command->callback([options, table, &action] { action = [options, table] { return runEvalCommand(*options, table); }; });

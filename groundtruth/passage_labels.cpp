@@ -87,7 +87,14 @@ PassageTruth passageAhead(const sim::DistanceField& field, const Sweep& sweep, c
       const double width = (b - a).norm();
       if (width < rules.min_door || width > rules.max_door) continue;
       const Vec2 u = (b - a) / width;
-      if (!wallNear(field, a - 0.25 * u, rules.in_line) || !wallNear(field, b + 0.25 * u, rules.in_line)) continue;
+      // Each end's wall runs on along the line (a door in a wall) or back
+      // towards the robot, square to it (a corridor's end, seen from inside).
+      Vec2 back(-u.y(), u.x());
+      if (back.dot(robot - a) < 0) back = -back;
+      auto walled = [&](const Vec2& end, const Vec2& on) {
+        return wallNear(field, end + 0.25 * on, rules.in_line) || wallNear(field, end + 0.25 * back, rules.in_line);
+      };
+      if (!walled(a, -u) || !walled(b, u)) continue;
       used[i] = used[j] = true;
       const double d = std::min((a - robot).norm(), (b - robot).norm());
       if (nearer(door, d)) door = PassageTruth{PassageKind::Door, a, b, d};

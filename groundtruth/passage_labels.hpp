@@ -3,7 +3,9 @@
 // definitions, after the paper's Fig. 3), the nearest of:
 // - door: two occluding wall ends 0.7 to 2.0 m apart whose hidden sides face
 //   each other (the gap between them is open), their walls running on away
-//   from the gap roughly along the line between them;
+//   from the gap roughly along the line between them (a door in a wall), or
+//   back towards the robot square to that line (the end of the corridor the
+//   robot is in: the paper's "openings and endings of the corridors");
 // - pillar: an isolated obstacle (its blocked cells, 8-connected, fit in a
 //   box of max_pillar metres and do not reach the map's edge), occluding
 //   space on both sides;

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "perception/lidar.hpp"
+#include "perception/passage_corners.hpp"
 #include "sim/field_checks.hpp"
 
 namespace lookout::perception {
@@ -49,6 +50,37 @@ const sim::FieldListOf<PassageConfig>& passageFields() {
         .means("wall passage: only an invisible human this close counts; .inf: no limit (set it, to max_side say, "
                "to keep wall passages near the robot)")
         .from(FieldSource::Paper, "no limit");
+    l.choice("rule", &C::rule, passageRuleNames())
+        .means("paper: section III-B's tests on the invisible humans (the isosceles triangle, the centre ray, the "
+               "mirrored ray); corners: Lookout's, on the map scan's corners and the map (a door's two jambs in "
+               "line, a small obstacle's two sides, a wall end with a wall across)")
+        .from(FieldSource::Paper, "paper; corners measured with lookout eval passages (issue 12)");
+    l.number("max_distance", &C::max_distance, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
+        .means("corners rule: only corners (wall ends) this close count")
+        .from(FieldSource::ReferenceCode, "3 m, the reference code's wall-passage range");
+    l.angle("max_bearing_deg", &C::max_bearing, sim::aboveUpTo(0.0, 135.0)).unitIs("deg")
+        .means("corners rule: only corners within this angle of the heading count (\"ahead\")")
+        .from(FieldSource::Lookout, "60 deg, the eval's \"ahead\"");
+    l.number("door_min", &C::door_min, sim::between(0.0, 20.0)).unitIs("m")
+        .means("corners rule: a door's jambs at least this far apart")
+        .from(FieldSource::Lookout, "0.7 m, issue 12's door (a 0.3 m human passes)");
+    l.number("door_max", &C::door_max, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
+        .means("corners rule: a door's jambs at most this far apart").from(FieldSource::Lookout, "2 m, issue 12's door");
+    l.number("jamb_in_line", &C::jamb_in_line, sim::between(0.0, 5.0)).unitIs("m")
+        .means("corners rule: a door's wall must lie within this of the point 0.25 m past each jamb, on the line "
+               "through both (the wall runs on from the door)")
+        .from(FieldSource::Lookout, "0.15 m, a wall's thickness in the mazes");
+    l.number("max_pillar", &C::max_pillar, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
+        .means("corners rule: a pillar's blocked cells fit in a box this wide and stay off the map's edge")
+        .from(FieldSource::Lookout, "2 m, the triangle's longest side (paper)");
+    l.number("wall_min_gap", &C::wall_min_gap, sim::between(0.0, 20.0)).unitIs("m")
+        .means("corners rule: a wall passage's wall across from the wall end at least this far")
+        .from(FieldSource::Lookout, "0.7 m, as door_min");
+    l.number("wall_max_gap", &C::wall_max_gap, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
+        .means("corners rule: and at most this far").from(FieldSource::Paper, "3 m, the triangle's longest base");
+    l.relation("door_min", "must not exceed door_max", [](const C& c) { return c.door_min <= c.door_max; });
+    l.relation("wall_min_gap", "must not exceed wall_max_gap",
+               [](const C& c) { return c.wall_min_gap <= c.wall_max_gap; });
     l.relation("min_base", "must not exceed max_base", [](const C& c) { return c.min_base <= c.max_base; });
     l.relation("min_side", "must not exceed max_side", [](const C& c) { return c.min_side <= c.max_side; });
     return l;
@@ -56,11 +88,17 @@ const sim::FieldListOf<PassageConfig>& passageFields() {
   return list;
 }
 
+const sim::NameTable<PassageRule>& passageRuleNames() {
+  static const sim::NameTable<PassageRule> table{{PassageRule::Paper, "paper"}, {PassageRule::Corners, "corners"}};
+  return table;
+}
+
 PassageDetector::PassageDetector(const PassageConfig& config) : config_(config) {
   sim::checkFields(passageFields(), config, "passages.");
 }
 
-Passage PassageDetector::detect(const PerceptionResult& result) const {
+Passage PassageDetector::detect(const PerceptionResult& result, const sim::DistanceField& field) const {
+  if (config_.rule == PassageRule::Corners) return result.map_scan.empty() ? Passage{} : cornerPassage(result, field, config_);
   Passage passage;
   if (result.map_scan.empty() || result.invisible_humans.empty()) return passage;
   if (triangle(result, passage) || wall(result, passage)) return passage;

@@ -3,20 +3,32 @@
 // III-B). Two invisible humans that make an isosceles triangle with the robot
 // at the apex mean a door, or a pillar when the map scan's centre ray stops
 // short of the triangle's base; one invisible human with a wall at about the
-// same distance on the mirrored side means a wall passage. Stateless: the
-// planner's mode logic holds the mode over time.
+// same distance on the mirrored side means a wall passage. That is the
+// `paper` rule; the `corners` rule (passage_corners.hpp) reads the scan's
+// corners and the map instead. Stateless: the planner's mode logic holds the
+// mode over time.
 
 #include <limits>
 
 #include "perception/perception_result.hpp"
+#include "sim/distance_field.hpp"
 #include "sim/field_list.hpp"
+#include "sim/name_table.hpp"
 
 namespace lookout::perception {
+
+// paper: section III-B's tests on the invisible humans (the fields up to
+// wall_max_distance); corners: Lookout's, on the map scan's corners and the
+// map (the fields from max_distance on).
+enum class PassageRule { Paper, Corners };
+const sim::NameTable<PassageRule>& passageRuleNames();
 
 // The isosceles triangle: robot at the apex, the two nearest invisible
 // humans at the base ends. Each field's rule, unit, source and meaning are
 // in passageFields().
 struct PassageConfig {
+  PassageRule rule = PassageRule::Paper;
+
   double side_tolerance = 0.1;      // m
   double min_base = 1.6;            // m
   double max_base = 3.0;            // m
@@ -28,6 +40,16 @@ struct PassageConfig {
   // Wall passage.
   double wall_range_tolerance = 1.0;                                   // m
   double wall_max_distance = std::numeric_limits<double>::infinity();  // m, infinity: no limit
+
+  // The corners rule.
+  double max_distance = 3.0;                     // m
+  double max_bearing = 60.0 * sim::kPi / 180.0;  // rad either side of the heading
+  double door_min = 0.7;                         // m
+  double door_max = 2.0;                         // m
+  double jamb_in_line = 0.15;                    // m
+  double max_pillar = 2.0;                       // m
+  double wall_min_gap = 0.7;                     // m
+  double wall_max_gap = 3.0;                     // m
 };
 
 // The keys of `perception.passages`.
@@ -40,9 +62,10 @@ class PassageDetector {
   explicit PassageDetector(const PassageConfig& config = {});
 
   // From result.invisible_humans, result.corners and result.map_scan (taken
-  // from the robot's base, so scan angles are robot-frame angles): a door or
-  // pillar first; failing that, a wall passage at the nearest invisible human.
-  Passage detect(const PerceptionResult& result) const;
+  // from the robot's base, so scan angles are robot-frame angles). paper: a
+  // door or pillar first; failing that, a wall passage at the nearest
+  // invisible human (the map is not read). corners: see passage_corners.hpp.
+  Passage detect(const PerceptionResult& result, const sim::DistanceField& field) const;
 
   const PassageConfig& config() const { return config_; }
 

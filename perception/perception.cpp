@@ -44,7 +44,7 @@ Perception::Perception(const PerceptionConfig& config, const sim::DistanceField&
 
 void Perception::detectStatic(PerceptionResult& result) const {
   invisible_.detect(result.map_scan, field_, result);
-  result.passage = passages_.detect(result);
+  result.passage = passages_.detect(result, field_);
 }
 
 PerceptionResult Perception::update(double time, const Pose2& robot, const std::vector<HumanCircle>& humans,

@@ -79,6 +79,26 @@ TEST(PassageAhead, OpeningOnOneSideWallOnTheOther) {
   EXPECT_NEAR(p.b.y(), 4.0, 0.03);
 }
 
+// The end of a 1.4 m corridor the robot is in (one-cell walls, y in
+// [4.25, 4.3] and [5.7, 5.75], x up to 3), opening into the room: the paper's
+// "openings and endings of the corridors", a door. The rays past each wall's
+// end go on into the room, so both ends occlude: (3, 4.3) hiding space
+// counter-clockwise, (3, 5.7) clockwise, 1.4 m apart, sqrt(2^2 + 0.7^2) =
+// 2.119 m away. The walls do not go on along the line between the ends (the
+// point 0.25 m past (3, 4.3) on it, (3, 4.05), is 0.2 m from the wall's
+// lower face y = 4.25, more than 0.15): until this case was added the
+// referee read this as a wall passage. They run back towards the robot square to
+// it: (2.75, 4.3) is on the wall, so it is a door.
+TEST(PassageAhead, EndOfTheCorridorTheRobotIsInIsADoor) {
+  sim::OccupancyGrid grid = openGrid();
+  addBox(grid, 0.0, 4.25, 3.0, 4.3);
+  addBox(grid, 0.0, 5.7, 3.0, 5.75);
+  const PassageTruth p = passageAt(grid);
+  EXPECT_EQ(p.kind, PassageKind::Door);
+  EXPECT_NEAR((p.a - p.b).norm(), 1.4, 0.02);
+  EXPECT_NEAR(p.distance, 2.119, 0.02);
+}
+
 TEST(PassageAhead, OpenRoomAndPlainCorridorHaveNone) {
   EXPECT_EQ(passageAt(openGrid(), {5.0, 5.0, 0.0}).kind, PassageKind::None);
   sim::OccupancyGrid corridor = openGrid();

@@ -21,7 +21,7 @@ PerceptionResult perceive(const sim::OccupancyGrid& grid, const Pose2& robot, co
   PerceptionResult result;
   result.map_scan = Lidar(mapScanConfig()).mapScan(GridRayCaster(grid), robot);
   InvisibleHumanDetector().detect(result.map_scan, field, result);
-  result.passage = PassageDetector(config).detect(result);
+  result.passage = PassageDetector(config).detect(result, field);
   return result;
 }
 
@@ -107,6 +107,9 @@ TEST(PassagesTest, OpenRoomGivesNone) {
   EXPECT_STREQ(passageName(r.passage.kind), "none");
 }
 
+// The paper's tests read no map.
+const sim::DistanceField kNoMap;
+
 // A hand-made result: robot at the origin facing +x, 1081-ray map scan
 // reading `far` everywhere, invisible humans at the given points, each from a
 // corner on the ray towards it.
@@ -132,28 +135,28 @@ TEST(PassagesTest, TriangleLimitsFollowThePaper) {
   // 1.5. Centre ray 7 m: door; 1.0 m: pillar; 1.4 m: pillar by the paper
   // (1.4 < 1.5) but a door by the code's rule (1.4 > 1.33).
   const PassageDetector paper;
-  EXPECT_EQ(paper.detect(handMade({{1.5, 1.0}, {1.5, -1.0}})).kind, PassageKind::Door);
+  EXPECT_EQ(paper.detect(handMade({{1.5, 1.0}, {1.5, -1.0}}), kNoMap).kind, PassageKind::Door);
   PerceptionResult short_centre = handMade({{1.5, 1.0}, {1.5, -1.0}});
   short_centre.map_scan.ranges[540] = 1.0;
-  EXPECT_EQ(paper.detect(short_centre).kind, PassageKind::Pillar);
+  EXPECT_EQ(paper.detect(short_centre, kNoMap).kind, PassageKind::Pillar);
   short_centre.map_scan.ranges[540] = 1.4;
-  EXPECT_EQ(paper.detect(short_centre).kind, PassageKind::Pillar);
+  EXPECT_EQ(paper.detect(short_centre, kNoMap).kind, PassageKind::Pillar);
   PassageConfig code;
   code.code_door_test = true;
-  EXPECT_EQ(PassageDetector(code).detect(short_centre).kind, PassageKind::Door);
+  EXPECT_EQ(PassageDetector(code).detect(short_centre, kNoMap).kind, PassageKind::Door);
 
   // Base 1.5 m (humans at +-0.75) is below 1.6: none; the code has no lower limit.
-  EXPECT_EQ(paper.detect(handMade({{1.5, 0.75}, {1.5, -0.75}})).kind, PassageKind::None);
+  EXPECT_EQ(paper.detect(handMade({{1.5, 0.75}, {1.5, -0.75}}), kNoMap).kind, PassageKind::None);
   PassageConfig no_min_base;
   no_min_base.min_base = 0.0;
-  EXPECT_EQ(PassageDetector(no_min_base).detect(handMade({{1.5, 0.75}, {1.5, -0.75}})).kind, PassageKind::Door);
+  EXPECT_EQ(PassageDetector(no_min_base).detect(handMade({{1.5, 0.75}, {1.5, -0.75}}), kNoMap).kind, PassageKind::Door);
 
   // Sides 1.802776 and sqrt(1.65^2 + 1) = 1.929378 differ by 0.127 > 0.1: none.
-  EXPECT_EQ(paper.detect(handMade({{1.5, 1.0}, {1.65, -1.0}})).kind, PassageKind::None);
+  EXPECT_EQ(paper.detect(handMade({{1.5, 1.0}, {1.65, -1.0}}), kNoMap).kind, PassageKind::None);
   // Sides sqrt(2.5^2 + 1) = 2.69 > 2: none.
-  EXPECT_EQ(paper.detect(handMade({{2.5, 1.0}, {2.5, -1.0}})).kind, PassageKind::None);
+  EXPECT_EQ(paper.detect(handMade({{2.5, 1.0}, {2.5, -1.0}}), kNoMap).kind, PassageKind::None);
   // Only the two nearest count: a third human farther away changes nothing.
-  const Passage with_third = paper.detect(handMade({{4.0, 0.5}, {1.5, 1.0}, {1.5, -1.0}}));
+  const Passage with_third = paper.detect(handMade({{4.0, 0.5}, {1.5, 1.0}, {1.5, -1.0}}), kNoMap);
   EXPECT_EQ(with_third.kind, PassageKind::Door);
   EXPECT_EQ(with_third.humans, (std::vector<int>{1, 2}));
 }
@@ -164,14 +167,14 @@ TEST(PassagesTest, WallPassageNeedsAWallAtAboutTheHumansDistance) {
   PerceptionResult r = handMade({{1.0, 1.0}});
   EXPECT_EQ(r.corners[0].ray, 720);
   r.map_scan.ranges[360] = 1.2;  // |1.2 - 1.414| = 0.21 < 1: a wall passage
-  Passage p = PassageDetector().detect(r);
+  Passage p = PassageDetector().detect(r, kNoMap);
   EXPECT_EQ(p.kind, PassageKind::Wall);
   EXPECT_NEAR(p.base_b.x(), 1.2 * std::cos(sim::kPi / 4), 1e-9);
   EXPECT_NEAR(p.base_b.y(), -1.2 * std::sin(sim::kPi / 4), 1e-9);
   r.map_scan.ranges[360] = 2.5;  // 1.09 apart: none
-  EXPECT_EQ(PassageDetector().detect(r).kind, PassageKind::None);
+  EXPECT_EQ(PassageDetector().detect(r, kNoMap).kind, PassageKind::None);
   r.map_scan.ranges[360] = 7.0;  // no wall at all (range max): none
-  EXPECT_EQ(PassageDetector().detect(r).kind, PassageKind::None);
+  EXPECT_EQ(PassageDetector().detect(r, kNoMap).kind, PassageKind::None);
 }
 
 TEST(PassagesTest, RejectsConfigsItCannotUse) {
