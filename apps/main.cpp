@@ -10,6 +10,7 @@
 #include "apps/detect_command.hpp"
 #include "apps/eval_command.hpp"
 #include "apps/maze_command.hpp"
+#include "apps/reproduce_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/validate_command.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   lookout::apps::addMazeCommand(app, action);
   lookout::apps::addEvalCommand(app, action);
   lookout::apps::addSweepCommand(app, action);
+  lookout::apps::addReproduceCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
 
   try {
