@@ -25,7 +25,9 @@ PerceptionResult perceive(const sim::OccupancyGrid& grid, const Pose2& robot, co
   const sim::DistanceField field(grid);
   PerceptionResult result;
   result.map_scan = Lidar(mapScanConfig()).mapScan(GridRayCaster(grid), robot);
-  InvisibleHumanDetector().detect(result.map_scan, field, result);
+  InvisibleHumanConfig paper_placement;  // the humans' positions below are the gap line's
+  paper_placement.placement = Placement::GapLine;
+  InvisibleHumanDetector(paper_placement).detect(result.map_scan, field, result);
   result.passage = PassageDetector(config).detect(result, field);
   return result;
 }
