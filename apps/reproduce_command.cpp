@@ -1,5 +1,6 @@
 #include "apps/reproduce_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -23,7 +24,9 @@ struct ReproduceArgs {
 
 int runReproduce(const ReproduceArgs& args) {
   const experiments::ReproduceBudget* budget = experiments::reproduceBudget(args.budget);
-  if (!budget) throw sim::InputError("lookout reproduce", 0, "--budget", "must be small or full, got '" + args.budget + "'");
+  if (!budget) {
+    throw sim::InputError("lookout reproduce", 0, "--budget", "must be small or full, got '" + args.budget + "'");
+  }
   if (args.jobs < 1) throw sim::InputError("lookout reproduce", 0, "--jobs", "must be at least 1");
   experiments::ReproduceOptions options;
   options.repo = args.repo;
@@ -35,7 +38,9 @@ int runReproduce(const ReproduceArgs& args) {
   const auto figures = experiments::reproduce(options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("| table | figure | paper | Lookout |\n| --- | --- | ---: | ---: |\n");
-  for (const auto& f : figures) std::printf("| %s | %s | %.4g | %.4g |\n", f.table.c_str(), f.what.c_str(), f.paper, f.lookout);
+  for (const auto& f : figures) {
+    std::printf("| %s | %s | %.4g | %.4g |\n", f.table.c_str(), f.what.c_str(), f.paper, f.lookout);
+  }
   std::printf("budget %s in %.1f s with %d jobs; report in %s/REPORT.md\n", budget->name.c_str(), seconds, args.jobs,
               args.out.c_str());
   return 0;
@@ -46,7 +51,8 @@ int runReproduce(const ReproduceArgs& args) {
 void addReproduceCommand(CLI::App& app, CommandAction& action) {
   auto args = std::make_shared<ReproduceArgs>();
   CLI::App* command = app.add_subcommand(
-      "reproduce", "The paper's Tables I, II and III (eval detection, eval passages, the corridor sweep) into OUT/REPORT.md");
+      "reproduce",
+      "The paper's Tables I, II and III (eval detection, eval passages, the corridor sweep) into OUT/REPORT.md");
   command->add_option("--budget", args->budget, "small (CI: a few poses and seeds) or full (the paper's scale)")
       ->capture_default_str();
   command->add_option("--repo", args->repo, "Lookout's checkout (holds scenarios/maps and scenarios/library)")

@@ -133,12 +133,16 @@ std::vector<ReproduceFigure> reproduce(const ReproduceOptions& o) {
   std::vector<std::string> maps;
   for (const char* m : kMaps) {
     const std::string path = (fs::path(o.repo) / m).string();
-    if (!fs::exists(path)) throw sim::InputError(path, 0, "--repo", "is not there: --repo must name Lookout's checkout");
+    if (!fs::exists(path)) {
+      throw sim::InputError(path, 0, "--repo", "is not there: --repo must name Lookout's checkout");
+    }
     sim::loadRosMap(path);
     maps.push_back(path);
   }
   const std::string corridor = (fs::path(o.repo) / kCorridor).string();
-  if (!fs::exists(corridor)) throw sim::InputError(corridor, 0, "--repo", "is not there: --repo must name Lookout's checkout");
+  if (!fs::exists(corridor)) {
+    throw sim::InputError(corridor, 0, "--repo", "is not there: --repo must name Lookout's checkout");
+  }
   SweepSpec spec;
   spec.scenarios = {corridor};
   spec.profiles.assign(std::begin(kProfiles), std::end(kProfiles));

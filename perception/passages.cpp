@@ -65,10 +65,11 @@ const sim::FieldListOf<PassageConfig>& passageFields() {
         .means("corners rule: a door's jambs at least this far apart")
         .from(FieldSource::Lookout, "0.7 m, issue 12's door (a 0.3 m human passes)");
     l.number("door_max", &C::door_max, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
-        .means("corners rule: a door's jambs at most this far apart").from(FieldSource::Lookout, "2 m, issue 12's door");
+        .means("corners rule: a door's jambs at most this far apart")
+        .from(FieldSource::Lookout, "2 m, issue 12's door");
     l.number("jamb_in_line", &C::jamb_in_line, sim::between(0.0, 5.0)).unitIs("m")
-        .means("corners rule: a door's wall must lie within this of the point 0.25 m past each jamb, on the line "
-               "through both (the wall runs on from the door)")
+        .means("corners rule: a door's wall must lie within this of the point 0.25 m on from each jamb, along the "
+               "line through both (a door in a wall) or back towards the robot square to it (a corridor's end)")
         .from(FieldSource::Lookout, "0.15 m, a wall's thickness in the mazes");
     l.number("max_pillar", &C::max_pillar, sim::aboveUpTo(0.0, 20.0)).unitIs("m")
         .means("corners rule: a pillar's blocked cells fit in a box this wide and stay off the map's edge")
@@ -98,7 +99,9 @@ PassageDetector::PassageDetector(const PassageConfig& config) : config_(config) 
 }
 
 Passage PassageDetector::detect(const PerceptionResult& result, const sim::DistanceField& field) const {
-  if (config_.rule == PassageRule::Corners) return result.map_scan.empty() ? Passage{} : cornerPassage(result, field, config_);
+  if (config_.rule == PassageRule::Corners) {
+    return result.map_scan.empty() ? Passage{} : cornerPassage(result, field, config_);
+  }
   Passage passage;
   if (result.map_scan.empty() || result.invisible_humans.empty()) return passage;
   if (triangle(result, passage) || wall(result, passage)) return passage;

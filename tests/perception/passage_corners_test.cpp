@@ -1,8 +1,8 @@
 // The `corners` passage rule on hand-built worlds of 0.1 m cells, one per
 // miss of the paper's rule that issue 12 lists: a corridor's end, a door
-// seen off its axis (the paper's rule pairs no jambs), a small square pillar, a textbook wall
-// passage, and nothing ahead. The map scan: 1081 rays from -135 deg, ray k
-// at -135 + 0.25 k deg, 7 m.
+// seen off its axis (the paper's rule pairs no jambs), a small square
+// pillar, a textbook wall passage, and nothing ahead. The map scan: 1081
+// rays from -135 deg, ray k at -135 + 0.25 k deg, 7 m.
 
 #include "perception/passage_corners.hpp"
 
