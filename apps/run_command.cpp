@@ -14,6 +14,8 @@
 #include "apps/new_folders.hpp"
 #include "apps/run_rendering.hpp"
 #include "apps/stop_signals.hpp"
+#include "render/figure_file.hpp"
+#include "render/video_encoder.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
@@ -34,6 +36,7 @@ struct RunOptions {
   bool has_seed = false;
   bool canonical = false;
   std::vector<std::string> sets;  // KEY=VALUE
+  std::string plot_formats = "png";
   bool quiet = false;
 };
 
@@ -61,16 +64,9 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
-// The encoder writes H.264 in an MP4 container whatever the name says, so
-// the name must say .mp4.
+// The encoder takes the format from the name: .mp4, .webm or .gif.
 void checkVideoPath(const std::string& video) {
-  if (video.empty()) return;
-  std::string extension = std::filesystem::path(video).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".mp4") {
-    throw sim::InputError(video, 0, "--video", "must name an .mp4 file (the video is H.264 in MP4)");
-  }
+  if (!video.empty()) (void)render::videoFormatOf(video);
 }
 
 }  // namespace
@@ -107,6 +103,7 @@ int runScenario(const RunOptions& options) {
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs") / scenario.name
                                                         : std::filesystem::path(options.out);
   checkVideoPath(options.video);
+  const auto formats = render::parseFigureFormats(options.plot_formats, "--plot-formats");
   // A run that fails from here on removes the folders it made.
   NewFolders created;
   created.add(out);
@@ -120,7 +117,7 @@ int runScenario(const RunOptions& options) {
 
   scenarios::CsvLog log((out / "log.csv").string());
   episode.addObserver(&log);
-  RunRendering rendering(options.video, options.frames);
+  RunRendering rendering(options.video, options.frames, formats);
   rendering.attach(episode);
   scenarios::Summary summary;
   try {
@@ -137,7 +134,7 @@ int runScenario(const RunOptions& options) {
 
   if (!options.quiet) {
     std::printf("%s\n", scenarios::summaryLine(summary).c_str());
-    std::printf("  wrote %s (summary.json, log.csv, path.png, speed.png)\n", out.string().c_str());
+    std::printf("  wrote %s (summary.json, log.csv, figures path, distance, speed)\n", out.string().c_str());
     if (!options.video.empty()) std::printf("  wrote %s\n", options.video.c_str());
     if (!options.frames.empty()) std::printf("  wrote frames into %s\n", options.frames.c_str());
   }
@@ -163,8 +160,10 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
   CLI::Option* seed =
       command->add_option("--seed", options->seed, "Seed of the episode's random generator")->check(whole_seed);
   command->add_option("--out", options->out, "Output folder (default runs/SCENARIO_NAME)");
-  command->add_option("--video", options->video, "Write an MP4 video of the run");
-  command->add_option("--frames", options->frames, "Write PNG frames into this folder");
+  command->add_option("--video", options->video, "Write a video of the run: FILE.mp4 (H.264), .webm (VP9) or .gif");
+  command->add_option("--frames", options->frames, "Write PNG frames into this folder, indexed by frames.csv");
+  command->add_option("--plot-formats", options->plot_formats,
+                      "Formats of the figures path, distance and speed: png (default), svg, pdf, or several as png,pdf");
   command->add_flag("--canonical", options->canonical,
                     "Run the scenario as written: no variation drawn from the seed (as `variation: none`)");
   command->add_option("--set", options->sets,

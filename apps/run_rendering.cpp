@@ -15,14 +15,15 @@ render::RenderOutputs outputsFor(const std::string& video, const std::string& fr
 
 }  // namespace
 
-RunRendering::RunRendering(const std::string& video, const std::string& frames)
-    : outputs_(outputsFor(video, frames)), frames_(outputs_) {}
+RunRendering::RunRendering(const std::string& video, const std::string& frames,
+                           std::vector<render::FigureFormat> formats)
+    : outputs_(outputsFor(video, frames)), frames_(outputs_), plots_(std::move(formats)) {}
 
 void RunRendering::attach(scenarios::Episode& episode) {
   if (outputs_.any()) episode.addObserver(&frames_);
   episode.addObserver(&plots_);
 }
 
-render::PlotFiles RunRendering::writePlots(const std::string& out_dir) const { return plots_.write(out_dir); }
+std::vector<std::string> RunRendering::writePlots(const std::string& out_dir) const { return plots_.write(out_dir); }
 
 }  // namespace lookout::apps

@@ -1,8 +1,8 @@
 #pragma once
 // The renderer's part of `lookout run`: the frame and video observer when
-// --video or --frames asked for one (none otherwise: no GL context is made),
-// and the recorder behind path.png and speed.png, written beside
-// summary.json after the run.
+// --video or --frames asked for one (none otherwise: OSMesa is not even
+// loaded), and the recorder behind the run's figures (path, distance and
+// speed, drawn with Cairo), written beside summary.json after the run.
 //
 //   RunRendering rendering(options.video, options.frames);
 //   rendering.attach(episode);
@@ -11,6 +11,7 @@
 //   rendering.writePlots(out.string());          // while `episode` still exists
 
 #include <string>
+#include <vector>
 
 #include "render/plot_observer.hpp"
 #include "render/render_observer.hpp"
@@ -20,13 +21,15 @@ namespace lookout::apps {
 
 class RunRendering {
  public:
-  // video: FILE.mp4 or empty; frames: DIR or empty.
-  RunRendering(const std::string& video, const std::string& frames);
+  // video: FILE.mp4, .webm or .gif, or empty; frames: DIR or empty;
+  // formats: the figures' (--plot-formats).
+  RunRendering(const std::string& video, const std::string& frames,
+               std::vector<render::FigureFormat> formats = {render::FigureFormat::Png});
 
   // Adds the observers to the episode (they must outlive its run()).
   void attach(scenarios::Episode& episode);
-  // path.png and speed.png into out_dir.
-  render::PlotFiles writePlots(const std::string& out_dir) const;
+  // The figures into out_dir; returns their paths.
+  std::vector<std::string> writePlots(const std::string& out_dir) const;
 
   bool rendersFrames() const { return outputs_.any(); }
 

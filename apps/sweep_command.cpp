@@ -147,7 +147,7 @@ void addSweepCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--shard", args->shard, "Run only the K-th of N slices of the runs, K/N");
   sweep->add_option("--out", args->out, "Output folder (required)");
-  sweep->add_flag("--run-plots", args->run_plots, "Write path.png and speed.png in each run's folder");
+  sweep->add_flag("--run-plots", args->run_plots, "Write path.png, distance.png and speed.png in each run's folder");
   sweep->add_flag("--videos", args->videos, "Write video.mp4 in each run's folder");
   sweep->add_flag("--no-plots", args->no_plots, "Do not draw the distribution figures");
   sweep->add_flag("--quiet", args->quiet, "Print nothing but errors");

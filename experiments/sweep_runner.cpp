@@ -90,10 +90,7 @@ struct Worker {
       LockedObserver locked_video(video, gl_lock);
       if (options.videos) episode.addObserver(&locked_video);
       const scenarios::Summary summary = episode.run();
-      if (options.run_plots) {
-        std::lock_guard<std::mutex> hold(gl_lock);
-        plots.write(folder.string());
-      }
+      if (options.run_plots) plots.write(folder.string());  // Cairo, no GL: no lock needed
       scenarios::writeSummaryJson(summary, (folder / "summary.json").string());
       return "";
     } catch (const scenarios::Cancelled&) {

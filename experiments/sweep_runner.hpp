@@ -44,7 +44,7 @@ struct SweepProgress {
 struct SweepOptions {
   int jobs = 1;
   Shard shard;
-  bool run_plots = false;  // path.png and speed.png in each run's folder
+  bool run_plots = false;  // path.png, distance.png and speed.png in each run's folder
   bool videos = false;     // video.mp4 in each run's folder
   const std::atomic<bool>* cancel = nullptr;
   // Called after each run (from the thread that ran it, one call at a time).

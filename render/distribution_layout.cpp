@@ -9,6 +9,8 @@
 #include <string>
 
 #include "render/distribution_plot.hpp"
+#include "render/colormap.hpp"
+#include "render/figure_file.hpp"
 
 namespace lookout::render {
 
@@ -56,9 +58,9 @@ void yRange(const DistributionPlot& plot, double& lo, double& hi) {
 }  // namespace
 
 std::vector<Color> defaultPalette() {
-  return {{0.122f, 0.467f, 0.706f, 1.0f}, {1.000f, 0.498f, 0.055f, 1.0f}, {0.173f, 0.627f, 0.173f, 1.0f},
-          {0.839f, 0.153f, 0.157f, 1.0f}, {0.580f, 0.404f, 0.741f, 1.0f}, {0.549f, 0.337f, 0.294f, 1.0f},
-          {0.890f, 0.467f, 0.761f, 1.0f}, {0.498f, 0.498f, 0.498f, 1.0f}};
+  std::vector<Color> palette;
+  for (std::size_t i = 0; i < 8; ++i) palette.push_back(categoryColor(i));
+  return palette;
 }
 
 Color seriesColor(int color_index, const DistributionStyle& style) {
@@ -66,8 +68,9 @@ Color seriesColor(int color_index, const DistributionStyle& style) {
   return style.palette[static_cast<std::size_t>(color_index) % style.palette.size()];
 }
 
-DistributionLayout distributionLayout(const DistributionPlot& plot, const DistributionStyle& style) {
-  Font font(style.font_path);
+namespace {
+
+DistributionLayout layoutOn(Canvas& font, const DistributionPlot& plot, const DistributionStyle& style) {
   const double fp = style.font_px;
   const int small_px = smallPx(style);
   const int title_px = static_cast<int>(std::lround(1.2 * fp));
@@ -78,11 +81,11 @@ DistributionLayout distributionLayout(const DistributionPlot& plot, const Distri
   PlotFrame& frame = layout.frame;
   yRange(plot, frame.y_lo, frame.y_hi);
   layout.y_ticks = niceTicks(frame.y_lo, frame.y_hi, 6);
-  int widest_tick = 0;
+  double widest_tick = 0.0;
   for (double y : layout.y_ticks.values) {
     widest_tick = std::max(widest_tick, font.measure(tickLabel(y, layout.y_ticks.step), style.font_px).width);
   }
-  // drawAxisText puts the y label's baseline 6 + 1.5 font_px + the widest tick label left of the frame.
+  // drawAxes puts the y label's baseline 6 + 1.1 font_px + the widest tick label left of the frame.
   const double left = std::max(60.0, 12.0 + 2.6 * fp + widest_tick), right = 24.0;
 
   // Horizontal: slots wide enough for the group labels and the "n=K" notes.
@@ -167,6 +170,14 @@ DistributionLayout distributionLayout(const DistributionPlot& plot, const Distri
   layout.count_baseline = frame.max_px.y() + 0.5 * fp + small_px;
   layout.group_baseline = layout.count_baseline + 0.45 * fp + fp;
   layout.note_px = small_px;
+  return layout;
+}
+
+}  // namespace
+
+DistributionLayout distributionLayout(const DistributionPlot& plot, const DistributionStyle& style) {
+  DistributionLayout layout;
+  withMeasuringCanvas(style.font_path, [&](Canvas& canvas) { layout = layoutOn(canvas, plot, style); });
   return layout;
 }
 

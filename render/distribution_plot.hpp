@@ -2,8 +2,8 @@
 // A distribution plot for sweeps over many episodes: box plots with every run
 // overlaid as a strip of dots. Groups (e.g. scenarios) stand side by side
 // along x, one box per series (e.g. planner profile) within a group; a series
-// label keeps its colour in every group. Drawn with the same OSMesa machinery
-// as path.png and speed.png (see plots.hpp), text with FreeType.
+// label keeps its colour in every group. Drawn with Cairo like the run's
+// figures (see canvas.hpp): PNG, SVG or PDF by the file's extension, no GL.
 //
 // Determinism: the dots' horizontal jitter is a hash of the group, series and
 // value index, never a random generator, so the same data give the same PNG
@@ -14,7 +14,7 @@
 
 #include "render/image.hpp"
 #include "render/plot_axes.hpp"
-#include "render/text.hpp"
+#include "render/canvas.hpp"
 
 namespace lookout::render {
 
@@ -44,7 +44,6 @@ struct DistributionStyle {
   int height_px = 520;
   int font_px = 15;
   std::string font_path = kDefaultFontPath;
-  int samples = 4;           // antialiasing samples per pixel
   double box_px = 54.0;      // px per box slot when the width is automatic (the box takes box_fraction of it)
   double box_fraction = 0.62;
   double max_box_px = 72.0;  // widest box, when a fixed or minimum width leaves much room
@@ -108,10 +107,10 @@ Color seriesColor(int color_index, const DistributionStyle& style = {});
 
 Image distributionPlot(const DistributionPlot& plot, const DistributionStyle& style = {});
 
-// Writes the PNG (creating its folder as needed), whole or not at all.
-// Throws sim::InputError when the folder cannot be created or the file cannot
-// be written.
-void writeDistributionPlot(const DistributionPlot& plot, const std::string& png_path,
+// Writes the figure (PNG, SVG or PDF by the name's extension; its folder
+// created as needed), whole or not at all. Throws sim::InputError when the
+// folder cannot be created or the file cannot be written.
+void writeDistributionPlot(const DistributionPlot& plot, const std::string& path,
                            const DistributionStyle& style = {});
 
 }  // namespace lookout::render

@@ -32,19 +32,4 @@ std::vector<std::string> overlayLines(const scenarios::StepRecord& record, const
   return lines;
 }
 
-void drawOverlay(Image& image, Font& font, const std::vector<std::string>& lines, const SceneStyle& style) {
-  if (lines.empty()) return;
-  const int size = std::max(style.min_text_px, static_cast<int>(std::lround(image.height * style.text_size_fraction)));
-  const int line_height = static_cast<int>(std::lround(size * 1.3));
-  const int pad = std::max(3, size / 2);
-  int width = 0;
-  for (const auto& line : lines) width = std::max(width, font.measure(line, size).width);
-  const int height = line_height * static_cast<int>(lines.size());
-  fillRect(image, 0, 0, width + 2 * pad, height + pad + pad / 2, style.panel);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const double baseline = pad + size + static_cast<double>(i) * line_height - 0.15 * size;
-    font.draw(image, pad, baseline, lines[i], size, style.text);
-  }
-}
-
 }  // namespace lookout::render

@@ -1,12 +1,10 @@
-// Ticks, frame and axes of a plot (see plot_axes.hpp).
+// Ticks, frame, axes and legend of a figure (see plot_axes.hpp).
 
 #include "render/plot_axes.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include "render/text.hpp"
 
 namespace lookout::render {
 
@@ -46,56 +44,78 @@ Vec2 PlotFrame::toPixel(double x, double y) const {
   return {min_px.x() + sx * (max_px.x() - min_px.x()), max_px.y() - sy * (max_px.y() - min_px.y())};
 }
 
-void drawGrid(const Painter& painter, const PlotFrame& f, const Ticks& xt, const Ticks& yt, const Color& color) {
-  LineBatch batch;
-  for (double x : xt.values) batch.add(f.toPixel(x, f.y_lo), f.toPixel(x, f.y_hi), color);
-  for (double y : yt.values) batch.add(f.toPixel(f.x_lo, y), f.toPixel(f.x_hi, y), color);
-  painter.lines(batch, 1.0);
+void drawGrid(Canvas& canvas, const PlotFrame& f, const Ticks& xt, const Ticks& yt, const Color& color) {
+  for (double x : xt.values) canvas.line(f.toPixel(x, f.y_lo), f.toPixel(x, f.y_hi), 1.0, color);
+  for (double y : yt.values) canvas.line(f.toPixel(f.x_lo, y), f.toPixel(f.x_hi, y), 1.0, color);
 }
 
-void drawAxes(const Painter& painter, const PlotFrame& f, const Ticks& xt, const Ticks& yt, const Color& color) {
-  const std::vector<Vec2> box = {f.min_px, {f.max_px.x(), f.min_px.y()}, f.max_px, {f.min_px.x(), f.max_px.y()}};
-  painter.polyline(box, 1.2, color, true);
-  const double tick = 6.0;
-  LineBatch batch;
+double yTickWidth(Canvas& canvas, const Ticks& yt, double font_px) {
+  double widest = 0.0;
+  for (double y : yt.values) widest = std::max(widest, canvas.measure(tickLabel(y, yt.step), font_px).width);
+  return widest;
+}
+
+void drawAxes(Canvas& canvas, const PlotFrame& f, const Ticks& xt, const Ticks& yt, const AxisLabels& labels,
+              double font_px, const Color& color) {
+  canvas.rectOutline(f.min_px, f.max_px, 1.2, color);
+  const double tick = 6.0, gap = 0.4 * font_px;
   for (double x : xt.values) {
     const Vec2 p = f.toPixel(x, f.y_lo);
-    batch.add(p, p + Vec2(0.0, tick), color);
+    canvas.line(p, p + Vec2(0.0, tick), 1.2, color);
+    canvas.text(p.x(), p.y() + tick + gap + font_px, tickLabel(x, xt.step), font_px, color, TextAlign::Center);
   }
   for (double y : yt.values) {
     const Vec2 p = f.toPixel(f.x_lo, y);
-    batch.add(p, p - Vec2(tick, 0.0), color);
+    canvas.line(p, p - Vec2(tick, 0.0), 1.2, color);
+    canvas.text(p.x() - tick - gap, p.y() + 0.35 * font_px, tickLabel(y, yt.step), font_px, color, TextAlign::Right);
   }
-  painter.lines(batch, 1.2);
-}
-
-void drawAxisText(Image& image, Font& font, const PlotFrame& f, const Ticks& xt, const Ticks& yt,
-                  const AxisLabels& labels, int font_px, const Color& color) {
-  const double gap = 0.6 * font_px;
-  int widest = 0;
-  for (double x : xt.values) {
-    const Vec2 p = f.toPixel(x, f.y_lo);
-    font.draw(image, p.x(), p.y() + 6.0 + gap + font_px, tickLabel(x, xt.step), font_px, color, TextAlign::Center);
-  }
-  for (double y : yt.values) {
-    const Vec2 p = f.toPixel(f.x_lo, y);
-    const std::string text = tickLabel(y, yt.step);
-    widest = std::max(widest, font.measure(text, font_px).width);
-    font.draw(image, p.x() - 6.0 - gap, p.y() + 0.35 * font_px, text, font_px, color, TextAlign::Right);
-  }
-  const double mid_x = 0.5 * (f.min_px.x() + f.max_px.x());
-  const double mid_y = 0.5 * (f.min_px.y() + f.max_px.y());
+  const double mid_x = 0.5 * (f.min_px.x() + f.max_px.x()), mid_y = 0.5 * (f.min_px.y() + f.max_px.y());
   if (!labels.x.empty()) {
-    font.draw(image, mid_x, f.max_px.y() + 6.0 + 2.0 * gap + 2.2 * font_px, labels.x, font_px, color,
-              TextAlign::Center);
+    canvas.text(mid_x, f.max_px.y() + tick + 2.0 * gap + 2.1 * font_px, labels.x, font_px, color, TextAlign::Center);
   }
   if (!labels.y.empty()) {
-    font.drawVertical(image, f.min_px.x() - 6.0 - 2.0 * gap - widest - 0.3 * font_px, mid_y, labels.y, font_px,
-                      color);
+    canvas.textUp(f.min_px.x() - tick - 2.0 * gap - yTickWidth(canvas, yt, font_px) - 0.3 * font_px, mid_y, labels.y,
+                  font_px, color);
   }
-  if (!labels.title.empty()) {
-    const int title_px = static_cast<int>(std::lround(font_px * 1.2));
-    font.draw(image, mid_x, f.min_px.y() - gap, labels.title, title_px, color, TextAlign::Center);
+}
+
+double layoutLegend(Canvas& canvas, std::vector<LegendEntry>& entries, double right, double top, double max_width,
+                    double font_px) {
+  const double swatch_w = 1.8 * font_px, swatch_h = 0.9 * font_px, gap = 0.4 * font_px, item_gap = 1.2 * font_px;
+  const double row_h = 1.5 * font_px;
+  // Rows of entries, each as wide as fits.
+  std::vector<std::vector<std::size_t>> rows(1);
+  std::vector<double> widths(1, 0.0);
+  std::vector<double> item(entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    item[i] = swatch_w + gap + canvas.measure(entries[i].label, font_px).width;
+    const double grown = widths.back() + (rows.back().empty() ? 0.0 : item_gap) + item[i];
+    if (!rows.back().empty() && grown > max_width) {
+      rows.emplace_back();
+      widths.push_back(0.0);
+    }
+    widths.back() += (rows.back().empty() ? 0.0 : item_gap) + item[i];
+    rows.back().push_back(i);
+  }
+  double bottom = top;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    double x = right - widths[r];
+    const double y = top + r * row_h;
+    for (std::size_t i : rows[r]) {
+      entries[i].swatch = {{x, y}, {x + swatch_w, y + swatch_h}};
+      const double baseline = y + 0.5 * swatch_h + 0.36 * font_px;
+      entries[i].text = canvas.textBox(x + swatch_w + gap, baseline, entries[i].label, font_px);
+      x += item[i] + item_gap;
+      bottom = std::max(bottom, std::max(entries[i].swatch.max.y(), entries[i].text.max.y()));
+    }
+  }
+  return entries.empty() ? top : bottom;
+}
+
+void drawLegendLabels(Canvas& canvas, const std::vector<LegendEntry>& entries, double font_px, const Color& color) {
+  for (const auto& e : entries) {
+    const double baseline = 0.5 * (e.swatch.min.y() + e.swatch.max.y()) + 0.36 * font_px;
+    canvas.text(e.text.min.x(), baseline, e.label, font_px, color);
   }
 }
 

@@ -25,9 +25,9 @@ void PlotObserver::step(const scenarios::StepRecord& record) {
   steps_.push_back(std::move(slim));
 }
 
-PlotFiles PlotObserver::write(const std::string& dir) const {
+std::vector<std::string> PlotObserver::write(const std::string& dir) const {
   if (steps_.empty()) throw std::logic_error("PlotObserver::write: no step was recorded");
-  return writePlots(steps_, info_, dir, style_);
+  return writePlots(steps_, info_, dir, formats_, style_);
 }
 
 }  // namespace lookout::render

@@ -31,8 +31,8 @@ void RenderObserver::begin(const scenarios::EpisodeInfo& info) {
   renderer_ = std::make_unique<SceneRenderer>(info, outputs_.style, outputs_.antialiasing);
   if (!outputs_.frames_dir.empty()) frames_out_ = std::make_unique<FrameWriter>(outputs_.frames_dir);
   if (!outputs_.video_path.empty()) {
-    video_ = std::make_unique<VideoEncoder>(outputs_.video_path, info.render.width, info.render.height, fps_,
-                                            outputs_.video);
+    video_ = std::make_unique<VideoEncoder>(outputs_.video_path, renderer_->layout().width,
+                                            renderer_->layout().height, fps_, outputs_.video);
   }
 }
 

@@ -138,4 +138,10 @@ void drawRobot(const LayerContext& c, const sim::Pose2& pose, double radius) {
                   std::max(4.0, 0.35 * r), c.style.robot_heading);
 }
 
+void drawCollision(const LayerContext& c, const Vec2& robot, double radius, const Vec2& contact, bool with_person) {
+  const double r = c.len(radius);
+  c.painter.circle(c.px(robot), r + 4.0, 3.0, c.style.collision);
+  if (with_person) c.painter.disc(c.px(contact), std::max(5.0, 0.35 * r), c.style.collision);
+}
+
 }  // namespace lookout::render

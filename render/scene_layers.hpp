@@ -36,5 +36,7 @@ void drawHumans(const LayerContext& c, const std::vector<scenarios::HumanRecord>
 void drawInvisibleHumans(const LayerContext& c, const std::vector<perception::InvisibleHuman>& humans);
 void drawGoal(const LayerContext& c, const sim::Pose2& goal);
 void drawRobot(const LayerContext& c, const sim::Pose2& pose, double radius);
+// A collision: a red ring round the robot and a red disc at the contact.
+void drawCollision(const LayerContext& c, const Vec2& robot, double radius, const Vec2& contact, bool with_person);
 
 }  // namespace lookout::render

@@ -1,5 +1,5 @@
 // Frame orchestration (see scene_renderer.hpp): background once, layers in
-// order, read-back, then the text overlay on the CPU.
+// order, read-back under the HUD panel.
 
 #include "render/scene_renderer.hpp"
 
@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "render/map_layer.hpp"
+#include "render/hud_panel.hpp"
 #include "render/overlay.hpp"
 #include "render/primitives.hpp"
 #include "render/scene_layers.hpp"
-#include "render/text.hpp"
 #include "render/triangulate.hpp"
 #include "scenarios/scenario_field_lists.hpp"
 #include "sim/field_checks.hpp"
@@ -51,11 +51,13 @@ SceneRenderer::SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyl
   const auto& settings = info.render;
   sim::checkFields(scenarios::renderFields(), settings, "render.");
   follow_ = settings.camera == scenarios::CameraMode::Follow;
-  if (!follow_) fit_camera_ = Camera::fit(sceneBox(info), settings.width, settings.height, style.fit_margin_px);
+  layout_ = frameLayout(info, sceneBox(info), style);
+  if (!follow_) fit_camera_ = Camera::fit(sceneBox(info), layout_.width, layout_.map_height, style.fit_margin_px);
 
-  font_ = std::make_unique<Font>(style.font_path);  // before GL, so a missing font fails fast
+  hud_ = std::make_unique<HudPanel>(layout_, style);  // before GL, so a missing font fails fast
+  image_ = Image(layout_.width, layout_.height, style.background);
   context_ = std::make_unique<GlContext>(
-      GlContextConfig{settings.width, settings.height, settings.samples, antialiasing});
+      GlContextConfig{layout_.width, layout_.map_height, settings.samples, antialiasing});
   context_->beginFrame(style_.background);  // makes the context current for the upload
   if (info.grid) map_ = std::make_unique<MapLayer>(*info.grid, style.map);
   for (const auto& wall : info.walls) wall_triangles_.push_back(triangulate(wall));
@@ -75,7 +77,7 @@ SceneRenderer::SceneRenderer(const scenarios::EpisodeInfo& info, const SceneStyl
 
 void SceneRenderer::makeWorldBackground(const WorldBox& box) {
   const auto& settings = info_.render;
-  const double scale = std::min(settings.width, settings.height) / settings.follow_extent;
+  const double scale = std::min(layout_.width, layout_.map_height) / settings.follow_extent;
   const int k = static_cast<int>(context_->pixelScale());
   const int width = static_cast<int>(std::ceil(box.width() * scale)) + 2;
   const int height = static_cast<int>(std::ceil(box.height() * scale)) + 2;
@@ -91,9 +93,9 @@ void SceneRenderer::makeWorldBackground(const WorldBox& box) {
 
 Camera SceneRenderer::followCamera(const sim::Vec2& robot, int* x, int* y) const {
   const auto& settings = info_.render;
-  const double w = settings.width, h = settings.height;
+  const double w = layout_.width, h = layout_.map_height;
   const double scale = std::min(w, h) / settings.follow_extent;
-  if (!cached_) return Camera::at(robot, sim::Vec2(0.5 * w, 0.5 * h), scale, settings.width, settings.height);
+  if (!cached_) return Camera::at(robot, sim::Vec2(0.5 * w, 0.5 * h), scale, layout_.width, layout_.map_height);
   // Frame pixel minus background pixel of any world point, in output px:
   //   x: w/2 - bw/2 + (bc.x - c.x) * scale,   y: h/2 - bh/2 + (c.y - bc.y) * scale;
   // rounded to whole drawing pixels, and the centre c moved to match.
@@ -105,7 +107,7 @@ Camera SceneRenderer::followCamera(const sim::Vec2& robot, int* x, int* y) const
   *x = static_cast<int>(dx);
   *y = static_cast<int>(dy);
   const sim::Vec2 center(bc.x() - (dx / k - half_dx) / scale, bc.y() + (dy / k - half_dy) / scale);
-  return Camera::at(center, sim::Vec2(0.5 * w, 0.5 * h), scale, settings.width, settings.height);
+  return Camera::at(center, sim::Vec2(0.5 * w, 0.5 * h), scale, layout_.width, layout_.map_height);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -146,10 +148,43 @@ const Image& SceneRenderer::render(const scenarios::StepRecord& record, const st
   drawInvisibleHumans(c, perceived.invisible_humans);
   drawCorners(c, perceived.corners);
   drawRobot(c, record.robot, info_.robot_radius);
+  const std::string collision = markCollision(c, record);
 
-  context_->readBack(image_);
-  if (style_.overlay) drawOverlay(image_, *font_, overlayLines(record, info_.planner), style_);
+  // The map part under the panel, then the panel.
+  context_->readBack(map_image_);
+  const std::size_t row_bytes = static_cast<std::size_t>(layout_.width) * 4;
+  for (int y = 0; y < layout_.map_height; ++y) {
+    std::copy_n(map_image_.pixel(0, y), row_bytes, image_.pixel(0, layout_.panel_height + y));
+  }
+  if (style_.overlay) {
+    hud_->draw(image_, HudState{overlayLines(record, info_.planner), camera.pixelsPerMeter(), collision});
+  }
   return image_;
+}
+
+std::string SceneRenderer::markCollision(const LayerContext& c, const scenarios::StepRecord& record) {
+  // Contacts are counted since the start: a count that grew is a new collision.
+  const sim::ContactCounts& now = record.contacts;
+  const bool person = now.robot_human > last_contacts_.robot_human;
+  const bool wall = now.robot_wall > last_contacts_.robot_wall;
+  last_contacts_ = now;
+  if (person || wall) {
+    collision_until_ = record.time + style_.collision_marker_s;
+    contact_with_person_ = person;
+    contact_ = record.robot.position();
+    // With a person: the contact is on the robot's rim towards the nearest one.
+    double nearest = 1e300;
+    for (const auto& h : record.humans) {
+      const sim::Vec2 d = h.position - record.robot.position();
+      if (person && d.norm() < nearest && d.norm() > 1e-9) {
+        nearest = d.norm();
+        contact_ = record.robot.position() + info_.robot_radius * d / d.norm();
+      }
+    }
+  }
+  if (!(record.time <= collision_until_ + 1e-9)) return "";
+  drawCollision(c, record.robot.position(), info_.robot_radius, contact_, contact_with_person_);
+  return contact_with_person_ ? "COLLISION: robot and person" : "COLLISION: robot and wall";
 }
 
 }  // namespace lookout::render

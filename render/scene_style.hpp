@@ -7,7 +7,7 @@
 
 #include "render/image.hpp"
 #include "render/map_layer.hpp"
-#include "render/text.hpp"
+#include "render/canvas.hpp"
 
 namespace lookout::render {
 
@@ -55,12 +55,14 @@ struct SceneStyle {
   double trail_px = 2.0;
   double plan_pose_radius_px = 3.0;
 
-  // Text overlay, top left.
+  // The HUD panel above the map (hud_panel.hpp); off: the frame is the map alone.
   bool overlay = true;
   std::string font_path = kDefaultFontPath;
   Color text{0.05f, 0.05f, 0.08f, 1.0f};
-  Color panel{1.0f, 1.0f, 1.0f, 0.78f};
-  double text_size_fraction = 0.022;  // font size as a fraction of the image height
+  Color panel{0.97f, 0.97f, 0.98f, 1.0f};  // opaque: it covers no map
+  Color collision{0.85f, 0.05f, 0.05f, 1.0f};
+  double collision_marker_s = 1.0;       // a collision stays marked this long (s)
+  double text_size_fraction = 0.02;      // font size as a fraction of the frame's width
   int min_text_px = 10;
 };
 

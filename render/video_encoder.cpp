@@ -6,6 +6,7 @@
 #include "render/video_encoder.hpp"
 
 #include <csignal>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -69,6 +70,37 @@ std::string shellQuote(const std::string& s) {
   return out + "'";
 }
 
+VideoFormat videoFormatOf(const std::string& path) {
+  std::string extension = fs::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".mp4") return VideoFormat::Mp4;
+  if (extension == ".webm") return VideoFormat::WebM;
+  if (extension == ".gif") return VideoFormat::Gif;
+  throw sim::InputError(path, 0, "--video", "must name an .mp4 (H.264), .webm (VP9) or .gif file");
+}
+
+namespace {
+
+// ffmpeg's output options for each format.
+std::string encoderOptions(VideoFormat format, const VideoConfig& config) {
+  switch (format) {
+    case VideoFormat::Mp4:
+      // H.264 in yuv420p needs even sizes: pad by one pixel when odd.
+      return "-vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") + " -c:v libx264 -preset " +
+             shellQuote(config.preset) + " -crf " + std::to_string(config.crf) +
+             " -pix_fmt yuv420p -movflags +faststart -f mp4";
+    case VideoFormat::WebM:
+      return "-vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") +
+             " -c:v libvpx-vp9 -b:v 0 -crf 34 -deadline realtime -cpu-used 8 -row-mt 1 -pix_fmt yuv420p -f webm";
+    case VideoFormat::Gif:
+      return "-vf " + shellQuote("split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer") +
+             " -loop 0 -f gif";
+  }
+  return "";
+}
+
+}  // namespace
+
 bool ffmpegAvailable(const std::string& ffmpeg) {
   if (ffmpeg.empty()) return false;
   if (ffmpeg.find('/') != std::string::npos) return access(ffmpeg.c_str(), X_OK) == 0;
@@ -83,7 +115,7 @@ bool ffmpegAvailable(const std::string& ffmpeg) {
 }
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps, const VideoConfig& config)
-    : path_(path), width_(width), height_(height) {
+    : path_(path), format_(videoFormatOf(path)), width_(width), height_(height) {
   if (width <= 0 || height <= 0) throw sim::InputError(path, 0, "render.width", "video size must be positive");
   if (!(fps > 0.0) || !std::isfinite(fps)) throw sim::InputError(path, 0, "render.fps", "must be a positive number");
   if (!ffmpegAvailable(config.ffmpeg)) {
@@ -100,14 +132,10 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
     throw sim::InputError(path, 0, "--video", "the video file cannot be written");
   }
 
-  // H.264 in yuv420p needs even sizes: pad by one pixel when odd.
   const std::string command =
       shellQuote(config.ffmpeg) + " -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgba -s " +
-      std::to_string(width) + "x" + std::to_string(height) + " -r " + formatFps(fps) +
-      " -i - -vf " + shellQuote("pad=ceil(iw/2)*2:ceil(ih/2)*2") + " -c:v libx264 -preset " +
-      shellQuote(config.preset) +
-      " -crf " + std::to_string(config.crf) + " -pix_fmt yuv420p -movflags +faststart -f mp4 " +
-      shellQuote(temp_path_) + " 2> " + shellQuote(log_path_);
+      std::to_string(width) + "x" + std::to_string(height) + " -r " + formatFps(fps) + " -i - " +
+      encoderOptions(format_, config) + " " + shellQuote(temp_path_) + " 2> " + shellQuote(log_path_);
   pipe_ = popen(command.c_str(), "w");
   if (!pipe_) {
     fs::remove(temp_path_, error);

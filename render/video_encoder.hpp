@@ -1,7 +1,10 @@
 #pragma once
-// MP4 video through the ffmpeg program: raw RGBA frames are piped to its
-// standard input and encoded as H.264 in yuv420p (the format every player
-// opens), with the index moved to the front (+faststart) for streaming.
+// Video through the ffmpeg program: raw RGBA frames are piped to its
+// standard input and encoded by the name's extension: .mp4 is H.264 in
+// yuv420p (what every player opens) with the index at the front
+// (+faststart); .webm is VP9 (what browsers embed); .gif is a GIF with one
+// palette made for the whole video (ffmpeg's palettegen and paletteuse), for
+// slides and issue trackers.
 // ffmpeg writes to a temporary name beside the target, renamed only when it
 // exits with success, so a failed or interrupted run leaves no half video.
 
@@ -17,6 +20,12 @@ struct VideoConfig {
   std::string preset = "veryfast";  // x264 speed/size trade-off
   int crf = 20;                     // x264 quality, lower is better (0..51)
 };
+
+enum class VideoFormat { Mp4, WebM, Gif };
+
+// The format a video name's extension names (.mp4, .webm, .gif, any case).
+// Throws sim::InputError naming the file and --video otherwise.
+VideoFormat videoFormatOf(const std::string& path);
 
 // True when the ffmpeg program can be found (a path that is executable, or a
 // name on PATH).
@@ -51,6 +60,7 @@ class VideoEncoder {
   std::string errorLog() const;
 
   std::string path_;
+  VideoFormat format_ = VideoFormat::Mp4;
   std::string temp_path_;
   std::string log_path_;
   int width_ = 0;

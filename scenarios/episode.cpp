@@ -249,6 +249,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   info.grid = &s.map.grid;
   info.walls = s.map.wall_polygons;
   info.robot_radius = effective.robot.radius;
+  info.human_names = humanNames(effective);
   info.start = effective.robot.start;
   info.goal = effective.robot.goal;
   info.control_period = s.clock.controlPeriod();

@@ -33,6 +33,7 @@ struct EpisodeInfo {
   const sim::OccupancyGrid* grid = nullptr;  // the static map, walls rasterized in
   std::vector<sim::Polygon> walls;   // exact scenario walls, for drawing
   double robot_radius = sim::RobotDescription{}.radius;  // m, the robot's footprint
+  std::vector<std::string> human_names;  // the scenario's, in the records' order (for figures)
   sim::Pose2 start;
   sim::Pose2 goal;
   double control_period = 0.1;       // s between recorded steps

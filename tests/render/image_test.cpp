@@ -29,18 +29,23 @@ TEST(ImageTest, FillRectIsClippedAndHalfOpen) {
   EXPECT_EQ(image.at(2, 2), (Rgba8{0, 0, 0, 255}));
 }
 
-TEST(ColormapTest, TimeRunsBlueToRed) {
-  const Rgba8 start = toRgba8(timeColor(0.0));
-  const Rgba8 end = toRgba8(timeColor(1.0));
-  EXPECT_GT(start.b, 200);
-  EXPECT_LT(start.r, 40);
-  EXPECT_GT(end.r, 200);
-  EXPECT_LT(end.b, 40);
-  // Half way is the green stop (0.15, 0.75, 0.20).
-  EXPECT_EQ(toRgba8(timeColor(0.5)), toRgba8(Color{0.15f, 0.75f, 0.20f, 1.0f}));
+TEST(ColormapTest, TimeIsViridisAndPrintsInGrey) {
+  // The ends and the middle are viridis' own samples (matplotlib):
+  // 0 -> (0.267, 0.005, 0.329) dark purple, 0.5 -> (0.128, 0.567, 0.551),
+  // 1 -> (0.993, 0.906, 0.144) yellow.
+  EXPECT_EQ(toRgba8(timeColor(0.0)), (Rgba8{68, 1, 84, 255}));
+  EXPECT_EQ(toRgba8(timeColor(0.5)), (Rgba8{33, 145, 140, 255}));
+  EXPECT_EQ(toRgba8(timeColor(1.0)), (Rgba8{253, 231, 37, 255}));
+  // Grey print: the luminance rises all the way, so earlier is always darker.
+  double last = -1.0;
+  for (int k = 0; k <= 100; ++k) {
+    const double y = luminance(timeColor(k / 100.0));
+    EXPECT_GT(y, last) << "at s = " << k / 100.0;
+    last = y;
+  }
   // Out of range and NaN are clamped, never passed on.
-  EXPECT_EQ(toRgba8(timeColor(7.0)), end);
-  EXPECT_EQ(toRgba8(timeColor(std::nan(""))), start);
+  EXPECT_EQ(toRgba8(timeColor(7.0)), toRgba8(timeColor(1.0)));
+  EXPECT_EQ(toRgba8(timeColor(std::nan(""))), toRgba8(timeColor(0.0)));
 }
 
 TEST(SupersampleTest, AveragesBlocksAndFlipsRows) {
