@@ -10,6 +10,7 @@
 #include "apps/detect_command.hpp"
 #include "apps/eval_command.hpp"
 #include "apps/maze_command.hpp"
+#include "apps/plot_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/validate_command.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   lookout::apps::addEvalCommand(app, action);
   lookout::apps::addSweepCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
+  lookout::apps::addPlotCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <system_error>
 
@@ -28,9 +27,13 @@ FrameWriter::FrameWriter(const std::string& dir) : dir_(dir) {
       fs::remove(entry.path(), error);
     }
   }
-  const fs::path probe = fs::path(dir) / ".lookout_write_test";
-  if (!std::ofstream(probe).good()) throw sim::InputError(dir, 0, "--frames", "the folder is not writable");
-  fs::remove(probe, error);
+  index_ = std::fopen((fs::path(dir) / "frames.csv").string().c_str(), "w");
+  if (!index_) throw sim::InputError(dir, 0, "--frames", "the folder is not writable");
+  std::fprintf(index_, "frame,file,time_s,step\n");
+}
+
+FrameWriter::~FrameWriter() {
+  if (index_) std::fclose(index_);
 }
 
 std::string FrameWriter::frameName(int index) {
@@ -39,9 +42,12 @@ std::string FrameWriter::frameName(int index) {
   return name;
 }
 
-std::string FrameWriter::write(const Image& frame) {
-  const std::string path = (fs::path(dir_) / frameName(count_)).string();
+std::string FrameWriter::write(const Image& frame, double time, int step) {
+  const std::string name = frameName(count_);
+  const std::string path = (fs::path(dir_) / name).string();
   writePng(path, frame);
+  std::fprintf(index_, "%d,%s,%.3f,%d\n", count_, name.c_str(), time, step);
+  std::fflush(index_);
   ++count_;
   return path;
 }

@@ -1,8 +1,12 @@
 #pragma once
 // A folder of numbered PNG frames: frame_00000.png, frame_00001.png, ...
-// (what `--frames DIR` writes). Frames left there by an earlier run are
-// removed first, so the folder always holds exactly one run.
+// (what `--frames DIR` writes), and frames.csv, their index: one row per
+// frame with its file, the simulated time it shows and the recorded step
+// drawn (a record shown by several frames at a high fps repeats). Frames
+// left there by an earlier run are removed first, so the folder always holds
+// exactly one run.
 
+#include <cstdio>
 #include <string>
 
 #include "render/image.hpp"
@@ -15,8 +19,10 @@ class FrameWriter {
   // created or written.
   explicit FrameWriter(const std::string& dir);
 
-  // Writes the next frame and returns its path.
-  std::string write(const Image& frame);
+  ~FrameWriter();
+  // Writes the next frame, showing simulated time `time` and record `step`,
+  // and returns its path.
+  std::string write(const Image& frame, double time = 0.0, int step = 0);
   int count() const { return count_; }
   const std::string& dir() const { return dir_; }
 
@@ -25,6 +31,7 @@ class FrameWriter {
  private:
   std::string dir_;
   int count_ = 0;
+  std::FILE* index_ = nullptr;  // frames.csv
 };
 
 }  // namespace lookout::render

@@ -48,11 +48,12 @@ void RenderObserver::step(const scenarios::StepRecord& record) {
   if (frames_ >= until) return;
   const Image& frame = renderer_->render(record, trail_);
   ++drawn_;
-  while (frames_ < until) emit(frame);
+  while (frames_ < until) emit(frame, record);
 }
 
-void RenderObserver::emit(const Image& frame) {
-  if (frames_out_) frames_out_->write(frame);
+void RenderObserver::emit(const Image& frame, const scenarios::StepRecord& record) {
+  // Frame k shows simulated time t0 + k / fps (the record drawn is the latest at or before it).
+  if (frames_out_) frames_out_->write(frame, t0_ + frames_ / fps_, record.index);
   if (video_) video_->write(frame);
   ++frames_;
 }

@@ -52,7 +52,7 @@ class RenderObserver : public scenarios::EpisodeObserver {
   bool hasContext() const { return renderer_ != nullptr; }
 
  private:
-  void emit(const Image& frame);
+  void emit(const Image& frame, const scenarios::StepRecord& record);
 
   RenderOutputs outputs_;
   double fps_ = 10.0;
