@@ -107,8 +107,8 @@ std::string writeRunOverlay(const RunOverlayOptions& options) {
                             "this run's map (from " + scenario_file + ") differs from that of " +
                                 options.run_dirs.front() + ": runs can only be overlaid on the same map");
     }
-    render::RunPath run{runLabel(fs::path(dir) / "summary.json", scenario.name, scenario_file),
-                        readPath(fs::path(dir) / "log.csv"),
+    std::vector<sim::Vec2> path = readPath(fs::path(dir) / "log.csv");
+    render::RunPath run{runLabel(fs::path(dir) / "summary.json", scenario.name, scenario_file), std::move(path),
                         scenario.robot.goal.position()};
     plot.runs.push_back(std::move(run));
     scenario_names.push_back(scenario.name);

@@ -9,7 +9,6 @@
 #include <cstdio>
 
 #include "render/canvas.hpp"
-#include "sim/input_error.hpp"
 
 namespace lookout::render {
 
@@ -27,18 +26,13 @@ FrameLayout frameLayout(const scenarios::EpisodeInfo& info, const WorldBox& scen
   layout.width = r.width;
   layout.text_px = std::clamp(static_cast<int>(std::lround(r.width * style.text_size_fraction)), style.min_text_px, 24);
   layout.panel_height = style.overlay ? even(kRows * 1.3 * layout.text_px + 0.9 * layout.text_px) : 0;
-  const int room = r.height - layout.panel_height;
+  const int room = r.height;
   const double margin = style.fit_margin_px;
-  if (room < 2.0 * margin + 16.0) {
-    throw sim::InputError("render", 0, "render.height",
-                          std::to_string(r.height) + " px leaves no room for the map under the " +
-                              std::to_string(layout.panel_height) + " px panel");
-  }
   if (r.camera == scenarios::CameraMode::Follow || !(scene.width() > 0.0) || !(scene.height() > 0.0)) {
     layout.map_height = room;
   } else {
     const double scale = std::min((r.width - 2.0 * margin) / scene.width(), (room - 2.0 * margin) / scene.height());
-    layout.map_height = std::min(room, even(scene.height() * scale + 2.0 * margin));
+    layout.map_height = std::min(room, std::max(even(scene.height() * scale + 2.0 * margin), 2));
   }
   layout.height = layout.panel_height + layout.map_height;
   return layout;

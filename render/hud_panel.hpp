@@ -4,12 +4,13 @@
 // collision note when one happens, and a scale bar. Drawn with Cairo on a
 // surface kept for the whole video, then copied into the frame's top rows.
 //
-// The frame's size: the map part follows the map's aspect. With the fit
-// camera the frame is render.width wide and the map part as tall as the
-// scene needs at that width, up to render.height minus the panel (then the
-// scene fits the height and the sides stay grey): a 16 x 5 m scene in the
-// 800 x 800 default is an 800 x 318 frame, no longer two-thirds empty. With
-// the follow camera the frame is render.width x render.height as given.
+// The frame's size: render.width x render.height bound the map part, and
+// the panel sits on top of it. With the fit camera the map part is
+// render.width wide and as tall as the scene needs at that width, up to
+// render.height (then the scene fits the height and the sides stay grey): a
+// 16 x 5 m scene in the 800 x 800 default is an 800 x 268 map under a 78 px
+// panel, no longer two-thirds empty. With the follow camera the map part is
+// render.width x render.height as given.
 
 #include <memory>
 #include <string>
@@ -33,8 +34,6 @@ struct FrameLayout {
   int text_px = 0;
 };
 
-// Throws sim::InputError when render.width or render.height leave no room
-// for the map under the panel.
 FrameLayout frameLayout(const scenarios::EpisodeInfo& info, const WorldBox& scene, const SceneStyle& style);
 
 // The scale bar's length: 1, 2 or 5 times a power of ten metres, the longest

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "render/distribution_plot.hpp"
+#include "render/figure_file.hpp"
 #include "render/png_io.hpp"
 #include "render_fixture.hpp"
 #include "sim/input_error.hpp"
@@ -284,18 +285,18 @@ TEST(DistributionPlotTest, SixGroupsOfFiveKeepTheirLabelsApart) {
     plot.groups.push_back(group);
   }
   const DistributionLayout layout = distributionLayout(plot);
-  Font font;
   // Neighbouring group labels, and neighbouring "n=20" notes, do not touch.
-  for (std::size_t g = 1; g < names.size(); ++g) {
-    const double gap = layout.group_center_px[g] - layout.group_center_px[g - 1];
-    const double half_widths =
-        0.5 * (font.measure(names[g], 15).width + font.measure(names[g - 1], 15).width);
-    EXPECT_GT(gap, half_widths + 4.0) << names[g];
-  }
-  for (std::size_t b = 1; b < layout.boxes.size(); ++b) {
-    EXPECT_GT(layout.boxes[b].center_px - layout.boxes[b - 1].center_px,
-              font.measure("n=20", layout.note_px).width + 4.0);
-  }
+  withMeasuringCanvas(kDefaultFontPath, [&](Canvas& font) {
+    for (std::size_t g = 1; g < names.size(); ++g) {
+      const double gap = layout.group_center_px[g] - layout.group_center_px[g - 1];
+      const double half_widths = 0.5 * (font.measure(names[g], 15).width + font.measure(names[g - 1], 15).width);
+      EXPECT_GT(gap, half_widths + 4.0) << names[g];
+    }
+    for (std::size_t b = 1; b < layout.boxes.size(); ++b) {
+      EXPECT_GT(layout.boxes[b].center_px - layout.boxes[b - 1].center_px,
+                font.measure("n=20", layout.note_px).width + 4.0);
+    }
+  });
   // The legend stays above the data, inside the image.
   for (const Vec2& at : layout.legend_at) {
     EXPECT_LT(at.y() + 15, layout.frame.min_px.y());
@@ -313,7 +314,7 @@ TEST(DistributionPlotTest, WritesAReadablePng) {
   writeDistributionPlot(plot, path);
   const Image back = readPng(path);
   EXPECT_EQ(back.rgba, distributionPlot(plot).rgba);
-  EXPECT_FALSE(fs::exists(path + ".partial"));
+  EXPECT_FALSE(fs::exists(path + ".part"));
 }
 
 TEST(DistributionPlotTest, AnUnwritablePathIsAnInputError) {

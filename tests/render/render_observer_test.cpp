@@ -71,6 +71,14 @@ TEST(RenderObserverTest, FiveFpsOnTenHzRecordsOfThreeSecondsGivesFifteenFrames) 
   EXPECT_TRUE(fs::exists(dir + "/frame_00014.png"));
   EXPECT_FALSE(fs::exists(dir + "/frame_00015.png"));
   EXPECT_EQ(readPng(dir + "/frame_00000.png").width, 48);
+  // frames.csv: a header and one row per frame, frame k at 0.2 k s showing
+  // record 2 k (records are 0.1 s apart): row 7 is "7,frame_00007.png,1.400,14".
+  std::ifstream index(dir + "/frames.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(index, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 16u);
+  EXPECT_EQ(rows[0], "frame,file,time_s,step");
+  EXPECT_EQ(rows[8], "7,frame_00007.png,1.400,14");
 }
 
 TEST(RenderObserverTest, TenFpsOnTenHzIsOneFramePerRecord) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "render/hud_panel.hpp"
 #include "render/scene_renderer.hpp"
 #include "render_fixture.hpp"
 #include "sim/input_error.hpp"
@@ -232,22 +233,84 @@ TEST(SceneRendererTest, CachedFollowBackgroundEqualsRedrawingIt) {
   }
 }
 
-TEST(SceneRendererTest, OverlayWritesTextInTheTopLeftCorner) {
+TEST(SceneRendererTest, TheHudIsAPanelAboveTheMapNotOverIt) {
   TinyScene scene;
   scene.info.render.width = scene.info.render.height = 300;
   SceneRenderer plain(scene.info, scene.style);
   const Image without = plain.render(scene.record, {});
   scene.style.overlay = true;
-  SceneRenderer text(scene.info, scene.style);
-  const Image& with = text.render(scene.record, {});
-  int changed_top_left = 0, changed_elsewhere = 0;
-  for (int y = 0; y < 300; ++y) {
-    for (int x = 0; x < 300; ++x) {
-      if (channelDistance(without.at(x, y), with.at(x, y)) > 40) (x < 150 && y < 100 ? changed_top_left : changed_elsewhere)++;
-    }
+  SceneRenderer hud(scene.info, scene.style);
+  const Image& with = hud.render(scene.record, {});
+  // Text size: 300 * 0.02 = 6, raised to the 10 px minimum; the panel is
+  // 3 rows * 1.3 * 10 + 0.9 * 10 = 48 px tall, on top of the unchanged map.
+  const int panel = hud.layout().panel_height;
+  ASSERT_EQ(panel, 48);
+  ASSERT_EQ(with.width, 300);
+  ASSERT_EQ(with.height, without.height + panel);
+  int map_changed = 0, panel_ink = 0;
+  for (int y = 0; y < without.height; ++y) {
+    for (int x = 0; x < 300; ++x) map_changed += channelDistance(without.at(x, y), with.at(x, y + panel)) > 0;
   }
-  EXPECT_GT(changed_top_left, 200);  // several lines of glyphs
-  EXPECT_EQ(changed_elsewhere, 0);
+  for (int y = 0; y < panel; ++y) {
+    for (int x = 0; x < 300; ++x) panel_ink += with.at(x, y).r < 100;
+  }
+  EXPECT_EQ(map_changed, 0);  // nothing of the map is covered
+  EXPECT_GT(panel_ink, 200);  // several lines of glyphs, and the scale bar
+}
+
+TEST(SceneRendererTest, TheFrameFollowsAWideMapsAspect) {
+  // A 16 x 5 m room (walls only) in the 800 x 800 default: fit at
+  // (800 - 2 * 12) / 16 = 48.5 px/m (the height allows 776 / 5 = 155), so the
+  // map part is 5 * 48.5 + 24 = 266.5 -> 268 px (even, for video). The panel
+  // at 800 px: text 800 * 0.02 = 16 px, 3 * 1.3 * 16 + 0.9 * 16 = 76.8 -> 78.
+  scenarios::EpisodeInfo info;
+  info.walls = {sim::Polygon{{{0, 0}, {16, 0}, {16, 5}, {0, 5}}}};
+  info.start = sim::Pose2{1.0, 2.5, 0.0};
+  info.goal = sim::Pose2{15.0, 2.5, 0.0};
+  const FrameLayout layout = frameLayout(info, sceneBox(info), SceneStyle{});
+  EXPECT_EQ(layout.width, 800);
+  EXPECT_EQ(layout.map_height, 268);
+  EXPECT_EQ(layout.panel_height, 78);
+  EXPECT_EQ(layout.height, 346);
+  // The size option still bounds it: 400 x 100 fits the height instead,
+  // (100 - 24) / 5 = 15.2 px/m, the map part 100 px.
+  info.render.width = 400;
+  info.render.height = 100;
+  EXPECT_EQ(frameLayout(info, sceneBox(info), SceneStyle{}).map_height, 100);
+  // A following camera keeps the size given.
+  info.render.camera = scenarios::CameraMode::Follow;
+  EXPECT_EQ(frameLayout(info, sceneBox(info), SceneStyle{}).map_height, 100);
+}
+
+TEST(SceneRendererTest, TheScaleBarIsARoundNumberOfMetres) {
+  // 48.5 px/m, at most 144 px: 144 / 48.5 = 2.97 m -> 2 m.
+  EXPECT_DOUBLE_EQ(scaleBarMeters(48.5, 144.0), 2.0);
+  // 10 px/m, at most 120 px: 12 m -> 10 m; 300 px/m, 100 px: 0.33 m -> 0.2 m.
+  EXPECT_DOUBLE_EQ(scaleBarMeters(10.0, 120.0), 10.0);
+  EXPECT_DOUBLE_EQ(scaleBarMeters(300.0, 100.0), 0.2);
+}
+
+TEST(SceneRendererTest, ACollisionIsMarkedInRedWhenItHappens) {
+  TinyScene scene;
+  SceneRenderer renderer(scene.info, scene.style);
+  scenarios::HumanRecord person;
+  person.position = {4.0, 2.5};  // 1.5 m right of the robot: the contact on the rim at (3.5, 2.5)
+  person.radius = 0.5;
+  scene.record.humans = {person};
+  scene.record.time = 1.0;
+  const Image before = renderer.render(scene.record, {});
+  // Contact point (3.5, 2.5) -> pixel (50 + (3.5 - 5) * 8, 70) = (38, 70).
+  const Rgba8 red = toRgba8(scene.style.collision);
+  EXPECT_GT(channelDistance(before.at(38, 70), red), 60);
+  scene.record.time = 1.1;
+  scene.record.contacts.robot_human = 1;  // the count grew: a collision now
+  const Image& now = renderer.render(scene.record, {});
+  EXPECT_LE(channelDistance(now.at(38, 70), red), 20);
+  // Still marked 0.9 s later, gone after collision_marker_s (1 s).
+  scene.record.time = 2.0;
+  EXPECT_LE(channelDistance(renderer.render(scene.record, {}).at(38, 70), red), 20);
+  scene.record.time = 2.2;
+  EXPECT_GT(channelDistance(renderer.render(scene.record, {}).at(38, 70), red), 60);
 }
 
 TEST(SceneRendererTest, CameraModesHaveTheirScenarioNames) {

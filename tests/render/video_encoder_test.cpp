@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "probe_fixture.hpp"
 #include "render/video_encoder.hpp"
@@ -19,6 +20,41 @@ namespace fs = std::filesystem;
 Image frame(int width, int height, int i) {
   const float level = static_cast<float>(i % 10) / 10.0f;
   return Image(width, height, Color{level, 1.0f - level, 0.5f, 1.0f});
+}
+
+// The first bytes of a file.
+std::string head(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(n, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(n));
+  return bytes.substr(0, static_cast<std::size_t>(in.gcount()));
+}
+
+TEST(VideoEncoderTest, TheExtensionChoosesTheFormat) {
+  EXPECT_EQ(videoFormatOf("a/run.MP4"), VideoFormat::Mp4);
+  EXPECT_EQ(videoFormatOf("run.webm"), VideoFormat::WebM);
+  EXPECT_EQ(videoFormatOf("run.gif"), VideoFormat::Gif);
+  EXPECT_THROW(videoFormatOf("run.avi"), sim::InputError);
+  EXPECT_THROW(videoFormatOf("run"), sim::InputError);
+  const std::string dir = testing::freshDir("video_formats");
+  // 6 frames at 6 fps of an odd 65 x 31: WebM is VP9 padded to 66 x 32 (an
+  // EBML file: 1A 45 DF A3); GIF keeps 65 x 31 and starts "GIF89a".
+  for (const char* name : {"/run.webm", "/run.gif"}) {
+    VideoEncoder video(dir + name, 65, 31, 6.0);
+    for (int i = 0; i < 6; ++i) video.write(frame(65, 31, i));
+    video.finish();
+  }
+  EXPECT_EQ(head(dir + "/run.webm", 4), std::string("\x1a\x45\xdf\xa3"));
+  EXPECT_EQ(head(dir + "/run.gif", 6), "GIF89a");
+  const testing::VideoFacts webm = testing::probeVideo(dir + "/run.webm");
+  EXPECT_EQ(webm.codec, "vp9");
+  EXPECT_EQ(webm.frames, 6);
+  EXPECT_EQ(webm.width, 66);
+  const testing::VideoFacts gif = testing::probeVideo(dir + "/run.gif");
+  EXPECT_EQ(gif.codec, "gif");
+  EXPECT_EQ(gif.frames, 6);
+  EXPECT_EQ(gif.width, 65);
+  EXPECT_EQ(gif.height, 31);
 }
 
 TEST(VideoEncoderTest, FrameCountAndDurationMatchWhatWasWritten) {
