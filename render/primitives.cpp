@@ -127,15 +127,4 @@ void Painter::rect(const Vec2& min, const Vec2& max, const Color& c) const {
   glRectd(min.x(), min.y(), max.x(), max.y());
 }
 
-void Painter::gradientRect(const Vec2& min, const Vec2& max, const Color& top, const Color& bottom) const {
-  glBegin(GL_QUADS);
-  color(top);
-  glVertex2d(min.x(), min.y());
-  glVertex2d(max.x(), min.y());
-  color(bottom);
-  glVertex2d(max.x(), max.y());
-  glVertex2d(min.x(), max.y());
-  glEnd();
-}
-
 }  // namespace lookout::render

@@ -29,8 +29,6 @@ struct LineBatch {
 class Painter {
  public:
   explicit Painter(const GlContext& context);
-  // For drawing without a context's settings (scale 1, smooth edges on).
-  Painter(double pixel_scale, bool smooth_edges) : scale_(pixel_scale), smooth_edges_(smooth_edges) {}
 
   void line(const Vec2& a, const Vec2& b, double width, const Color& c) const;
   void polyline(const std::vector<Vec2>& points, double width, const Color& c, bool closed = false) const;
@@ -42,8 +40,6 @@ class Painter {
   // Filled triangles, three points each, then an outline when edges are smoothed.
   void triangles(const std::vector<Vec2>& corners, const Color& c) const;
   void rect(const Vec2& min, const Vec2& max, const Color& c) const;
-  // A quad whose four corners have their own colours (for colour bars).
-  void gradientRect(const Vec2& min, const Vec2& max, const Color& top, const Color& bottom) const;
 
   // Segments in a circle of this radius (px): fine enough to look round.
   static int circleSegments(double radius);

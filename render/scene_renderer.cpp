@@ -121,6 +121,12 @@ Camera SceneRenderer::cameraFor(const scenarios::StepRecord& record) const {
   return followCamera(record.robot.position(), &x, &y);
 }
 
+Camera SceneRenderer::frameCameraFor(const scenarios::StepRecord& record) const {
+  const Camera camera = cameraFor(record);
+  return Camera::at(camera.center(), camera.toPixel(camera.center()) + sim::Vec2(0.0, layout_.panel_height),
+                    camera.pixelsPerMeter(), layout_.width, layout_.height);
+}
+
 void SceneRenderer::drawBackground(const Camera& camera) {
   context_->beginFrame(style_.background);
   if (map_) map_->draw(camera);

@@ -45,6 +45,9 @@ class SceneRenderer {
   // The camera used for this record's frame (pixels of the map part, which
   // starts layout().panel_height rows down the frame).
   Camera cameraFor(const scenarios::StepRecord& record) const;
+  // The same camera in the whole frame's pixels (the map part shifted down
+  // under the panel), for drawing over a rendered frame.
+  Camera frameCameraFor(const scenarios::StepRecord& record) const;
   const GlContext& context() const { return *context_; }
   // True when map and walls are drawn once per episode, not per frame.
   bool cachesBackground() const { return cached_; }

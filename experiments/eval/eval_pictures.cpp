@@ -72,7 +72,7 @@ int drawFailures(const EvalPlan& plan, const std::vector<PoseVerdict>& verdicts,
       record.robot = v.pose;
       record.perception = perception->detect(v.pose);
       render::Image image = renderer->render(record, {v.pose.position()});
-      const render::Camera camera = renderer->cameraFor(record);
+      const render::Camera camera = renderer->frameCameraFor(record);
       for (const JudgedEmergence& e : v.emergence) {
         drawRing(image, camera, e.point.position, 0.3,
                  e.found ? render::Color{0.1f, 0.7f, 0.2f, 0.9f} : render::Color{0.9f, 0.0f, 0.8f, 0.9f}, 3.0);

@@ -85,14 +85,14 @@ TEST(LookoutCli, MalformedScenarioExitsTwoWithFileAndLine) {
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "summary.json"));
 }
 
-TEST(LookoutCli, VideoNotNamedMp4IsBadInputAndLeavesNoFolder) {
-  // The encoder writes MP4 whatever the name: an .avi name is refused before
-  // anything is written, and the --out folder (two new levels) is not made.
+TEST(LookoutCli, VideoNotNamedMp4WebmOrGifIsBadInputAndLeavesNoFolder) {
+  // The encoder writes MP4, WebM or GIF by the name: an .avi name is refused
+  // before anything is written, and the --out folder (two new levels) is not made.
   TempFolder dir;
   const Result r = lookout("run scenarios/library/door.yaml --out " + (dir.path() / "new" / "out").string() +
                            " --video " + (dir.path() / "door.avi").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("door.avi: --video: must name an .mp4 file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("door.avi: --video: must name an .mp4 (H.264), .webm (VP9) or .gif file"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "new"));
   EXPECT_FALSE(fs::exists(dir.path() / "door.avi"));
 }
