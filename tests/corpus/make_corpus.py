@@ -427,7 +427,7 @@ def command_lines(c):
     c.case("cli_seed_text", 2, "--seed", f"run {room} --seed abc --out {{out}}")
     c.case("cli_seed_huge", 2, "--seed: '99999999999999999999999' is not a seed", f"run {room} --seed 99999999999999999999999 --out {{out}}")
     c.case("cli_planner_unknown", 2, "fast", f"run {room} --planner fast --out {{out}}")
-    c.case("cli_video_avi", 2, "error: .*: --video: must name an .mp4 (H.264), .webm (VP9) or .gif file", f"run {room} --video {{out}}/v.avi --out {{out}}")
+    c.case("cli_video_avi", 2, "error: .*: --video: must name an .mp4 .*, .webm .* or .gif file", f"run {room} --video {{out}}/v.avi --out {{out}}")
     c.case("cli_out_in_proc", 2, "--out: cannot create the output folder", f"run {room} --out /proc/lookout/out")
     c.case("cli_out_is_file", 2, "--out: cannot create the output folder", f"run {room} --out {room}")
     c.case("cli_validate_missing", 2, "no such scenario file", f"validate {CASES}/absent.yaml")
