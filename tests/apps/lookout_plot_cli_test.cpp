@@ -36,13 +36,28 @@ TEST(LookoutPlot, TwoPlannersOnOneMapInEachFormat) {
     EXPECT_NE(plot.output.find("(2 runs)"), std::string::npos) << plot.output;
     EXPECT_GT(fs::file_size(out), 1000u) << out;
   }
-  // The SVG names both runs in its legend: "simple seed 1", "cohan seed 1",
-  // Cairo writing text as glyphs, so the labels are looked for through the
-  // runs' two path colours (tab10's blue and orange, each a path and its
-  // legend swatch).
-  const std::string svg = lookout::testing::readFile((dir.path() / "paths.svg").string());
-  EXPECT_NE(svg.find("rgb(12.2"), std::string::npos);
-  EXPECT_NE(svg.find("rgb(100%,49.8"), std::string::npos);
+  // The SVG is well-formed XML (parsed by Python's minidom when there is a
+  // python3), and each run's colour (tab10's blue, then orange) strokes two
+  // paths, its track and its legend swatch, and fills one, its start square.
+  const std::string svg_path = (dir.path() / "paths.svg").string();
+  const Result parsed = shell("python3 -c \"import sys, xml.dom.minidom as m; "
+                              "print(len(m.parse(sys.argv[1]).getElementsByTagName('path')))\" " + svg_path);
+  if (parsed.code != 127) {
+    EXPECT_EQ(parsed.code, 0) << parsed.output;
+  }
+  const std::string svg = lookout::testing::readFile(svg_path);
+  auto count = [&](const std::string& needle) {
+    int n = 0;
+    for (auto at = svg.find(needle); at != std::string::npos; at = svg.find(needle, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("stroke:rgb(12.2%,46.7"), 2);
+  EXPECT_EQ(count("fill:rgb(12.2%,46.7"), 1);
+  EXPECT_EQ(count("stroke:rgb(100%,49.8%,5.5%)"), 2);
+  EXPECT_EQ(count("fill:rgb(100%,49.8%,5.5%)"), 1);
+  if (parsed.code == 0) {
+    EXPECT_EQ(std::stoi(parsed.output), count("<path"));
+  }
 }
 
 TEST(LookoutPlot, ScenarioResolvedYamlInTheRunFolderGivesTheMap) {
