@@ -102,12 +102,31 @@ void drawDistancePlot(Canvas& canvas, const DistanceLayout& layout, const std::v
   }
   drawGrid(canvas, f, layout.x_ticks, layout.y_ticks, style.grid.withAlpha(0.7f));
   if (f.y_lo < 0.0) canvas.line(f.toPixel(f.x_lo, 0.0), f.toPixel(f.x_hi, 0.0), 1.0, style.axes.withAlpha(0.6f));
+  // Each zone's name at the band's right end, or its left end when a curve
+  // crosses the name there.
+  std::vector<Vec2> curve_points;
+  for (const auto& s : steps) {
+    for (std::size_t h = 0; h < s.humans.size(); ++h) {
+      const double d = centreDistance(s, h);
+      curve_points.push_back(f.toPixel(s.time, d));
+      curve_points.push_back(f.toPixel(s.time, d - info.robot_radius - s.humans[h].radius));
+    }
+  }
+  auto crossed = [&](const Box& b) {
+    const Box wide{b.min - Vec2(3, 3), b.max + Vec2(3, 3)};
+    return std::any_of(curve_points.begin(), curve_points.end(), [&](const Vec2& p) {
+      return p.x() >= wide.min.x() && p.x() <= wide.max.x() && p.y() >= wide.min.y() && p.y() <= wide.max.y();
+    });
+  };
+  const double zone_px = 0.85 * fp;
   for (const auto& z : zones) {
     const double to = std::min(z.to, f.y_hi), from = std::max(z.from, f.y_lo);
     if (to - from < 0.02 * (f.y_hi - f.y_lo)) continue;
-    const Vec2 p = f.toPixel(f.x_hi, 0.5 * (from + to));
-    canvas.text(p.x() - 8.0, p.y() + 0.35 * 0.85 * fp, z.name, 0.85 * fp, Color{0.35f, 0.30f, 0.28f, 1.0f},
-                TextAlign::Right);
+    const double baseline = f.toPixel(f.x_hi, 0.5 * (from + to)).y() + 0.35 * zone_px;
+    Box at = canvas.textBox(f.max_px.x() - 8.0, baseline, z.name, zone_px, TextAlign::Right);
+    const Box left = canvas.textBox(f.min_px.x() + 8.0, baseline, z.name, zone_px);
+    if (crossed(at) && !crossed(left)) at = left;
+    canvas.text(at.min.x(), baseline, z.name, zone_px, Color{0.35f, 0.30f, 0.28f, 1.0f});
   }
 
   // Per person: the centre distance solid, the clearance dashed.
