@@ -61,7 +61,7 @@ TEST_F(SweepCli, RunPlotsAndVideosAreWrittenPerRunWhenAsked) {
                            "--videos --quiet --no-plots --out " + out("v"));
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* seed : {"seed-1", "seed-2"}) {
-    for (const char* file : {"path.png", "speed.png", "video.mp4", "log.csv", "summary.json"}) {
+    for (const char* file : {"path.png", "distance.png", "speed.png", "video.mp4", "log.csv", "summary.json"}) {
       const fs::path path = dir / "v/runs/door/simple" / seed / file;
       EXPECT_TRUE(fs::exists(path) && fs::file_size(path) > 500) << path;
     }
