@@ -10,6 +10,7 @@
 #include "apps/detect_command.hpp"
 #include "apps/eval_command.hpp"
 #include "apps/maze_command.hpp"
+#include "apps/plot_command.hpp"
 #include "apps/reproduce_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   lookout::apps::addSweepCommand(app, action);
   lookout::apps::addReproduceCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
+  lookout::apps::addPlotCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -31,8 +31,8 @@ void RenderObserver::begin(const scenarios::EpisodeInfo& info) {
   renderer_ = std::make_unique<SceneRenderer>(info, outputs_.style, outputs_.antialiasing);
   if (!outputs_.frames_dir.empty()) frames_out_ = std::make_unique<FrameWriter>(outputs_.frames_dir);
   if (!outputs_.video_path.empty()) {
-    video_ = std::make_unique<VideoEncoder>(outputs_.video_path, info.render.width, info.render.height, fps_,
-                                            outputs_.video);
+    video_ = std::make_unique<VideoEncoder>(outputs_.video_path, renderer_->layout().width,
+                                            renderer_->layout().height, fps_, outputs_.video);
   }
 }
 
@@ -48,11 +48,12 @@ void RenderObserver::step(const scenarios::StepRecord& record) {
   if (frames_ >= until) return;
   const Image& frame = renderer_->render(record, trail_);
   ++drawn_;
-  while (frames_ < until) emit(frame);
+  while (frames_ < until) emit(frame, record);
 }
 
-void RenderObserver::emit(const Image& frame) {
-  if (frames_out_) frames_out_->write(frame);
+void RenderObserver::emit(const Image& frame, const scenarios::StepRecord& record) {
+  // Frame k shows simulated time t0 + k / fps (the record drawn is the latest at or before it).
+  if (frames_out_) frames_out_->write(frame, t0_ + frames_ / fps_, record.index);
   if (video_) video_->write(frame);
   ++frames_;
 }
