@@ -3,7 +3,7 @@
 // prints the resolved scenario: every key with the value a run would use,
 // as a scenario file that loads back to the same scenario.
 // `lookout config --reference` prints the reference of every key
-// (scenarios/REFERENCE.md), generated from the same field lists.
+// (docs/scenario-reference.md), generated from the same field lists.
 
 #include "apps/command.hpp"
 

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "apps/command.hpp"
 #include "apps/config_command.hpp"
@@ -13,11 +14,31 @@
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/validate_command.hpp"
+#include "scenarios/version.hpp"
 #include "sim/input_error.hpp"
+
+namespace {
+
+// CLI11 says only "A subcommand is required" for `lookout foo`: name it.
+bool unknownCommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  std::string known;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->check_name(argv[1])) return false;
+    known += (known.empty() ? "" : ", ") + command->get_name();
+  }
+  std::fprintf(stderr, "error: unknown command '%s' (known: %s)\nRun `lookout --help` for more information.\n",
+               argv[1], known.c_str());
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Lookout: a headless 2D social-navigation simulator with invisible-human anticipation."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("lookout ") + lookout::scenarios::lookoutVersion() + " (commit " +
+                                        lookout::scenarios::lookoutGitCommit() + ")");
   app.footer(
       "Exit codes: 0 done (a run that missed its goal is still done), 2 bad input (the message names "
       "the file, the line and the key), 1 internal failure.\nRun `lookout COMMAND --help` for a command's options.");
@@ -30,6 +51,7 @@ int main(int argc, char** argv) {
   lookout::apps::addSweepCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
 
+  if (unknownCommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,16 +9,20 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "apps/new_folders.hpp"
+#include "apps/run_folder.hpp"
 #include "apps/run_rendering.hpp"
 #include "apps/stop_signals.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/csv_log.hpp"
 #include "scenarios/episode.hpp"
 #include "scenarios/scenario_loader.hpp"
+#include "scenarios/scenario_writer.hpp"
 #include "sim/input_error.hpp"
+#include "sim/text_file.hpp"
 
 namespace lookout::apps {
 
@@ -35,14 +39,20 @@ struct RunOptions {
   bool canonical = false;
   std::vector<std::string> sets;  // KEY=VALUE
   bool quiet = false;
+  bool json = false;   // the summary on stdout instead of the one line
+  bool force = false;  // replace an earlier run in --out
 };
 
 // A progress line on a terminal, at most a few times a second of wall time.
 class Progress {
  public:
   explicit Progress(bool enabled) : enabled_(enabled && isatty(fileno(stderr))) {}
-  ~Progress() {
+  ~Progress() { clear(); }
+  // Takes the line away, before anything else is printed.
+  void clear() {
     if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+    shown_ = false;
+    enabled_ = false;
   }
   void operator()(double time, double limit) {
     if (!enabled_) return;
@@ -95,7 +105,7 @@ int runScenario(const RunOptions& options) {
   episode_options.canonical = options.canonical;
   if (!options.planner.empty()) episode_options.planner = options.planner;
   if (options.has_seed) episode_options.seed = options.seed;
-  auto progress = std::make_shared<Progress>(!options.quiet);
+  auto progress = std::make_shared<Progress>(!options.quiet && !options.json);
   episode_options.progress = [progress](double t, double limit) { (*progress)(t, limit); };
 
   // Ctrl-C and SIGTERM end the run at its next control step; what it wrote
@@ -107,6 +117,11 @@ int runScenario(const RunOptions& options) {
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs") / scenario.name
                                                         : std::filesystem::path(options.out);
   checkVideoPath(options.video);
+  if (holdsRun(out) && !options.force) {
+    throw sim::InputError(out.string(), 0, "--out",
+                          "holds an earlier run (summary.json, log.csv or scenario.resolved.yaml); "
+                          "choose another folder, or add --force to replace that run");
+  }
   // A run that fails from here on removes the folders it made.
   NewFolders created;
   created.add(out);
@@ -117,6 +132,8 @@ int runScenario(const RunOptions& options) {
   if (error || !std::filesystem::is_directory(out)) {
     throw sim::InputError(out.string(), 0, "--out", "cannot create the output folder: " + error.message());
   }
+  if (options.force) removeEarlierRun(out);
+  const std::set<std::string> before = folderEntries(out);
 
   scenarios::CsvLog log((out / "log.csv").string());
   episode.addObserver(&log);
@@ -126,18 +143,28 @@ int runScenario(const RunOptions& options) {
   try {
     summary = episode.run();
   } catch (const scenarios::Cancelled&) {
-    progress.reset();
+    progress->clear();
     std::fprintf(stderr, "interrupted: the run was stopped before its end; what it had written is removed\n");
     return StopSignals::exitCode();
   }
-  progress.reset();
-  scenarios::writeSummaryJson(summary, (out / "summary.json").string());
+  progress->clear();
+  sim::writeTextFile((out / "scenario.resolved.yaml").string(),
+                     scenarios::writeScenarioYaml(scenarios::resolveScenario(scenario, episode_options)));
   rendering.writePlots(out.string());
+  // The summary last, listing what the run added to the folder.
+  for (const auto& name : folderEntries(out)) {
+    if (!before.count(name)) summary.files.push_back(name);
+  }
+  summary.files.push_back("summary.json");
+  scenarios::writeSummaryJson(summary, (out / "summary.json").string());
   created.keep();
 
-  if (!options.quiet) {
+  if (options.json) {
+    std::fputs(scenarios::summaryJson(summary).c_str(), stdout);
+  } else if (!options.quiet) {
     std::printf("%s\n", scenarios::summaryLine(summary).c_str());
-    std::printf("  wrote %s (summary.json, log.csv, path.png, speed.png)\n", out.string().c_str());
+    std::printf("  wrote %s (summary.json, log.csv, scenario.resolved.yaml, path.png, speed.png)\n",
+                out.string().c_str());
     if (!options.video.empty()) std::printf("  wrote %s\n", options.video.c_str());
     if (!options.frames.empty()) std::printf("  wrote frames into %s\n", options.frames.c_str());
   }
@@ -171,6 +198,9 @@ void addRunCommand(CLI::App& app, CommandAction& action) {
                       "Set a scenario key, KEY=VALUE with a dotted key (planner.teb.invisible_human.weight=0); "
                       "repeatable");
   command->add_flag("--quiet", options->quiet, "Print nothing but errors");
+  command->add_flag("--json", options->json, "Print summary.json to stdout instead of the one-line summary");
+  command->add_flag("--force", options->force,
+                    "Replace an earlier run in --out (its files are removed first; other files stay)");
   command->callback([options, seed, &action] {
     options->has_seed = seed->count() > 0;
     action = [options] { return runScenario(*options); };

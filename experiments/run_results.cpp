@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // The keys of summary.json that are not numbers of the run.
-const std::set<std::string> kLabels = {"scenario", "planner", "seed", "canonical", "end_reason", "humans"};
+const std::set<std::string> kLabels = {"scenario", "planner", "seed", "canonical", "end_reason", "humans",
+                                       "schema_version", "lookout_version", "git_commit", "scenario_hash", "files"};
 
 const std::vector<std::string> kKnownOrder = {
     "reached_goal", "time_to_goal_s", "path_length_m", "min_human_distance_m", "min_human_clearance_m",

@@ -1,5 +1,8 @@
 #include "scenarios/csv_log.hpp"
 
+#include "scenarios/time_to_collision.hpp"
+
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -11,13 +14,23 @@ void append(std::string& out, const char* format, double value) {
   std::snprintf(buffer, sizeof(buffer), format, value);
   out += buffer;
 }
+
+// A time to collision: inf when the two are not on a collision course.
+void appendTime(std::string& out, double value) {
+  if (std::isfinite(value)) {
+    append(out, ",%.6f", value);
+  } else {
+    out += ",inf";
+  }
+}
 }  // namespace
 
 std::string csvHeader(size_t humans) {
-  std::string header = "time,x,y,yaw,v,w,cmd_v,cmd_w,mode,planner_ok,visible_humans,invisible_humans,passage,collisions_human,collisions_static";
+  std::string header = "time,x,y,yaw,v,w,cmd_v,cmd_w,mode,planner_ok,visible_humans,invisible_humans,passage,collisions_human,collisions_static,radius,ttc";
   for (size_t i = 0; i < humans; ++i) {
     const std::string h = "h" + std::to_string(i);
-    header += "," + h + "_x," + h + "_y," + h + "_vx," + h + "_vy," + h + "_active";
+    header += "," + h + "_x," + h + "_y," + h + "_vx," + h + "_vy," + h + "_active," + h + "_radius," + h +
+              "_distance," + h + "_ttc," + h + "_seen," + h + "_sees_robot";
   }
   return header;
 }
@@ -37,12 +50,20 @@ std::string csvRow(const StepRecord& r) {
   row += "," + std::to_string(r.perception.invisible_humans.size());
   row += std::string(",") + perception::passageName(r.perception.passage.kind);
   row += "," + std::to_string(r.contacts.robot_human) + "," + std::to_string(r.contacts.robot_wall);
-  for (const auto& h : r.humans) {
+  append(row, ",%.6f", r.robot_radius);
+  appendTime(row, minTimeToCollision(r));
+  for (size_t i = 0; i < r.humans.size(); ++i) {
+    const HumanRecord& h = r.humans[i];
     append(row, ",%.6f", h.position.x());
     append(row, ",%.6f", h.position.y());
     append(row, ",%.6f", h.velocity.x());
     append(row, ",%.6f", h.velocity.y());
     row += h.active ? ",1" : ",0";
+    append(row, ",%.6f", h.radius);
+    append(row, ",%.6f", (h.position - r.robot.position()).norm());
+    appendTime(row, timeToCollision(r, i));
+    row += h.visible ? ",1" : ",0";
+    row += h.sees_robot ? ",1" : ",0";
   }
   return row;
 }

@@ -2,8 +2,12 @@
 // log.csv: one row per recorded control step. Columns: time, the robot's
 // pose and measured twist, the planner's mode and health, what perception
 // saw (visible and invisible humans, passage), the collisions so far (robot
-// with humans, robot with walls), then x, y, vx, vy and active
-// for each human (h0_x, h0_y, ...). Written to a temporary file and renamed
+// with humans, robot with walls), the robot's radius and its time to
+// collision (the least over the humans, inf when on no collision course;
+// scenarios/time_to_collision.hpp), then for each human (h0_x, h0_y, ...)
+// x, y, vx, vy, active, radius, the centre distance to the robot, the time
+// to collision, seen (by the robot's tracker) and sees_robot (the person's
+// view cone and line of sight). Written to a temporary file and renamed
 // when the episode ends, so that it is whole or absent.
 
 #include <cstdio>

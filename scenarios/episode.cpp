@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 
 #include "agents/crowd.hpp"
@@ -9,6 +11,7 @@
 #include "planner/global/global_planner.hpp"
 #include "planner/profiles.hpp"
 #include "scenarios/scenario_loader.hpp"
+#include "scenarios/scenario_writer.hpp"
 #include "sim/clock.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/input_error.hpp"
@@ -53,7 +56,50 @@ std::vector<sim::Vec2> pathAhead(const std::vector<sim::Vec2>& path, const sim::
   return std::vector<sim::Vec2>(path.begin() + static_cast<long>(nearestPoint(path, robot)), path.end());
 }
 
+// The length of a polyline; infinity for none (no path found).
+double pathLength(const std::vector<sim::Vec2>& path) {
+  if (path.empty()) return std::numeric_limits<double>::infinity();
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
 }  // namespace
+
+Scenario resolveScenario(const Scenario& scenario, const EpisodeOptions& options) {
+  Scenario resolved = scenario;
+  if (options.planner) resolved.planner.params.profile = *options.planner;
+  if (options.seed) resolved.simulation.seed = *options.seed;
+  if (options.canonical) resolved.variation.enabled = false;
+  return resolved;
+}
+
+std::string resolvedScenarioHash(const Scenario& resolved, const sim::OccupancyGrid& grid) {
+  // FNV-1a, 64 bits: the scenario as a file, without the map file's path
+  // (which differs from one machine to the next), then the grid itself.
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  auto add = [&hash](const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 0x100000001b3ull;
+  };
+  Scenario portable = resolved;
+  portable.map.file.clear();
+  const std::string text = writeScenarioYaml(portable);
+  add(text.data(), text.size());
+  const double geometry[3] = {grid.resolution(), grid.origin().x(), grid.origin().y()};
+  add(geometry, sizeof(geometry));
+  const int size[2] = {grid.width(), grid.height()};
+  add(size, sizeof(size));
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const std::int8_t cell = static_cast<std::int8_t>(grid.at(x, y));
+      add(&cell, 1);
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
 
 struct Episode::State {
   Scenario scenario;
@@ -74,7 +120,7 @@ struct Episode::State {
   EpisodeOptions options;
 
   std::vector<sim::Vec2> global_path;
-  std::vector<sim::Vec2> human_positions;  // reused at every physics step
+  std::string scenario_hash;
   double last_replan = -1e9;  // the last time a replan was due
   double last_plan = -1e9;    // the last time the global planner ran
   int record_index = 0;
@@ -91,7 +137,7 @@ struct Episode::State {
         crowd(s.humans, world, field),
         perception(s.robot.perception, field),
         global_planner(field, s.planner.params.global, s.robot.description()),
-        metrics(humanNames(s), s.robot.radius, humanRadii(s)),
+        metrics(humanNames(s), s.robot.radius, humanRadii(s), s.robot.goal),
         options(o) {}
 
   sim::Pose2 robotPose() const { return world.pose(robot); }
@@ -133,6 +179,7 @@ struct Episode::State {
     record.index = record_index++;
     record.time = time;
     record.robot = robotPose();
+    record.robot_radius = scenario.robot.radius;
     record.twist = robotTwist();
     record.perception = perception.update(time, record.robot, humanCircles(), rng);
 
@@ -182,6 +229,7 @@ struct Episode::State {
       human.yaw = h.yaw;
       human.radius = crowd.configs()[i].radius;
       human.active = h.active;
+      human.sees_robot = h.sees_robot;
       for (const auto& tracked : record.perception.humans) {
         if (tracked.id == i && tracked.visible) human.visible = true;
       }
@@ -200,9 +248,20 @@ struct Episode::State {
     crowd.afterPhysics();
     clock.tick();
 
-    human_positions.clear();
-    for (const auto& h : crowd.states()) human_positions.push_back(h.position);
-    metrics.physicsStep(dt, robotPose().position(), robotTwist().v, human_positions);
+    metrics.physicsStep(physicsSample(dt));
+  }
+
+  // What the metrics read of the world now; dt is the time since the last sample.
+  PhysicsSample physicsSample(double dt) const {
+    PhysicsSample sample;
+    sample.dt = dt;
+    sample.robot = robotPose();
+    sample.robot_velocity = world.linearVelocity(robot);
+    sample.turn_rate = world.angularVelocity(robot);
+    for (int i = 0; i < crowd.size(); ++i) {
+      sample.humans.push_back({crowd.states()[i].position, crowd.states()[i].velocity, crowd.forces()[i].robot});
+    }
+    return sample;
   }
 
   bool collided() const {
@@ -233,13 +292,17 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options) {
   // that refuses its checked parameters or robot is an internal error.
   const std::string& profile = effective.planner.params.profile;
   if (!planner::isPlannerProfile(profile)) {
+    // Named where it was written: the command line's --planner, or the file.
+    if (options.planner) throw sim::InputError("--planner", 0, "", planner::unknownPlannerProfileRule(profile));
     throw sim::InputError(scenario.path, 0, "planner.profile", planner::unknownPlannerProfileRule(profile));
   }
   std::unique_ptr<planner::LocalPlanner> local =
       planner::makeLocalPlanner(effective.planner.params, effective.robot.description());
 
+  const std::string hash = resolvedScenarioHash(resolveScenario(scenario, options), map.grid);
   state_ = std::make_unique<State>(effective, options, std::move(map), std::move(field), rng);
   State& s = *state_;
+  s.scenario_hash = hash;
   s.local_planner = std::move(local);
   s.robot = s.world.addRobot(effective.robot.start, effective.robot.radius);
 
@@ -270,12 +333,15 @@ Summary Episode::run() {
   EpisodeEnd end;
   bool reached = false;
   double last_progress = -1e9;
+  s.metrics.physicsStep(s.physicsSample(0.0));  // the start, before any step
   while (true) {
     if (s.clock.isControlStep()) {
       if (s.options.cancel != nullptr && s.options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
       const double time = s.clock.time();
       const StepRecord record = s.controlStep(time);
       s.metrics.controlStep(record);
+      // The first global plan, from the start: the shortest collision-free path.
+      if (record.index == 0) s.metrics.setShortestPath(pathLength(s.global_path));
       for (auto* o : s.observers) o->step(record);
 
       const double to_goal = (record.robot.position() - scenario.robot.goal.position()).norm();
@@ -311,6 +377,7 @@ Summary Episode::run() {
   summary.planner = s.info.planner;
   summary.seed = s.options.seed.value_or(scenario.simulation.seed);
   summary.canonical = s.options.canonical || !scenario.variation.enabled;
+  summary.scenario_hash = s.scenario_hash;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return summary;
 }

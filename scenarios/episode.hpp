@@ -39,6 +39,14 @@ class Cancelled : public std::runtime_error {
   Cancelled() : std::runtime_error("the episode was cancelled") {}
 };
 
+// The scenario as the run uses it before the seed's variation: the options'
+// planner, seed and canonical applied. Written as a scenario file
+// (scenario.resolved.yaml), it runs again as it is and gives the same log.
+Scenario resolveScenario(const Scenario& scenario, const EpisodeOptions& options);
+// FNV-1a (64 bits, 16 hex digits) of a resolved scenario as a file, without
+// the map file's path, and of the occupancy grid it builds.
+std::string resolvedScenarioHash(const Scenario& resolved, const sim::OccupancyGrid& grid);
+
 class Episode {
  public:
   // Builds the map, draws the run's variation from the seed (unless

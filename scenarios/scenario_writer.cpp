@@ -117,6 +117,43 @@ std::string triggerSection(const std::string& prefix) {
          kinds + "\n" + sim::referenceHeader() + parameters + "\n";
 }
 
+// The keys read by hand (lists and alternatives), with the same columns as
+// the generated tables; the defaults are read from the structs.
+std::string handReadSection() {
+  std::string profiles;
+  for (const auto& name : planner::plannerProfileNames()) profiles += (profiles.empty() ? "" : ", ") + name;
+  const PlannerSpec planner_defaults;
+  auto row = [](const std::string& key, const std::string& type, const std::string& value,
+                const std::string& rule, const std::string& unit, const std::string& meaning) {
+    return "| `" + key + "` | " + type + " | " + value + " | " + rule + " | " + unit + " | Lookout | " + meaning + " |\n";
+  };
+  return "## Keys read by hand\n\n"
+         "Lists and alternatives, read by the loader itself rather than from a field list; checked by the same "
+         "loader on a file, on `--set` and on a sweep grid.\n\n" +
+         sim::referenceHeader() +
+         row("name", "text", "the file's name without .yaml", "text", "", "the scenario's name in summaries and tables") +
+         row("description", "text", "empty", "text", "", "free text") +
+         row("map.file", "text", "unset", "a ROS map_server YAML that exists, relative to the scenario file", "",
+             "the static map as an image; with `walls` too, the walls are drawn onto it") +
+         row("map.walls", "list", "empty",
+             "items `segment: {from: [x, y], to: [x, y], thickness: t}`, `box: {center: [x, y], size: [w, h], yaw: a}` "
+             "or `polygon: [[x, y], ...]` (at least 3 points, enclosing an area); none smaller than 1 cm",
+             "m, rad", "walls written in the scenario; a map needs `file` or `walls` or both") +
+         row("humans", "list", "empty", "at most 200 items, names unique", "", "the people of the scene") +
+         row("humans[].route", "list", "empty",
+             "items `[x, y]` or `{at: [x, y], wait: s}` with wait >= 0; a looping route needs 2 or more; no waypoint "
+             "overlapping a wall",
+             "m, s", "the waypoints walked in order after the start") +
+         row("planner.profile", "choice", planner_defaults.params.profile, "one of: " + profiles, "",
+             "the local planner and its cost terms (`--planner` overrides it)") +
+         row("planner.replan_period", "number", sim::yamlNumber(planner_defaults.replan_period), "> 0", "s",
+             "time between global re-plans from the robot's pose") +
+         row("variation", "block or `none`", "none (no block: nothing varies)",
+             "`none`, or the block of the variation table below", "",
+             "how a run varies with its seed; `--canonical` runs the file as written") +
+         "\n";
+}
+
 }  // namespace
 
 std::string writeScenarioReference() {
@@ -127,8 +164,11 @@ std::string writeScenarioReference() {
       "Every key is optional unless its meaning says required. A rule names what a file may write; "
       "`--set KEY=VALUE` and sweep grids are checked by the same rules. Angles are written in degrees "
       "(keys ending in `_deg`), poses as `[x, y, yaw]` with yaw in radians.\n\n"
-      "Blocks read by hand (lists and alternatives) are described in README.md: `map.file`, `map.walls`, "
-      "`humans[].route`, `planner.profile`, `planner.replan_period`, `variation: none`.\n\n";
+      "Types: number (a decimal), angle (a number of degrees), integer, boolean, seed (a whole number, "
+      "0 or more), text, choice (one of the names listed), point `[x, y]`, pose `[x, y]` or `[x, y, yaw]`, "
+      "segment `[[x1, y1], [x2, y2]]`. A source is where the default comes from: the paper, its reference "
+      "code, other literature, a measurement here, or a choice of Lookout's.\n\n";
+  out += handReadSection();
   out += section("map", "map.", mapFields());
   out += section("robot", "robot.", robotFields());
   out += section("robot.sensors", "robot.sensors.", perception::sensorFields());

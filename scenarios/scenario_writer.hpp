@@ -13,7 +13,7 @@ namespace lookout::scenarios {
 // `lookout config --print`. Paths (the map file) are absolute.
 std::string writeScenarioYaml(const Scenario& scenario);
 
-// The reference of every key the field lists declare (scenarios/REFERENCE.md).
+// The reference of every key the field lists declare (docs/scenario-reference.md).
 std::string writeScenarioReference();
 
 }  // namespace lookout::scenarios

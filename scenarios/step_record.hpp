@@ -19,12 +19,14 @@ struct HumanRecord {
   double radius = 0.3;
   bool active = false;   // walking its route
   bool visible = false;  // seen by the robot this step
+  bool sees_robot = false;  // the human sees the robot (view cone and line of sight, agents/)
 };
 
 struct StepRecord {
   int index = 0;      // control step number, from 0
   double time = 0.0;  // s
   sim::Pose2 robot;
+  double robot_radius = 0.34;  // m, the footprint
   sim::Twist twist;    // applied (measured) twist
   sim::Twist command;  // what the planner asked for
   std::vector<HumanRecord> humans;

@@ -6,7 +6,7 @@
 //   - the scenario reader (scenarios/field_yaml.cpp), so also `--set`;
 //   - checkFields, the validator the planners and detectors run;
 //   - writeFieldsYaml, for `lookout config --print`;
-//   - writeFieldsReference, for scenarios/REFERENCE.md.
+//   - writeFieldsReference, for docs/scenario-reference.md.
 // A list reaches the struct's members through their addresses, so one list
 // describes any instance of its struct.
 

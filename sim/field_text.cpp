@@ -122,7 +122,25 @@ std::string writeFieldsFlow(const FieldList& list, const void* owner) {
 }
 
 std::string referenceHeader() {
-  return "| key | default | rule | unit | source | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
+  return "| key | type | default | rule | unit | source | meaning |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+}
+
+const char* fieldTypeName(FieldKind kind) {
+  switch (kind) {
+    case FieldKind::Number: return "number";
+    case FieldKind::Angle: return "angle";
+    case FieldKind::Integer: return "integer";
+    case FieldKind::Boolean: return "boolean";
+    case FieldKind::Seed: return "seed";
+    case FieldKind::Text: return "text";
+    case FieldKind::Choice: return "choice";
+    case FieldKind::Point: return "point";
+    case FieldKind::Pose: return "pose";
+    case FieldKind::Segment: return "segment";
+    case FieldKind::OptionalNumber: return "number, optional";
+    case FieldKind::Block: return "block";
+  }
+  return "";
 }
 
 namespace {
@@ -146,7 +164,7 @@ std::string rows(const FieldList& list, const void* defaults, const std::string&
     if (value.empty()) value = "unset";
     std::string source = fieldSourceName(spec.source);
     if (!spec.source_note.empty()) source += ": " + spec.source_note;
-    out += "| `" + key + "` | " + cell(value) + " | " + cell(fieldRuleText(spec)) + " | " + cell(spec.unit) +
+    out += "| `" + key + "` | " + fieldTypeName(spec.kind) + " | " + cell(value) + " | " + cell(fieldRuleText(spec)) + " | " + cell(spec.unit) +
            " | " + cell(source) + " | " + cell(spec.meaning) + " |\n";
   }
   return out;

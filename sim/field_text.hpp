@@ -1,7 +1,7 @@
 #pragma once
 // Text generated from a field list: the values of a struct as YAML (what
 // `lookout config --print` writes, and what the scenario reader reads back to
-// the same values), and the reference table of the fields (scenarios/REFERENCE.md).
+// the same values), and the reference table of the fields (docs/scenario-reference.md).
 
 #include <string>
 
@@ -28,7 +28,10 @@ std::string fieldValueText(const FieldSpec& spec, const void* owner);
 // What a file may write for the field: "> 0", "in [0, 1]", "one of: paper, stopping".
 std::string fieldRuleText(const FieldSpec& spec);
 
-// Markdown rows "| key | default | rule | unit | source | meaning |" for every
+// The type column of the reference: "number", "angle", "pose", ...
+const char* fieldTypeName(FieldKind kind);
+
+// Markdown rows "| key | type | default | rule | unit | source | meaning |" for every
 // field, nested blocks under their dotted key, defaults from the list's own
 // default instance. No header: the caller writes it (see referenceHeader).
 std::string writeFieldsReference(const FieldList& list, const std::string& prefix);

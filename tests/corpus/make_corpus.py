@@ -417,7 +417,7 @@ def pose_files(c):
 def command_lines(c):
     room = f"{CASES}/room.yaml"
     c.case("cli_no_command", 2, "A subcommand is required", "")
-    c.case("cli_unknown_command", 2, "A subcommand is required", "walk")
+    c.case("cli_unknown_command", 2, "error: unknown command 'walk' \\(known: run, validate", "walk")
     c.case("cli_unknown_option", 2, "--fast", f"run {room} --fast --out {{out}}")
     c.case("cli_run_no_scenario", 2, "scenario is required", "run --out {out}")
     c.case("cli_run_missing_file", 2, "error: " + re.escape(f"{CASES}/absent.yaml") + ": no such scenario file",
@@ -426,7 +426,11 @@ def command_lines(c):
     c.case("cli_seed_negative", 2, "--seed: '-1' is not a seed", f"run {room} --seed -1 --out {{out}}")
     c.case("cli_seed_text", 2, "--seed", f"run {room} --seed abc --out {{out}}")
     c.case("cli_seed_huge", 2, "--seed: '99999999999999999999999' is not a seed", f"run {room} --seed 99999999999999999999999 --out {{out}}")
-    c.case("cli_planner_unknown", 2, "fast", f"run {room} --planner fast --out {{out}}")
+    c.case("cli_planner_unknown", 2, "error: --planner: unknown planner profile 'fast'", f"run {room} --planner fast --out {{out}}")
+    # The cases folder holds a summary.json, so it holds an earlier run.
+    c.file("summary.json", '{"schema_version": 2, "files": ["log.csv", "summary.json"]}\n')
+    c.case("cli_out_holds_run", 2, "error: " + re.escape(CASES) + ": --out: holds an earlier run .*--force",
+           f"run {room} --out {CASES}")
     c.case("cli_video_avi", 2, "error: .*: --video: must name an .mp4 file", f"run {room} --video {{out}}/v.avi --out {{out}}")
     c.case("cli_out_in_proc", 2, "--out: cannot create the output folder", f"run {room} --out /proc/lookout/out")
     c.case("cli_out_is_file", 2, "--out: cannot create the output folder", f"run {room} --out {room}")

@@ -52,9 +52,9 @@ TEST(FieldYaml, OneRuleChangedInTheListChangesTheReaderTheValidatorAndTheReferen
   EXPECT_THROW(sim::checkFields(raised, band), sim::ConfigError);
 
   // The reference.
-  EXPECT_NE(sim::writeFieldsReference(bandList(), "").find("| `min_poses` | 3 | whole number in [3, 1000] |"),
+  EXPECT_NE(sim::writeFieldsReference(bandList(), "").find("| `min_poses` | integer | 3 | whole number in [3, 1000] |"),
             std::string::npos);
-  EXPECT_NE(sim::writeFieldsReference(raised, "").find("| `min_poses` | 3 | whole number in [5, 1000] |"),
+  EXPECT_NE(sim::writeFieldsReference(raised, "").find("| `min_poses` | integer | 3 | whole number in [5, 1000] |"),
             std::string::npos);
 
   // --set goes through the same reader: the scenario's list says [3, 1000].

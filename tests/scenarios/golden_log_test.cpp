@@ -66,9 +66,9 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
-                         ::testing::Values(Golden{"door", 0x25ab9e553c5cae88ull},
-                                           Golden{"corridor", 0xc41dfddafda94436ull},
-                                           Golden{"office", 0x8b3a13f47eeaed08ull}),
+                         ::testing::Values(Golden{"door", 0xec9a8aacb257fe08ull},
+                                           Golden{"corridor", 0x0b8db7b8e7e423f6ull},
+                                           Golden{"office", 0xf5a2eecff651e687ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace

@@ -89,8 +89,9 @@ TEST_P(SuddenEmergence, TheRobotFirstSeesTheHiddenPersonOneAndAHalfToThreeMetres
   for (const HumanMetrics& h : s.humans) {
     if (h.name != GetParam().person) continue;
     found = true;
-    EXPECT_GE(h.first_seen_distance_m, 1.5);
-    EXPECT_LE(h.first_seen_distance_m, 3.0);
+    EXPECT_TRUE(h.robot_saw.happened);
+    EXPECT_GE(h.robot_saw.distance_m, 1.5);
+    EXPECT_LE(h.robot_saw.distance_m, 3.0);
   }
   EXPECT_TRUE(found);
 }

@@ -1,6 +1,6 @@
 // `lookout config --print` and the reference: the resolved scenario written
 // from the field lists reads back to the same scenario, and the committed
-// scenarios/REFERENCE.md is what the lists generate.
+// docs/scenario-reference.md is what the lists generate.
 
 #include <gtest/gtest.h>
 
@@ -76,12 +76,12 @@ TEST(ScenarioWriter, OverridesAndDefaultsAreWrittenAsResolved) {
 }
 
 TEST(ScenarioWriter, TheCommittedReferenceIsWhatTheListsGenerate) {
-  std::ifstream in(std::string(LOOKOUT_SOURCE_DIR) + "/scenarios/REFERENCE.md");
-  ASSERT_TRUE(in) << "scenarios/REFERENCE.md is missing";
+  std::ifstream in(std::string(LOOKOUT_SOURCE_DIR) + "/docs/scenario-reference.md");
+  ASSERT_TRUE(in) << "docs/scenario-reference.md is missing";
   std::stringstream committed;
   committed << in.rdbuf();
   EXPECT_EQ(committed.str(), writeScenarioReference())
-      << "regenerate it: build/lookout config --reference > scenarios/REFERENCE.md";
+      << "regenerate it: build/lookout config --reference > docs/scenario-reference.md";
 }
 
 }  // namespace

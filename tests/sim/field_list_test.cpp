@@ -142,14 +142,14 @@ TEST(FieldList, YamlTextIsShortestAndNested) {
 TEST(FieldList, ReferenceRowsCarryDefaultRuleUnitSourceAndMeaning) {
   const FieldListOf<Probe> list = probeFields();
   const std::string rows = writeFieldsReference(list, "probe.");
-  EXPECT_NE(rows.find("| `probe.speed` | 1.25 | > 0 | m/s | paper: Table I | how fast |\n"), std::string::npos)
+  EXPECT_NE(rows.find("| `probe.speed` | number | 1.25 | > 0 | m/s | paper: Table I | how fast |\n"), std::string::npos)
       << rows;
-  EXPECT_NE(rows.find("| `probe.colour` | green | one of: red, green |  | Lookout | a \\| pipe |\n"),
+  EXPECT_NE(rows.find("| `probe.colour` | choice | green | one of: red, green |  | Lookout | a \\| pipe |\n"),
             std::string::npos)
       << rows;
-  EXPECT_NE(rows.find("| `probe.inner.gain` | 0.5 | in [0, 1] |"), std::string::npos) << rows;
-  EXPECT_NE(rows.find("| `probe.noise` | unset |"), std::string::npos) << rows;
-  EXPECT_NE(rows.find("| `probe.count` | 3 | whole number in [1, 10] |"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("| `probe.inner.gain` | number | 0.5 | in [0, 1] |"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("| `probe.noise` | number, optional | unset |"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("| `probe.count` | integer | 3 | whole number in [1, 10] |"), std::string::npos) << rows;
 }
 
 TEST(FieldList, ACopiedListIsIndependent) {
@@ -199,7 +199,7 @@ TEST(FieldList, ASegmentIsTwoFiniteDifferentEnds) {
   // On one line: the unset optional left out, the block as a nested mapping.
   EXPECT_EQ(writeFieldsFlow(list, &gate), "{line: [[0, 0], [1.5, 0]], inner: {gain: 0.5}}");
   const std::string rows = writeFieldsReference(list, "gate.");
-  EXPECT_NE(rows.find("| `gate.line` | [[0, 0], [1.5, 0]] | [[x1, y1], [x2, y2]], two different ends | m |"),
+  EXPECT_NE(rows.find("| `gate.line` | segment | [[0, 0], [1.5, 0]] | [[x1, y1], [x2, y2]], two different ends | m |"),
             std::string::npos)
       << rows;
 }
