@@ -14,6 +14,7 @@ void readRobot(const YAML::Node& node, const std::string& file, Scenario& scenar
   f.require("goal");
   readFields(f, robotFields(), robot);
   scenario.lines.robot_start = lineOf(f.node("start"));
+  scenario.lines.robot_start_has_yaw = f.node("start").IsSequence() && f.node("start").size() >= 3;
   scenario.lines.robot_goal = lineOf(f.node("goal"));
   if (f.has("sensors")) readSensors(f.node("sensors"), file, scenario);
   f.finish();

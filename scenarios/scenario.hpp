@@ -57,6 +57,7 @@ struct SourceLines {
   int map = 0;
   int map_resolution = 0;  // the map's line when the key is absent
   int robot_start = 0;
+  bool robot_start_has_yaw = true;  // written as [x, y, yaw], not [x, y]
   int robot_goal = 0;
   std::vector<int> human_start;
   std::vector<std::vector<int>> human_route;

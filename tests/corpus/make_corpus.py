@@ -436,6 +436,17 @@ def command_lines(c):
     c.case("cli_out_is_file", 2, "--out: cannot create the output folder", f"run {room} --out {room}")
     c.case("cli_validate_missing", 2, "no such scenario file", f"validate {CASES}/absent.yaml")
     c.case("cli_validate_two", 2, "was not expected", f"validate {room} {room}")
+    # Warnings, which --strict makes errors: each names the file, line and key.
+    last_wall = "    - box: {center: [4.1, 1.5], size: [0.2, 3]}\n"
+    for name, text, line, key, rule in [
+        ("w_start_no_yaw", edited("start: [0.8, 1.5, 0]", "start: [0.8, 1.5]"), 10, "robot.start", "no yaw given"),
+        ("w_goal_unreachable", edited(last_wall, last_wall + "    - box: {center: [2.6, 1.5], size: [0.2, 3]}\n"),
+         12, "robot.goal", "cannot be reached from the start"),
+        ("w_route_through_wall", edited(last_wall, last_wall + "    - box: {center: [2, 1.5], size: [1, 0.2]}\n"),
+         16, "humans[0].route[0]", "a's leg from \\(2, 0.6\\) to \\(2, 2.4\\) crosses a wall"),
+    ]:
+        path = c.file(name + ".yaml", text)
+        c.case(name, 2, "warning: " + where(path, line, key) + rule, f"validate --strict {path}")
     c.case("cli_config_missing", 2, "no such scenario file", f"config {CASES}/absent.yaml --print")
     c.case("cli_sweep_no_out", 2, "--out: give the output folder", f"sweep {room}")
     c.case("cli_sweep_nothing", 2, "give one or more scenario files", "sweep --out {out}")
