@@ -26,7 +26,16 @@ const std::vector<std::string> kKnownOrder = {
     "collisions_human", "collisions_static", "contacts_human_wall", "contacts_human_human", "mean_speed",
     "max_speed", "time_fraction_clearance_under_0_45m", "time_fraction_clearance_under_1_2m",
     "min_first_seen_distance_m", "time_fraction_pass_through", "steps",
-    "sim_time_s", "planner_failures", "wall_time_s", "planner_ms_median", "planner_ms_p99"};
+    "sim_time_s", "planner_failures", "wall_time_s", "planner_ms_median", "planner_ms_p99",
+    // schema 2 (issue 14), in summary.json's order
+    "min_time_to_collision_s", "min_first_seen_time_to_collision_s", "min_first_sees_robot_distance_m",
+    "min_first_sees_robot_time_to_collision_s", "min_time_first_seen_to_closest_s", "avg_closest_human_distance_m",
+    "max_closest_human_distance_m", "time_fraction_intimate", "time_fraction_personal", "time_fraction_social",
+    "intimate_space_intrusions", "personal_space_intrusions", "social_space_intrusions",
+    "robot_on_person_collisions", "person_on_robot_collisions", "robot_on_person_contact_steps",
+    "person_on_robot_contact_steps", "shortest_path_length_m", "path_length_ratio",
+    "cumulative_heading_change_rad", "path_irregularity_rad_m", "mean_acceleration_m_s2", "mean_jerk_m_s3",
+    "time_not_moving_s", "final_distance_to_goal_m", "social_force_on_humans_m_s", "social_work_on_humans_j_kg"};
 
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
