@@ -144,6 +144,21 @@ TEST(RunOptions, ValidateWarnsAndStrictMakesWarningsErrors) {
   EXPECT_EQ(r.code, 2) << r.output;
 }
 
+TEST(RunOptions, ANoPathRunStillMeasuresTheScenariosHumans) {
+  // The corpus's room split by a wall: the goal is out of reach, the run
+  // ends at its first step. The person at (2, 0.6) is still measured at the
+  // start: from the robot at (0.8, 1.5), sqrt(1.2^2 + 0.9^2) = 1.5 m.
+  TempDir dir;
+  const Result r = lookout("run tests/corpus/cases/w_goal_unreachable.yaml --out " + (dir.path() / "o").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("did not reach the goal (no_path)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("min human distance 1.50 m (clearance 0.86 m)"), std::string::npos) << r.output;
+  const nlohmann::json summary = nlohmann::json::parse(readAll(dir.path() / "o" / "summary.json"));
+  EXPECT_EQ(summary["humans"].size(), 1u);
+  EXPECT_EQ(summary["min_human_distance_m"], 1.5);
+  EXPECT_EQ(summary["shortest_path_length_m"], nullptr);
+}
+
 TEST(RunOptions, SigtermDuringAVideoLeavesNoPartFilesAndNoFfmpeg) {
   TempDir dir;
   const fs::path out = dir.path() / "o";
