@@ -15,6 +15,7 @@ using nlohmann::ordered_json;
 const std::vector<std::pair<std::string, std::string>> kHeadline = {
     {"min_human_distance_m", "min human distance (m)"},
     {"min_human_clearance_m", "min clearance (m)"},
+    {"min_time_to_collision_s", "min time to collision (s)"},
     {"time_to_goal_s", "time to goal (s)"},
     {"path_length_m", "path length (m)"},
 };
