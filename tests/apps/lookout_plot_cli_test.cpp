@@ -63,7 +63,7 @@ TEST(LookoutPlot, TwoPlannersOnOneMapInEachFormat) {
 TEST(LookoutPlot, ScenarioResolvedYamlInTheRunFolderGivesTheMap) {
   TempDir dir;
   const std::string a = runDoor(dir, "a", "simple");
-  fs::copy_file("scenarios/library/door.yaml", a + "/scenario.resolved.yaml");
+  ASSERT_TRUE(fs::exists(a + "/scenario.resolved.yaml"));  // written by the run
   const std::string out = (dir.path() / "one.png").string();
   const Result plot = lookout("plot " + a + " --out " + out);
   ASSERT_EQ(plot.code, 0) << plot.output;
@@ -72,9 +72,9 @@ TEST(LookoutPlot, ScenarioResolvedYamlInTheRunFolderGivesTheMap) {
 
 TEST(LookoutPlot, RunsOnDifferentMapsAreRefused) {
   TempDir dir;
-  const std::string a = runDoor(dir, "a", "simple"), b = runDoor(dir, "b", "simple");
-  fs::copy_file("scenarios/library/door.yaml", a + "/scenario.resolved.yaml");
-  fs::copy_file("scenarios/library/corridor.yaml", b + "/scenario.resolved.yaml");  // another map
+  const std::string a = runDoor(dir, "a", "simple");
+  const std::string b = (dir.path() / "b").string();  // another map
+  ASSERT_EQ(lookout("run scenarios/library/corridor.yaml --canonical --quiet --out " + b).code, 0);
   const std::string out = (dir.path() / "mixed.png").string();
   const Result plot = lookout("plot " + a + " " + b + " --out " + out);
   EXPECT_EQ(plot.code, 2) << plot.output;
@@ -88,6 +88,9 @@ TEST(LookoutPlot, ARunOfAnotherScenarioIsRefusedWithScenarioToo) {
   const std::string a = runDoor(dir, "a", "simple");
   const std::string c = (dir.path() / "c").string();
   ASSERT_EQ(lookout("run scenarios/library/corridor.yaml --canonical --quiet --out " + c).code, 0);
+  // Runs written before scenario.resolved.yaml existed: the map comes from --scenario.
+  fs::remove(a + "/scenario.resolved.yaml");
+  fs::remove(c + "/scenario.resolved.yaml");
   const Result plot = lookout("plot " + a + " " + c + " --scenario scenarios/library/door.yaml --out " +
                               (dir.path() / "x.png").string());
   EXPECT_EQ(plot.code, 2) << plot.output;
@@ -99,7 +102,8 @@ TEST(LookoutPlot, BadInputExitsTwoNamingWhatIsWrong) {
   TempDir dir;
   const std::string a = runDoor(dir, "a", "simple");
   const std::string out = (dir.path() / "p.png").string();
-  // No scenario.resolved.yaml and no --scenario.
+  // No scenario.resolved.yaml (an old run) and no --scenario.
+  fs::remove(a + "/scenario.resolved.yaml");
   Result r = lookout("plot " + a + " --out " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--scenario"), std::string::npos) << r.output;

@@ -417,7 +417,7 @@ def pose_files(c):
 def command_lines(c):
     room = f"{CASES}/room.yaml"
     c.case("cli_no_command", 2, "A subcommand is required", "")
-    c.case("cli_unknown_command", 2, "A subcommand is required", "walk")
+    c.case("cli_unknown_command", 2, "error: unknown command 'walk' \\(known: run, validate", "walk")
     c.case("cli_unknown_option", 2, "--fast", f"run {room} --fast --out {{out}}")
     c.case("cli_run_no_scenario", 2, "scenario is required", "run --out {out}")
     c.case("cli_run_missing_file", 2, "error: " + re.escape(f"{CASES}/absent.yaml") + ": no such scenario file",
@@ -426,12 +426,27 @@ def command_lines(c):
     c.case("cli_seed_negative", 2, "--seed: '-1' is not a seed", f"run {room} --seed -1 --out {{out}}")
     c.case("cli_seed_text", 2, "--seed", f"run {room} --seed abc --out {{out}}")
     c.case("cli_seed_huge", 2, "--seed: '99999999999999999999999' is not a seed", f"run {room} --seed 99999999999999999999999 --out {{out}}")
-    c.case("cli_planner_unknown", 2, "fast", f"run {room} --planner fast --out {{out}}")
+    c.case("cli_planner_unknown", 2, "error: --planner: unknown planner profile 'fast'", f"run {room} --planner fast --out {{out}}")
+    # The cases folder holds a summary.json, so it holds an earlier run.
+    c.file("summary.json", '{"schema_version": 2, "files": ["log.csv", "summary.json"]}\n')
+    c.case("cli_out_holds_run", 2, "error: " + re.escape(CASES) + ": --out: holds an earlier run .*--force",
+           f"run {room} --out {CASES}")
     c.case("cli_video_avi", 2, "error: .*: --video: must name an .mp4 .*, .webm .* or .gif file", f"run {room} --video {{out}}/v.avi --out {{out}}")
     c.case("cli_out_in_proc", 2, "--out: cannot create the output folder", f"run {room} --out /proc/lookout/out")
     c.case("cli_out_is_file", 2, "--out: cannot create the output folder", f"run {room} --out {room}")
     c.case("cli_validate_missing", 2, "no such scenario file", f"validate {CASES}/absent.yaml")
     c.case("cli_validate_two", 2, "was not expected", f"validate {room} {room}")
+    # Warnings, which --strict makes errors: each names the file, line and key.
+    last_wall = "    - box: {center: [4.1, 1.5], size: [0.2, 3]}\n"
+    for name, text, line, key, rule in [
+        ("w_start_no_yaw", edited("start: [0.8, 1.5, 0]", "start: [0.8, 1.5]"), 10, "robot.start", "no yaw given"),
+        ("w_goal_unreachable", edited(last_wall, last_wall + "    - box: {center: [2.6, 1.5], size: [0.2, 3]}\n"),
+         12, "robot.goal", "cannot be reached from the start"),
+        ("w_route_through_wall", edited(last_wall, last_wall + "    - box: {center: [2, 1.5], size: [1, 0.2]}\n"),
+         16, "humans[0].route[0]", "a's leg from \\(2, 0.6\\) to \\(2, 2.4\\) crosses a wall"),
+    ]:
+        path = c.file(name + ".yaml", text)
+        c.case(name, 2, "warning: " + where(path, line, key) + rule, f"validate --strict {path}")
     c.case("cli_config_missing", 2, "no such scenario file", f"config {CASES}/absent.yaml --print")
     c.case("cli_sweep_no_out", 2, "--out: give the output folder", f"sweep {room}")
     c.case("cli_sweep_nothing", 2, "give one or more scenario files", "sweep --out {out}")

@@ -66,9 +66,9 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
-                         ::testing::Values(Golden{"door", 0xaa5b19e2901a2915ull},
-                                           Golden{"corridor", 0x76e9554041664daaull},
-                                           Golden{"office", 0x61492aadc32af243ull}),
+                         ::testing::Values(Golden{"door", 0x991a4192a351a495ull},
+                                           Golden{"corridor", 0x7d5fb5d6a906cd02ull},
+                                           Golden{"office", 0x75b28f01ab5eef19ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace
