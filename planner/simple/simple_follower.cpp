@@ -64,6 +64,12 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
         .means("a human nearer ahead, surface to surface, stops the robot");
     l.number("corridor_margin", &C::corridor_margin, between(0.0, 10.0)).unitIs("m")
         .means("added to the robot's radius on each side of the path: a human inside is ahead");
+    l.number("yield_after", &C::yield_after, between(0.0, 3600.0)).unitIs("s")
+        .means("held at a stop by a human ahead this long, the robot backs away (0: never, the robot waits)");
+    l.number("yield_speed", &C::yield_speed, aboveUpTo(0.0, 10.0)).unitIs("m/s")
+        .means("backing away, at most robot.limits.max_backward");
+    l.number("yield_time", &C::yield_time, aboveUpTo(0.0, 60.0)).unitIs("s")
+        .means("how long each backing away lasts; then the robot waits yield_after again");
     l.number("plan_horizon", &C::plan_horizon, aboveUpTo(0.0, 60.0)).unitIs("s").means("length of the reported trajectory");
     l.number("plan_dt", &C::plan_dt, between(0.001, 10.0)).unitIs("s").means("time between the reported trajectory's poses");
     l.relation("plan_horizon", "must be at most 1000 plan_dt steps",
@@ -99,6 +105,18 @@ double humanSpeedScale(const Pose2& pose, double robot_radius, const std::vector
     scale = std::min(scale, std::clamp(factor, 0.0, 1.0));
   }
   return scale;
+}
+
+Twist SimpleFollower::yieldCommand(const LocalPlannerInput& input) const {
+  const Pose2& pose = input.robot.pose;
+  const double speed = std::min(config_.yield_speed, robot_.limits.max_backward);
+  // The way behind: the chord to where a plan_horizon of backing would end.
+  const Vec2 behind = pose.position() - speed * config_.plan_horizon * Vec2(std::cos(pose.yaw), std::sin(pose.yaw));
+  if (input.field != nullptr &&
+      !chordClear(*input.field, pose.position(), behind, robot_.radius + config_.clearance_margin)) {
+    return Twist{};
+  }
+  return Twist{-speed, 0.0};
 }
 
 LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
@@ -154,7 +172,30 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   } else {
     // Speed: the limit, the goal ramp, the humans ahead; then the arc through the carrot.
     double v = std::min(limits.max_forward, std::sqrt(2.0 * config_.goal_decel * remaining));
-    v *= humanSpeedScale(pose, robot_.radius, input.humans, config_);
+    const double scale = humanSpeedScale(pose, robot_.radius, input.humans, config_);
+    // Giving way (see the header): held at a stop long enough, back away for
+    // yield_time whatever the gap does meanwhile, then wait again.
+    const bool yielding = yield_until_ >= 0.0 && input.time < yield_until_;
+    if (config_.yield_after <= 0.0 || (scale > 0.0 && !yielding)) {
+      held_since_ = -1.0;
+      yield_until_ = -1.0;
+    } else if (!yielding) {
+      if (yield_until_ >= 0.0 && input.time >= yield_until_) {
+        held_since_ = yield_until_;  // a backing away has ended: wait again
+        yield_until_ = -1.0;
+      }
+      if (held_since_ < 0.0) held_since_ = input.time;
+      if (yield_until_ < 0.0 && input.time - held_since_ >= config_.yield_after) {
+        yield_until_ = input.time + config_.yield_time;
+      }
+    }
+    if (yield_until_ >= 0.0 && input.time < yield_until_) {
+      out.command = yieldCommand(input);
+      out.ok = true;
+      out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
+      return out;
+    }
+    v *= scale;
     const double curvature = 2.0 * std::sin(heading_error) / carrot_distance;
     if (std::abs(curvature) * v > max_turn) v = max_turn / std::abs(curvature);
     command.v = v;

@@ -8,6 +8,13 @@
 // the robot's centre, half-width robot radius + corridor_margin) scales the
 // speed by clamp((gap - stop_distance) / (slow_distance - stop_distance), 0, 1),
 // gap measured surface to surface. The nearest such human decides.
+//
+// Giving way: a robot held at a stop by a human ahead for yield_after seconds
+// backs straight away from them at yield_speed for yield_time seconds, while
+// the way behind stays clear of walls, then waits again. Without it, a person
+// coming head-on through a door and the robot stopped in it stand facing each
+// other until the time limit (the social force holds the person as the stop
+// holds the robot).
 
 #include <string>
 
@@ -32,6 +39,9 @@ struct SimpleFollowerConfig {
   double slow_distance = 2.0;    // m, surface to surface: a human nearer ahead slows the robot
   double stop_distance = 0.8;    // m, surface to surface: nearer, the robot stops
   double corridor_margin = 0.1;  // m added to the robot radius on each side
+  double yield_after = 2.0;      // s held at a stop by a human before backing away (0: never)
+  double yield_speed = 0.2;      // m/s backwards (at most the robot's max_backward)
+  double yield_time = 2.0;       // s of backing away each time
   double plan_horizon = 2.0;     // s, the reported trajectory
   double plan_dt = 0.1;          // s between its poses
 };
@@ -56,8 +66,13 @@ class SimpleFollower : public LocalPlanner {
   const sim::RobotDescription& robot() const { return robot_; }
 
  private:
+  // The command while giving way: backwards while the way behind is clear, else a stop.
+  Twist yieldCommand(const LocalPlannerInput& input) const;
+
   SimpleFollowerConfig config_;
   sim::RobotDescription robot_;
+  double held_since_ = -1.0;   // s: since when a human ahead holds the robot at a stop (-1: not held)
+  double yield_until_ = -1.0;  // s: backing away until then
 };
 
 // The speed factor in [0, 1] for the visible humans ahead of a robot of this

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "planner/polyline.hpp"
+#include "planner_test_maps.hpp"
 #include "sim/config_error.hpp"
 
 namespace lookout::planner {
@@ -151,6 +152,51 @@ TEST(SimpleFollowerTest, HumanAheadSlowsThenStopsTheRobot) {
   // Two humans ahead: the nearer decides.
   input.humans = {humanAt(1.64, 0.0), humanAt(1.14, 0.0)};
   EXPECT_EQ(follower.plan(input).command.v, 0.0);
+}
+
+// Giving way, on a 12 x 4 m grid (0.05 m cells): the robot at (2, 2) facing
+// +x on the path to (10, 2), a person standing at (3.14, 2): gap 3.14 - 2 -
+// 0.34 - 0.3 = 0.5 m, under the 0.8 m stop distance, so the robot is held.
+// Planned every 0.1 s from t = 0: held from 0, it backs away at 0.2 m/s
+// (yield_speed, under max_backward 0.4) from t = 2.0 (yield_after) to 4.0
+// (yield_time), waits from 4.0 to 6.0, and backs away again from 6.0. The
+// checks stay a step or more away from those instants.
+std::vector<double> speedsWhileHeld(const sim::DistanceField* field, const SimpleFollowerConfig& config) {
+  static const std::vector<Vec2> path = resamplePolyline({{2.0, 2.0}, {10.0, 2.0}}, 0.1);
+  SimpleFollower follower(config, kPr2);
+  LocalPlannerInput input = inputAt({2.0, 2.0, 0.0}, &path);
+  input.field = field;
+  input.humans = {humanAt(3.14, 2.0)};
+  std::vector<double> v;
+  for (int k = 0; k <= 70; ++k) {
+    input.time = 0.1 * k;
+    const LocalPlannerOutput out = follower.plan(input);
+    EXPECT_EQ(out.command.w, 0.0) << k;
+    v.push_back(out.command.v);
+  }
+  return v;
+}
+
+TEST(SimpleFollowerTest, HeldByAPersonItBacksAwayThenWaitsAgain) {
+  const sim::DistanceField field(testing::freeGrid(240, 80, 0.05));
+  const std::vector<double> v = speedsWhileHeld(&field, {});
+  for (int k : {0, 10, 19, 41, 50, 58}) EXPECT_EQ(v[k], 0.0) << "t = " << 0.1 * k;
+  for (int k : {21, 30, 38, 63, 70}) EXPECT_DOUBLE_EQ(v[k], -0.2) << "t = " << 0.1 * k;
+}
+
+TEST(SimpleFollowerTest, AWallBehindOrYieldAfterZeroKeepsItWaiting) {
+  // A wall 0.5 m behind the centre (cells x in [26, 29]: x from 1.3 to 1.5 m):
+  // 0.2 m/s for the 2 s horizon ends at x = 1.6, 0.1 m from the wall, less
+  // than the radius 0.34 + margin 0.05, so it does not back away.
+  sim::OccupancyGrid grid = testing::freeGrid(240, 80, 0.05);
+  testing::occupy(grid, 26, 0, 29, 79);
+  const sim::DistanceField walled(grid);
+  for (double speed : speedsWhileHeld(&walled, {})) EXPECT_EQ(speed, 0.0);
+  // yield_after 0: the old behaviour, waiting for good.
+  SimpleFollowerConfig never;
+  never.yield_after = 0.0;
+  const sim::DistanceField open(testing::freeGrid(240, 80, 0.05));
+  for (double speed : speedsWhileHeld(&open, never)) EXPECT_EQ(speed, 0.0);
 }
 
 TEST(SimpleFollowerTest, HumanBesideOrBehindDoesNotSlowTheRobot) {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <filesystem>
 #include <set>
 
@@ -108,6 +110,30 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Emergence>& info) {
       return std::string(info.param.scene) + "_" + info.param.person;
     });
+
+// The head-on doorway with `simple`: the person comes through the door at
+// 1.2 m/s, the robot stops for them in it, and the person's social force
+// holds them in front of it. Waiting for good (yield_after 0, the profile
+// before giving way) the two stand there until the 120 s limit; giving way
+// (the default: back away 0.4 m after 2 s held) the person gets through and
+// the robot reaches the goal, canonically and at the first seeds.
+TEST(Library, TheSimpleProfileGivesWayInTheHeadOnDoorway) {
+  for (const std::uint64_t seed : {0ull, 1ull, 2ull}) {
+    for (const bool gives_way : {true, false}) {
+      Scenario scenario = loadScenario((kLibrary / "doorway.yaml").string());
+      if (!gives_way) scenario.planner.params.simple.yield_after = 0.0;
+      EpisodeOptions options;
+      options.planner = "simple";
+      options.canonical = seed == 0;
+      options.seed = seed == 0 ? 1 : seed;
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_EQ(s.reached_goal, gives_way) << "seed " << seed << " gives way " << gives_way;
+      if (gives_way) {
+        EXPECT_LT(s.time_to_goal_s, 60.0) << "seed " << seed;
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace lookout::scenarios
