@@ -81,6 +81,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME corpus.matches_make_corpus
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/make_corpus.py --check)
   set_tests_properties(corpus.bad_input PROPERTIES TIMEOUT 600 PROCESSORS 2)
+  # The soak's own NaN check (scripts/soak), on hand-made logs.
+  add_test(NAME soak.nan_check
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/soak --self-test)
 else()
   add_test(NAME corpus.bad_input COMMAND sh -c "echo 'no python3: cannot run tests/corpus'; exit 77")
   set_tests_properties(corpus.bad_input PROPERTIES SKIP_RETURN_CODE 77)
