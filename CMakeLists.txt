@@ -8,6 +8,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# The layers are static libraries that a shared object (the Python module, a
+# host's plugin) may link too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# What a build for use needs is the libraries and the `lookout` program; the
+# tests and benchmarks (GoogleTest, Google Benchmark) are on by default only
+# when Lookout is the top-level project, not under a host's add_subdirectory.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(lookout_top_level ON)
+else()
+  set(lookout_top_level OFF)
+endif()
+option(LOOKOUT_BUILD_TESTS "Build the tests (needs GoogleTest)" ${lookout_top_level})
+option(LOOKOUT_BUILD_BENCHMARKS "Build the benchmarks of bench/ (needs Google Benchmark)" ${lookout_top_level})
 
 # A second build for reliability (scripts/sanitize, scripts/fuzz), never the
 # default one: AddressSanitizer and UndefinedBehaviorSanitizer on every
@@ -40,48 +54,91 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-svg cairo-pdf cairo-png)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
-
-enable_testing()
+if(LOOKOUT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+if(LOOKOUT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 
 # One library per layer, lowest first (see ../shared/DESIGN.md, "Layers").
-# lookout_layer(NAME PUBLIC deps... PRIVATE deps...) builds lookout_NAME from
-# NAME/*.cpp (main.cpp excepted); each layer's CMakeLists.txt calls it once.
+# lookout_layer(NAME PUBLIC deps... PRIVATE deps...) builds lookout_NAME
+# (lookout::NAME, installed and exported as such) from NAME/*.cpp (main.cpp
+# excepted); each layer's CMakeLists.txt calls it once.
 #
-# The layer rule is a build fact: headers are included as "NAME/file.hpp",
-# and each layer's target exposes only its own folder, through
-# build/include/NAME/NAME (a link to the source folder), never the project
-# root. A layer sees another's headers only by linking it, so an include of a
-# layer it does not link (one above it, or beside it) does not compile;
-# tests/layers/ checks that it does not.
+# The layer rule is a build fact: headers are included as
+# "lookout/NAME/file.hpp", and each layer's target exposes only its own
+# folder, through build/include/NAME/lookout/NAME (a link to the source
+# folder), never the project root. A layer sees another's headers only by
+# linking it, so an include of a layer it does not link (one above it, or
+# beside it) does not compile; tests/layers/ checks that it does not.
+# Installed, the headers keep the same names under include/lookout/NAME/.
+include(GNUInstallDirs)
+set(LOOKOUT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/lookout)
 function(lookout_layer name)
   cmake_parse_arguments(arg "" "" "PUBLIC;PRIVATE" ${ARGN})
   set(exposed ${PROJECT_BINARY_DIR}/include/${name})
-  file(MAKE_DIRECTORY ${exposed})
-  if(NOT EXISTS ${exposed}/${name})
-    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${name} ${exposed}/${name} SYMBOLIC)
+  file(MAKE_DIRECTORY ${exposed}/lookout)
+  if(NOT EXISTS ${exposed}/lookout/${name})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${name} ${exposed}/lookout/${name} SYMBOLIC)
   endif()
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
+  set(includes $<BUILD_INTERFACE:${exposed}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(sources)
     add_library(lookout_${name} ${sources})
-    target_include_directories(lookout_${name} PUBLIC ${exposed})
+    target_include_directories(lookout_${name} PUBLIC ${includes})
     target_link_libraries(lookout_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
   else()  # a layer that has only headers so far
     add_library(lookout_${name} INTERFACE)
-    target_include_directories(lookout_${name} INTERFACE ${exposed})
+    target_include_directories(lookout_${name} INTERFACE ${includes})
     target_link_libraries(lookout_${name} INTERFACE ${arg_PUBLIC} ${arg_PRIVATE})
   endif()
+  set_target_properties(lookout_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(lookout::${name} ALIAS lookout_${name})
+  install(TARGETS lookout_${name} EXPORT lookoutTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${name}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lookout/${name}
+          FILES_MATCHING PATTERN "*.hpp")
 endfunction()
 
 set(LOOKOUT_LAYERS sim agents groundtruth perception planner scenarios render experiments apps)
 foreach(layer ${LOOKOUT_LAYERS})
   add_subdirectory(${layer})
 endforeach()
-add_subdirectory(tests)
-add_subdirectory(tests/layers)
-add_subdirectory(bench)
+
+# lookout::lookout: every layer at once, for a host that does not pick.
+add_library(lookout_all INTERFACE)
+target_link_libraries(lookout_all INTERFACE lookout_apps)
+set_target_properties(lookout_all PROPERTIES EXPORT_NAME lookout)
+add_library(lookout::lookout ALIAS lookout_all)
+
+# The package: `cmake --install build --prefix P` gives P/bin/lookout, the
+# headers under P/include/lookout/, the libraries, the built-in scenarios
+# under P/share/lookout/scenarios/ and P/lib/cmake/lookout/ for a host's
+# find_package(lookout), which sets LOOKOUT_SCENARIO_DIR to them.
+install(TARGETS lookout_all EXPORT lookoutTargets)
+install(TARGETS lookout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios/library scenarios/maps DESTINATION ${CMAKE_INSTALL_DATADIR}/lookout/scenarios)
+install(EXPORT lookoutTargets NAMESPACE lookout:: DESTINATION ${LOOKOUT_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+set(LOOKOUT_SCENARIO_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/lookout/scenarios)
+configure_package_config_file(apps/lookoutConfig.cmake.in ${PROJECT_BINARY_DIR}/lookoutConfig.cmake
+                              INSTALL_DESTINATION ${LOOKOUT_CMAKE_DIR}
+                              PATH_VARS LOOKOUT_SCENARIO_INSTALL_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/lookoutConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/lookoutConfig.cmake ${PROJECT_BINARY_DIR}/lookoutConfigVersion.cmake
+        DESTINATION ${LOOKOUT_CMAKE_DIR})
+
+if(LOOKOUT_BUILD_TESTS)
+  add_subdirectory(tests)
+  add_subdirectory(tests/layers)
+endif()
+if(LOOKOUT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 if(LOOKOUT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

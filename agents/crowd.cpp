@@ -14,15 +14,15 @@
 // dropped push is at most 2.1 exp(-2.23 / 0.3) = 1.2e-3 m/s^2 (at walking
 // pace, y = 0, b = |d|: 2.1 exp(-4.4 / 0.3) = 9e-7).
 
-#include "agents/crowd.hpp"
+#include "lookout/agents/crowd.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "agents/human_checks.hpp"
-#include "agents/line_of_sight.hpp"
-#include "agents/route_follower.hpp"
+#include "lookout/agents/human_checks.hpp"
+#include "lookout/agents/line_of_sight.hpp"
+#include "lookout/agents/route_follower.hpp"
 
 namespace lookout::agents {
 

@@ -4,12 +4,12 @@
 
 #include <vector>
 
-#include "agents/human.hpp"
-#include "agents/neighbour_grid.hpp"
-#include "agents/social_force.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/robot_description.hpp"
-#include "sim/world.hpp"
+#include "lookout/agents/human.hpp"
+#include "lookout/agents/neighbour_grid.hpp"
+#include "lookout/agents/social_force.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/robot_description.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace lookout::agents {
 

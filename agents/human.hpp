@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "agents/triggers/start_trigger.hpp"
-#include "sim/field_list.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::agents {
 

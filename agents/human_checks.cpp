@@ -2,13 +2,13 @@
 // keys humanFields() and the trigger's kind declare are checked by their
 // lists' rules, the rest by hand.
 
-#include "agents/human_checks.hpp"
+#include "lookout/agents/human_checks.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "sim/field_checks.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::agents {
 

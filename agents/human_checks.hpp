@@ -3,8 +3,8 @@
 // (which reports the file and line): a value the model cannot use, or a start
 // or waypoint where the human's disc would overlap a wall.
 
-#include "agents/human.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/agents/human.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::agents {
 

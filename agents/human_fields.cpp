@@ -2,7 +2,7 @@
 // and the human's own scalar keys, each with its rule, unit, source and
 // meaning. The structs (human.hpp) hold the defaults.
 
-#include "agents/human.hpp"
+#include "lookout/agents/human.hpp"
 
 namespace lookout::agents {
 

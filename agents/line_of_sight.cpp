@@ -2,7 +2,7 @@
 // rectangle (Liang-Barsky): cells beyond the grid never block, and clipping
 // bounds the walk by the grid's size however far the end points lie.
 
-#include "agents/line_of_sight.hpp"
+#include "lookout/agents/line_of_sight.hpp"
 
 #include <algorithm>
 #include <cmath>

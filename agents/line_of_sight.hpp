@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "sim/geometry.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::agents {
 

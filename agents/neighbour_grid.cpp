@@ -3,7 +3,7 @@
 // so that far-apart points cost no memory), then queries over the cells that
 // a query's square touches.
 
-#include "agents/neighbour_grid.hpp"
+#include "lookout/agents/neighbour_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

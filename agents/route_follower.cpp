@@ -11,7 +11,7 @@
 // the profile speed itself would lag by b tau and overshoot by about 0.2 m.
 // In the last 2 cm a spring d / tau holds it on the point (also while it waits).
 
-#include "agents/route_follower.hpp"
+#include "lookout/agents/route_follower.hpp"
 
 #include <algorithm>
 #include <cmath>

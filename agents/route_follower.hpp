@@ -3,7 +3,7 @@
 // how long it waits there, and the velocity it would like to walk at (the
 // "desired velocity" of the social force model), before any avoidance.
 
-#include "agents/human.hpp"
+#include "lookout/agents/human.hpp"
 
 namespace lookout::agents {
 

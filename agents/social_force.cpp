@@ -9,7 +9,7 @@
 // The anisotropy applies to discs only, not to walls: a wall behind a human
 // pushed backwards must push back at full strength.
 
-#include "agents/social_force.hpp"
+#include "lookout/agents/social_force.hpp"
 
 #include <algorithm>
 #include <cmath>

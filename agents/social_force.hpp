@@ -3,8 +3,8 @@
 // driving term towards the desired velocity, the repulsion of a disc (another
 // human, or the robot once seen) and the repulsion of the walls.
 
-#include "agents/human.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/agents/human.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::agents {
 

@@ -1,4 +1,4 @@
-#include "apps/config_command.hpp"
+#include "lookout/apps/config_command.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/run_command.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "scenarios/scenario_writer.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/apps/run_command.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_writer.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::apps {
 

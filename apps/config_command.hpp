@@ -5,7 +5,7 @@
 // `lookout config --reference` prints the reference of every key
 // (docs/scenario-reference.md), generated from the same field lists.
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

@@ -3,7 +3,7 @@
 // answers pose by pose. A pose off the map or inside a wall gets an error
 // object of its own and the others go on; the exit code is then 2.
 
-#include "apps/detect_command.hpp"
+#include "lookout/apps/detect_command.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -12,11 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "perception/perception.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/input_error.hpp"
-#include "sim/pose_file.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/perception/perception.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/pose_file.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::apps {
 

@@ -4,7 +4,7 @@
 // and both detectors (invisible humans, passages) at robot poses on a ROS
 // map, as text or as one JSON object per line.
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

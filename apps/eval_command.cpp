@@ -1,4 +1,4 @@
-#include "apps/eval_command.hpp"
+#include "lookout/apps/eval_command.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -8,13 +8,13 @@
 #include <thread>
 #include <vector>
 
-#include "experiments/eval/eval_pictures.hpp"
-#include "experiments/eval/eval_run.hpp"
-#include "experiments/eval/eval_tables.hpp"
-#include "scenarios/maze/maze.hpp"
-#include "sim/input_error.hpp"
-#include "sim/ros_map.hpp"
-#include "sim/text_file.hpp"
+#include "lookout/experiments/eval/eval_pictures.hpp"
+#include "lookout/experiments/eval/eval_run.hpp"
+#include "lookout/experiments/eval/eval_tables.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/ros_map.hpp"
+#include "lookout/sim/text_file.hpp"
 
 namespace lookout::apps {
 

@@ -5,7 +5,7 @@
 // Table II (passages) as table1.md / .csv / .json or table2.*, and
 // poses.csv, one line per pose.
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

@@ -6,18 +6,18 @@
 #include <exception>
 #include <string>
 
-#include "apps/command.hpp"
-#include "apps/config_command.hpp"
-#include "apps/detect_command.hpp"
-#include "apps/eval_command.hpp"
-#include "apps/maze_command.hpp"
-#include "apps/plot_command.hpp"
-#include "apps/reproduce_command.hpp"
-#include "apps/run_command.hpp"
-#include "apps/sweep_command.hpp"
-#include "apps/validate_command.hpp"
-#include "scenarios/version.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/apps/command.hpp"
+#include "lookout/apps/config_command.hpp"
+#include "lookout/apps/detect_command.hpp"
+#include "lookout/apps/eval_command.hpp"
+#include "lookout/apps/maze_command.hpp"
+#include "lookout/apps/plot_command.hpp"
+#include "lookout/apps/reproduce_command.hpp"
+#include "lookout/apps/run_command.hpp"
+#include "lookout/apps/sweep_command.hpp"
+#include "lookout/apps/validate_command.hpp"
+#include "lookout/scenarios/version.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace {
 

@@ -1,12 +1,12 @@
-#include "apps/maze_command.hpp"
+#include "lookout/apps/maze_command.hpp"
 
 #include <cstdio>
 #include <memory>
 #include <string>
 
-#include "scenarios/maze/maze.hpp"
-#include "scenarios/maze/maze_map.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
+#include "lookout/scenarios/maze/maze_map.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::apps {
 

@@ -3,7 +3,7 @@
 // [--wall M] [--resolution M] [--seed N] --out FILE.yaml`: a random maze as
 // a ROS map (FILE.yaml and FILE.pgm beside it).
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

@@ -1,4 +1,4 @@
-#include "apps/new_folders.hpp"
+#include "lookout/apps/new_folders.hpp"
 
 namespace lookout::apps {
 

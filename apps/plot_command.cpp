@@ -1,9 +1,9 @@
-#include "apps/plot_command.hpp"
+#include "lookout/apps/plot_command.hpp"
 
 #include <cstdio>
 #include <memory>
 
-#include "experiments/run_overlay.hpp"
+#include "lookout/experiments/run_overlay.hpp"
 
 namespace lookout::apps {
 

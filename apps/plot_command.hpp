@@ -2,7 +2,7 @@
 // `lookout plot RUN_DIR... [--out FILE.png|.svg|.pdf] [--scenario FILE.yaml]`:
 // several runs' robot paths overlaid on their map (experiments/run_overlay.hpp).
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

@@ -1,4 +1,4 @@
-#include "apps/reproduce_command.hpp"
+#include "lookout/apps/reproduce_command.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
-#include "experiments/reproduce.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/experiments/reproduce.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::apps {
 

@@ -3,7 +3,7 @@
 // --out DIR`: the paper's Tables I, II and III in one run, with each figure
 // beside the paper's, in DIR/REPORT.md (experiments/reproduce.hpp).
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

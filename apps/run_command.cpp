@@ -1,4 +1,4 @@
-#include "apps/run_command.hpp"
+#include "lookout/apps/run_command.hpp"
 
 #include <unistd.h>
 
@@ -12,19 +12,19 @@
 #include <set>
 #include <string>
 
-#include "apps/new_folders.hpp"
-#include "apps/run_folder.hpp"
-#include "apps/run_rendering.hpp"
-#include "apps/stop_signals.hpp"
-#include "render/figure_file.hpp"
-#include "render/video_encoder.hpp"
-#include "planner/profiles.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "scenarios/scenario_writer.hpp"
-#include "sim/input_error.hpp"
-#include "sim/text_file.hpp"
+#include "lookout/apps/new_folders.hpp"
+#include "lookout/apps/run_folder.hpp"
+#include "lookout/apps/run_rendering.hpp"
+#include "lookout/apps/stop_signals.hpp"
+#include "lookout/render/figure_file.hpp"
+#include "lookout/render/video_encoder.hpp"
+#include "lookout/planner/profiles.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_writer.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/text_file.hpp"
 
 namespace lookout::apps {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "apps/command.hpp"
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/apps/command.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 namespace lookout::apps {
 

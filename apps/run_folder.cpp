@@ -1,11 +1,11 @@
-#include "apps/run_folder.hpp"
+#include "lookout/apps/run_folder.hpp"
 
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::apps {
 

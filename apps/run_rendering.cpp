@@ -1,6 +1,6 @@
 // Glue between `lookout run` and the renderer (see run_rendering.hpp).
 
-#include "apps/run_rendering.hpp"
+#include "lookout/apps/run_rendering.hpp"
 
 namespace lookout::apps {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "render/plot_observer.hpp"
-#include "render/render_observer.hpp"
-#include "scenarios/episode.hpp"
+#include "lookout/render/plot_observer.hpp"
+#include "lookout/render/render_observer.hpp"
+#include "lookout/scenarios/episode.hpp"
 
 namespace lookout::apps {
 

@@ -1,4 +1,4 @@
-#include "apps/stop_signals.hpp"
+#include "lookout/apps/stop_signals.hpp"
 
 #include <signal.h>
 #include <time.h>

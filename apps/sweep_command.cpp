@@ -1,4 +1,4 @@
-#include "apps/sweep_command.hpp"
+#include "lookout/apps/sweep_command.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,14 +7,14 @@
 #include <thread>
 #include <vector>
 
-#include "apps/stop_signals.hpp"
-#include "apps/sweep_progress.hpp"
-#include "experiments/run_results.hpp"
-#include "experiments/sweep_outputs.hpp"
-#include "experiments/sweep_runner.hpp"
-#include "experiments/sweep_spec.hpp"
-#include "planner/profiles.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/apps/stop_signals.hpp"
+#include "lookout/apps/sweep_progress.hpp"
+#include "lookout/experiments/run_results.hpp"
+#include "lookout/experiments/sweep_outputs.hpp"
+#include "lookout/experiments/sweep_runner.hpp"
+#include "lookout/experiments/sweep_spec.hpp"
+#include "lookout/planner/profiles.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::apps {
 

@@ -3,7 +3,7 @@
 // (experiments/), with a progress line, Ctrl-C that stops cleanly (the runs
 // done are kept; the same command resumes), and the tables at the end.
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

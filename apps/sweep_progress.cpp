@@ -1,4 +1,4 @@
-#include "apps/sweep_progress.hpp"
+#include "lookout/apps/sweep_progress.hpp"
 
 #include <unistd.h>
 

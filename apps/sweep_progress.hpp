@@ -5,7 +5,7 @@
 
 #include <chrono>
 
-#include "experiments/sweep_runner.hpp"
+#include "lookout/experiments/sweep_runner.hpp"
 
 namespace lookout::apps {
 

@@ -1,13 +1,13 @@
-#include "apps/validate_command.hpp"
+#include "lookout/apps/validate_command.hpp"
 
 #include <cstdio>
 #include <memory>
 #include <string>
 
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "scenarios/scenario_warnings.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_warnings.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::apps {
 

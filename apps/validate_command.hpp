@@ -2,7 +2,7 @@
 // `lookout validate SCENARIO`: loads and checks a scenario file without
 // running it (schema, map files, placements, planner profile).
 
-#include "apps/command.hpp"
+#include "lookout/apps/command.hpp"
 
 namespace lookout::apps {
 

@@ -12,10 +12,10 @@
 #include <cmath>
 #include <vector>
 
-#include "agents/crowd.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/occupancy_grid.hpp"
-#include "sim/world.hpp"
+#include "lookout/agents/crowd.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
+#include "lookout/sim/world.hpp"
 #include "thread_time.hpp"
 
 namespace {

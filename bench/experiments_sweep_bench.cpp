@@ -14,9 +14,9 @@
 
 #include <filesystem>
 
-#include "experiments/sweep_runner.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/experiments/sweep_runner.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 #include "thread_time.hpp"
 

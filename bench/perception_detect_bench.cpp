@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "perception/perception.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/perception/perception.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace {
 

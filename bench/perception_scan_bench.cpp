@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "perception/lidar.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/ros_map.hpp"
-#include "sim/world.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/ros_map.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/global/global_planner.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/planner/global/global_planner.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/ros_map.hpp"
 #include "thread_time.hpp"
 
 namespace {

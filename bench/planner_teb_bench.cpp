@@ -22,11 +22,11 @@
 #include <ctime>
 #include <vector>
 
-#include "planner/polyline.hpp"
-#include "planner/band/teb_planner.hpp"
-#include "sim/diff_drive.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/planner/polyline.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
+#include "lookout/sim/diff_drive.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace {
 

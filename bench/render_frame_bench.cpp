@@ -20,9 +20,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "render/frame_writer.hpp"
-#include "render/scene_renderer.hpp"
-#include "render/video_encoder.hpp"
+#include "lookout/render/frame_writer.hpp"
+#include "lookout/render/scene_renderer.hpp"
+#include "lookout/render/video_encoder.hpp"
 
 namespace lookout::render {
 namespace {

@@ -11,12 +11,12 @@
 #include <benchmark/benchmark.h>
 
 
-#include "agents/crowd.hpp"
-#include "planner/global/global_planner.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/world.hpp"
+#include "lookout/agents/crowd.hpp"
+#include "lookout/planner/global/global_planner.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/world.hpp"
 
 #include "thread_time.hpp"
 

@@ -9,11 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include "perception/grid_ray_caster.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/occupancy_grid.hpp"
-#include "sim/rng.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/perception/grid_ray_caster.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
+#include "lookout/sim/rng.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::bench {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/distance_field.hpp"
-#include "sim/rng.hpp"
-#include "sim/ros_map.hpp"
-#include "sim/world.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/rng.hpp"
+#include "lookout/sim/ros_map.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace {
 

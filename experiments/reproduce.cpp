@@ -1,6 +1,6 @@
 // The three tables of `lookout reproduce` and REPORT.md (reproduce.hpp).
 
-#include "experiments/reproduce.hpp"
+#include "lookout/experiments/reproduce.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,16 +8,16 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/eval/eval_pictures.hpp"
-#include "experiments/eval/eval_run.hpp"
-#include "experiments/eval/eval_tables.hpp"
-#include "experiments/run_results.hpp"
-#include "experiments/stats.hpp"
-#include "experiments/sweep_outputs.hpp"
-#include "experiments/sweep_runner.hpp"
-#include "sim/input_error.hpp"
-#include "sim/ros_map.hpp"
-#include "sim/text_file.hpp"
+#include "lookout/experiments/eval/eval_pictures.hpp"
+#include "lookout/experiments/eval/eval_run.hpp"
+#include "lookout/experiments/eval/eval_tables.hpp"
+#include "lookout/experiments/run_results.hpp"
+#include "lookout/experiments/stats.hpp"
+#include "lookout/experiments/sweep_outputs.hpp"
+#include "lookout/experiments/sweep_runner.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/ros_map.hpp"
+#include "lookout/sim/text_file.hpp"
 
 namespace lookout::experiments {
 

@@ -1,6 +1,6 @@
 // Several runs on one map (see run_overlay.hpp).
 
-#include "experiments/run_overlay.hpp"
+#include "lookout/experiments/run_overlay.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/figure_file.hpp"
-#include "render/runs_plot.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/render/figure_file.hpp"
+#include "lookout/render/runs_plot.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/run_results.hpp"
+#include "lookout/experiments/run_results.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/sweep_plan.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
 
 namespace lookout::experiments {
 

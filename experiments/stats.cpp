@@ -1,4 +1,4 @@
-#include "experiments/stats.hpp"
+#include "lookout/experiments/stats.hpp"
 
 #include <algorithm>
 #include <cmath>

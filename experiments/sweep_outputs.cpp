@@ -1,11 +1,11 @@
-#include "experiments/sweep_outputs.hpp"
+#include "lookout/experiments/sweep_outputs.hpp"
 
 #include <filesystem>
 
-#include "experiments/sweep_plots.hpp"
-#include "experiments/sweep_tables.hpp"
-#include "sim/text_file.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/experiments/sweep_plots.hpp"
+#include "lookout/experiments/sweep_tables.hpp"
+#include "lookout/sim/text_file.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
 

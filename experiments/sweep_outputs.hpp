@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/run_results.hpp"
-#include "experiments/sweep_plan.hpp"
+#include "lookout/experiments/run_results.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
 
 namespace lookout::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_plan.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
 

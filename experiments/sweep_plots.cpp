@@ -1,9 +1,9 @@
-#include "experiments/sweep_plots.hpp"
+#include "lookout/experiments/sweep_plots.hpp"
 
 #include <filesystem>
 #include <limits>
 
-#include "render/distribution_plot.hpp"
+#include "lookout/render/distribution_plot.hpp"
 
 namespace lookout::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_runner.hpp"
+#include "lookout/experiments/sweep_runner.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,15 +8,15 @@
 #include <set>
 #include <thread>
 
-#include "sim/text_file.hpp"
-#include "render/plot_observer.hpp"
-#include "render/render_observer.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/input_error.hpp"
-#include "sim/rng.hpp"
+#include "lookout/sim/text_file.hpp"
+#include "lookout/render/plot_observer.hpp"
+#include "lookout/render/render_observer.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::experiments {
 

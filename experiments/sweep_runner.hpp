@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "experiments/sweep_plan.hpp"
-#include "experiments/sweep_spec.hpp"
-#include "scenarios/scenario.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
+#include "lookout/experiments/sweep_spec.hpp"
+#include "lookout/scenarios/scenario.hpp"
 
 namespace lookout::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_spec.hpp"
+#include "lookout/experiments/sweep_spec.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,10 +6,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "planner/profiles.hpp"
-#include "scenarios/yaml_fields.hpp"
-#include "sim/input_error.hpp"
-#include "sim/yaml_problem.hpp"
+#include "lookout/planner/profiles.hpp"
+#include "lookout/scenarios/yaml_fields.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/yaml_problem.hpp"
 
 namespace lookout::experiments {
 

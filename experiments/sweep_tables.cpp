@@ -1,4 +1,4 @@
-#include "experiments/sweep_tables.hpp"
+#include "lookout/experiments/sweep_tables.hpp"
 
 #include <cstdio>
 #include <map>

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "experiments/run_results.hpp"
-#include "experiments/stats.hpp"
-#include "experiments/sweep_plan.hpp"
+#include "lookout/experiments/run_results.hpp"
+#include "lookout/experiments/stats.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
 
 namespace lookout::experiments {
 

@@ -1,4 +1,4 @@
-#include "groundtruth/emergence_points.hpp"
+#include "lookout/groundtruth/emergence_points.hpp"
 
 #include <algorithm>
 #include <cmath>

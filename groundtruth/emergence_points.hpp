@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "groundtruth/human_labels.hpp"
-#include "groundtruth/occluding_corners.hpp"
+#include "lookout/groundtruth/human_labels.hpp"
+#include "lookout/groundtruth/occluding_corners.hpp"
 
 namespace lookout::groundtruth {
 

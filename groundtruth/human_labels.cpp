@@ -1,4 +1,4 @@
-#include "groundtruth/human_labels.hpp"
+#include "lookout/groundtruth/human_labels.hpp"
 
 namespace lookout::groundtruth {
 

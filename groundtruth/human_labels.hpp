@@ -6,9 +6,9 @@
 // false when some of it is in view, its centre is in a wall, or it is more
 // than a step from view (no one could emerge from there soon).
 
-#include "groundtruth/sensor_view.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/name_table.hpp"
+#include "lookout/groundtruth/sensor_view.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/name_table.hpp"
 
 namespace lookout::groundtruth {
 

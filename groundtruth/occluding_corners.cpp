@@ -1,4 +1,4 @@
-#include "groundtruth/occluding_corners.hpp"
+#include "lookout/groundtruth/occluding_corners.hpp"
 
 #include <cmath>
 

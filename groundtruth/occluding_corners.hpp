@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "groundtruth/sensor_view.hpp"
+#include "lookout/groundtruth/sensor_view.hpp"
 
 namespace lookout::groundtruth {
 

@@ -1,10 +1,10 @@
-#include "groundtruth/passage_labels.hpp"
+#include "lookout/groundtruth/passage_labels.hpp"
 
 #include <cmath>
 #include <deque>
 #include <optional>
 
-#include "groundtruth/sensor_view.hpp"
+#include "lookout/groundtruth/sensor_view.hpp"
 
 namespace lookout::groundtruth {
 

@@ -19,9 +19,9 @@
 
 #include <vector>
 
-#include "groundtruth/occluding_corners.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/name_table.hpp"
+#include "lookout/groundtruth/occluding_corners.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/name_table.hpp"
 
 namespace lookout::groundtruth {
 

@@ -1,4 +1,4 @@
-#include "groundtruth/sensor_view.hpp"
+#include "lookout/groundtruth/sensor_view.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "sim/geometry.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::groundtruth {
 

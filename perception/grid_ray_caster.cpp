@@ -11,7 +11,7 @@
 // read per step; a border of blocked cells removes bounds checks; the cell
 // step picks its axis with selects rather than branches.
 
-#include "perception/grid_ray_caster.hpp"
+#include "lookout/perception/grid_ray_caster.hpp"
 
 #include <algorithm>
 #include <cmath>

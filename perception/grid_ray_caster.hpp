@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::perception {
 

@@ -1,8 +1,8 @@
-#include "perception/hidden_spot_search.hpp"
+#include "lookout/perception/hidden_spot_search.hpp"
 
 #include <cmath>
 
-#include "perception/lidar.hpp"
+#include "lookout/perception/lidar.hpp"
 
 namespace lookout::perception {
 

@@ -11,7 +11,7 @@
 
 #include <optional>
 
-#include "perception/invisible_humans.hpp"
+#include "lookout/perception/invisible_humans.hpp"
 
 namespace lookout::perception {
 

@@ -3,12 +3,12 @@
 // the way. Successive observations of a steady walker give its velocity
 // exactly; noise is averaged down.
 
-#include "perception/human_tracker.hpp"
+#include "lookout/perception/human_tracker.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/field_checks.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::perception {
 

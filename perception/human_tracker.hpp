@@ -8,10 +8,10 @@
 #include <map>
 #include <vector>
 
-#include "perception/lidar.hpp"
-#include "perception/perception_result.hpp"
-#include "sim/field_list.hpp"
-#include "sim/rng.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::perception {
 

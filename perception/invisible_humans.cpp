@@ -12,13 +12,13 @@
 // where the cross product itself is tiny. The paper's "H to the right of
 // V1V2" is the same rule for its ordering (V1 the lower ray index).
 
-#include "perception/invisible_humans.hpp"
+#include "lookout/perception/invisible_humans.hpp"
 
 #include <cmath>
 
-#include "perception/hidden_spot_search.hpp"
-#include "perception/lidar.hpp"
-#include "sim/field_checks.hpp"
+#include "lookout/perception/hidden_spot_search.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::perception {
 

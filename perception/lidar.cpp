@@ -2,12 +2,12 @@
 // the rays inside their angular extent (the bearing plus or minus
 // asin(radius / distance)), so ten humans cost a few hundred ray tests.
 
-#include "perception/lidar.hpp"
+#include "lookout/perception/lidar.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/field_checks.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::perception {
 

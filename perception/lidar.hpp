@@ -10,11 +10,11 @@
 
 #include <vector>
 
-#include "perception/grid_ray_caster.hpp"
-#include "perception/perception_result.hpp"
-#include "perception/sensors/sensor.hpp"
-#include "sim/field_list.hpp"
-#include "sim/rng.hpp"
+#include "lookout/perception/grid_ray_caster.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/perception/sensors/sensor.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::perception {
 

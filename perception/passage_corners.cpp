@@ -1,6 +1,6 @@
 // The `corners` passage rule on one perception result (passage_corners.hpp).
 
-#include "perception/passage_corners.hpp"
+#include "lookout/perception/passage_corners.hpp"
 
 #include <cmath>
 #include <deque>

@@ -20,8 +20,8 @@
 // The nearest of the kind found first in that order; its invisible humans are
 // those of the corners used (the planner's Pass Through keeps near them).
 
-#include "perception/passages.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/perception/passages.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::perception {
 

@@ -1,14 +1,14 @@
 // The three passage tests of section III-B on one perception result.
 
-#include "perception/passages.hpp"
+#include "lookout/perception/passages.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "perception/lidar.hpp"
-#include "perception/passage_corners.hpp"
-#include "sim/field_checks.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/perception/passage_corners.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::perception {
 

@@ -10,10 +10,10 @@
 
 #include <limits>
 
-#include "perception/perception_result.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/field_list.hpp"
-#include "sim/name_table.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/name_table.hpp"
 
 namespace lookout::perception {
 

@@ -2,13 +2,13 @@
 // from the episode's generator (the sensors' noise in the registry's order,
 // then the tracker's) replay.
 
-#include "perception/perception.hpp"
+#include "lookout/perception/perception.hpp"
 
 #include <algorithm>
 #include <string>
 
-#include "sim/field_checks.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::perception {
 

@@ -8,16 +8,16 @@
 
 #include <vector>
 
-#include "perception/grid_ray_caster.hpp"
-#include "perception/human_tracker.hpp"
-#include "perception/invisible_humans.hpp"
-#include "perception/passages.hpp"
-#include "perception/perception_config.hpp"
-#include "perception/perception_result.hpp"
-#include "perception/sensors/sensor.hpp"
-#include "perception/sensors/sensor_registry.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/rng.hpp"
+#include "lookout/perception/grid_ray_caster.hpp"
+#include "lookout/perception/human_tracker.hpp"
+#include "lookout/perception/invisible_humans.hpp"
+#include "lookout/perception/passages.hpp"
+#include "lookout/perception/perception_config.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/perception/sensors/sensor.hpp"
+#include "lookout/perception/sensors/sensor_registry.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::perception {
 

@@ -1,9 +1,9 @@
 // The two field lists of PerceptionConfig: the sensors' blocks come from the
 // registry, each the sensor's own list; the detectors' are listed here.
 
-#include "perception/perception_config.hpp"
+#include "lookout/perception/perception_config.hpp"
 
-#include "perception/sensors/sensor_registry.hpp"
+#include "lookout/perception/sensors/sensor_registry.hpp"
 
 namespace lookout::perception {
 

@@ -6,11 +6,11 @@
 // `config.lidar.rays`; its line in sensors/sensor_registry.cpp binds the
 // member to the sensor's name, field list and class.
 
-#include "perception/human_tracker.hpp"
-#include "perception/invisible_humans.hpp"
-#include "perception/lidar.hpp"
-#include "perception/passages.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/perception/human_tracker.hpp"
+#include "lookout/perception/invisible_humans.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/perception/passages.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::perception {
 

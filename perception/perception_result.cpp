@@ -1,7 +1,7 @@
 // The few behaviours of the perception result: where a ray ends, a passage's
 // name for logs and JSON, and how many humans are in sight.
 
-#include "perception/perception_result.hpp"
+#include "lookout/perception/perception_result.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::perception {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "perception/perception_result.hpp"
-#include "planner/planner_mode.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/planner/planner_mode.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::planner {
 

@@ -1,6 +1,6 @@
 // Polyline helpers; plain loops over the points, no state.
 
-#include "planner/polyline.hpp"
+#include "lookout/planner/polyline.hpp"
 
 #include <algorithm>
 #include <cmath>

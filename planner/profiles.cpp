@@ -1,13 +1,13 @@
 // The planner-profile table: name -> local planner.
 
-#include "planner/profiles.hpp"
+#include "lookout/planner/profiles.hpp"
 
 #include <mutex>
 #include <stdexcept>
 
-#include "planner/band/teb_planner.hpp"
-#include "planner/band/teb_profile.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
+#include "lookout/planner/band/teb_profile.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "planner/global/global_planner.hpp"
-#include "planner/local_planner.hpp"
-#include "planner/simple/simple_follower.hpp"
-#include "planner/band/teb_config.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/planner/global/global_planner.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/planner/simple/simple_follower.hpp"
+#include "lookout/planner/band/teb_config.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
 

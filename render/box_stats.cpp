@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/distribution_plot.hpp"
+#include "lookout/render/distribution_plot.hpp"
 
 namespace lookout::render {
 

@@ -1,6 +1,6 @@
 // Fit and follow cameras (see camera.hpp).
 
-#include "render/camera.hpp"
+#include "lookout/render/camera.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // (0, 0) its top-left corner, so pixel (i, j) covers [i, i+1) x [j, j+1);
 // the world has y up. Scale is the same on both axes.
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::render {
 

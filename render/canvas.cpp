@@ -1,6 +1,6 @@
 // Cairo drawing with a FreeType font (see canvas.hpp).
 
-#include "render/canvas.hpp"
+#include "lookout/render/canvas.hpp"
 
 #include <cairo-ft.h>
 #include <cairo.h>

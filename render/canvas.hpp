@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "render/image.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/sim/geometry.hpp"
 
 typedef struct _cairo cairo_t;
 typedef struct _cairo_surface cairo_surface_t;

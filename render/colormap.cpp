@@ -1,6 +1,6 @@
 // Viridis, piecewise linear through nine of its samples (see colormap.hpp).
 
-#include "render/colormap.hpp"
+#include "lookout/render/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>

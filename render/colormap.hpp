@@ -7,7 +7,7 @@
 
 #include <cstddef>
 
-#include "render/image.hpp"
+#include "lookout/render/image.hpp"
 
 namespace lookout::render {
 

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "render/colormap.hpp"
-#include "render/label_placer.hpp"
-#include "render/plots.hpp"
+#include "lookout/render/colormap.hpp"
+#include "lookout/render/label_placer.hpp"
+#include "lookout/render/plots.hpp"
 
 namespace lookout::render {
 

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "render/distribution_plot.hpp"
-#include "render/colormap.hpp"
-#include "render/figure_file.hpp"
+#include "lookout/render/distribution_plot.hpp"
+#include "lookout/render/colormap.hpp"
+#include "lookout/render/figure_file.hpp"
 
 namespace lookout::render {
 

@@ -1,13 +1,13 @@
 // Box plots with the runs as a strip of dots (see distribution_plot.hpp),
 // drawn on a Canvas.
 
-#include "render/distribution_plot.hpp"
+#include "lookout/render/distribution_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
-#include "render/figure_file.hpp"
+#include "lookout/render/figure_file.hpp"
 
 namespace lookout::render {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "render/image.hpp"
-#include "render/plot_axes.hpp"
-#include "render/canvas.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/render/plot_axes.hpp"
+#include "lookout/render/canvas.hpp"
 
 namespace lookout::render {
 

@@ -1,6 +1,6 @@
 // PNG, SVG and PDF surfaces (see figure_file.hpp).
 
-#include "render/figure_file.hpp"
+#include "lookout/render/figure_file.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "render/canvas.hpp"
-#include "render/image.hpp"
+#include "lookout/render/canvas.hpp"
+#include "lookout/render/image.hpp"
 
 namespace lookout::render {
 

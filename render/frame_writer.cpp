@@ -1,14 +1,14 @@
 // Numbered PNG frames (see frame_writer.hpp).
 
-#include "render/frame_writer.hpp"
+#include "lookout/render/frame_writer.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <system_error>
 
-#include "render/png_io.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/render/png_io.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "render/image.hpp"
+#include "lookout/render/image.hpp"
 
 namespace lookout::render {
 

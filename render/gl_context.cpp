@@ -1,7 +1,7 @@
 // OSMesa context, framebuffer objects and read-back (see gl_context.hpp for
 // the antialiasing choice).
 
-#include "render/gl_context.hpp"
+#include "lookout/render/gl_context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "render/gl_api.hpp"
-#include "render/supersample.hpp"
+#include "lookout/render/gl_api.hpp"
+#include "lookout/render/supersample.hpp"
 
 namespace lookout::render {
 

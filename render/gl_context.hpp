@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "render/image.hpp"
+#include "lookout/render/image.hpp"
 
 namespace lookout::render {
 

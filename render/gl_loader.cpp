@@ -1,7 +1,7 @@
 // Opening libOSMesa at the first GL context (see gl_api.hpp).
 
 #define LOOKOUT_GL_LOADER 1
-#include "render/gl_api.hpp"
+#include "lookout/render/gl_api.hpp"
 
 #include <dlfcn.h>
 

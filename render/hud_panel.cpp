@@ -1,6 +1,6 @@
 // The HUD panel above the map (see hud_panel.hpp).
 
-#include "render/hud_panel.hpp"
+#include "lookout/render/hud_panel.hpp"
 
 #include <cairo.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/canvas.hpp"
+#include "lookout/render/canvas.hpp"
 
 namespace lookout::render {
 

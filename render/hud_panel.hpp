@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "render/camera.hpp"
-#include "render/image.hpp"
-#include "render/scene_style.hpp"
-#include "scenarios/episode_observer.hpp"
+#include "lookout/render/camera.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/render/scene_style.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
 
 typedef struct _cairo_surface cairo_surface_t;
 

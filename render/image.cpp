@@ -1,6 +1,6 @@
 // Small CPU-side helpers on RGBA images (see image.hpp).
 
-#include "render/image.hpp"
+#include "lookout/render/image.hpp"
 
 #include <algorithm>
 #include <cmath>

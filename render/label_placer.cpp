@@ -1,6 +1,6 @@
 // Greedy label placement (see label_placer.hpp).
 
-#include "render/label_placer.hpp"
+#include "lookout/render/label_placer.hpp"
 
 #include <algorithm>
 #include <cmath>

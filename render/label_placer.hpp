@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render/canvas.hpp"
+#include "lookout/render/canvas.hpp"
 
 namespace lookout::render {
 

@@ -1,6 +1,6 @@
 // The map under a figure's tracks (see map_figure.hpp).
 
-#include "render/map_figure.hpp"
+#include "lookout/render/map_figure.hpp"
 
 #include <algorithm>
 #include <cmath>

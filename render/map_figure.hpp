@@ -5,12 +5,12 @@
 
 #include <vector>
 
-#include "render/camera.hpp"
-#include "render/canvas.hpp"
-#include "render/map_layer.hpp"
-#include "render/plot_axes.hpp"
-#include "sim/geometry.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/render/camera.hpp"
+#include "lookout/render/canvas.hpp"
+#include "lookout/render/map_layer.hpp"
+#include "lookout/render/plot_axes.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::render {
 

@@ -1,12 +1,12 @@
 // Map texture (see map_layer.hpp). Magnified cells stay sharp (nearest);
 // minified maps are mipmapped so that thin walls do not flicker away.
 
-#include "render/map_layer.hpp"
+#include "lookout/render/map_layer.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "render/gl_api.hpp"
+#include "lookout/render/gl_api.hpp"
 
 namespace lookout::render {
 

@@ -3,9 +3,9 @@
 // colours, uploaded once per episode (map cells do not change), then drawn as
 // a single textured quad under whatever camera is in use.
 
-#include "render/camera.hpp"
-#include "render/image.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/render/camera.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::render {
 

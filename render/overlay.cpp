@@ -1,6 +1,6 @@
 // Text overlay (see overlay.hpp).
 
-#include "render/overlay.hpp"
+#include "lookout/render/overlay.hpp"
 
 #include <algorithm>
 #include <cmath>

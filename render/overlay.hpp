@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "render/scene_style.hpp"
-#include "scenarios/step_record.hpp"
+#include "lookout/render/scene_style.hpp"
+#include "lookout/scenarios/step_record.hpp"
 
 namespace lookout::render {
 

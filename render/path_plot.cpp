@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "render/colormap.hpp"
-#include "render/label_placer.hpp"
-#include "render/plots.hpp"
-#include "render/scene_renderer.hpp"
+#include "lookout/render/colormap.hpp"
+#include "lookout/render/label_placer.hpp"
+#include "lookout/render/plots.hpp"
+#include "lookout/render/scene_renderer.hpp"
 
 namespace lookout::render {
 

@@ -1,6 +1,6 @@
 // Ticks, frame, axes and legend of a figure (see plot_axes.hpp).
 
-#include "render/plot_axes.hpp"
+#include "lookout/render/plot_axes.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Slim step records for the plots (see plot_observer.hpp).
 
-#include "render/plot_observer.hpp"
+#include "lookout/render/plot_observer.hpp"
 
 #include <stdexcept>
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "render/plots.hpp"
-#include "scenarios/episode_observer.hpp"
+#include "lookout/render/plots.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
 
 namespace lookout::render {
 

@@ -1,13 +1,13 @@
 // The closest approach, and writing a run's figures (see plots.hpp).
 
-#include "render/plots.hpp"
+#include "lookout/render/plots.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 

@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "render/canvas.hpp"
-#include "render/figure_file.hpp"
-#include "render/map_figure.hpp"
-#include "render/plot_axes.hpp"
-#include "scenarios/episode_observer.hpp"
-#include "scenarios/step_record.hpp"
+#include "lookout/render/canvas.hpp"
+#include "lookout/render/figure_file.hpp"
+#include "lookout/render/map_figure.hpp"
+#include "lookout/render/plot_axes.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
+#include "lookout/scenarios/step_record.hpp"
 
 namespace lookout::render {
 

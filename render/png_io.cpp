@@ -2,7 +2,7 @@
 // in a small guard so that they are freed on every path, and turns a libpng
 // error into std::runtime_error after the jump.
 
-#include "render/png_io.hpp"
+#include "lookout/render/png_io.hpp"
 
 #include <png.h>
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "render/image.hpp"
+#include "lookout/render/image.hpp"
 
 namespace lookout::render {
 

@@ -1,13 +1,13 @@
 // Primitives on legacy GL: immediate mode for the few large shapes, client
 // vertex arrays for batches (see primitives.hpp).
 
-#include "render/primitives.hpp"
+#include "lookout/render/primitives.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "render/gl_api.hpp"
-#include "render/gl_context.hpp"
+#include "lookout/render/gl_api.hpp"
+#include "lookout/render/gl_context.hpp"
 
 namespace lookout::render {
 

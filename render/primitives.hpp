@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "render/image.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::render {
 

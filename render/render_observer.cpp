@@ -1,12 +1,12 @@
 // Frame scheduling in simulated time (see render_observer.hpp).
 
-#include "render/render_observer.hpp"
+#include "lookout/render/render_observer.hpp"
 
 #include <cmath>
 
-#include "render/frame_writer.hpp"
-#include "render/scene_renderer.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/render/frame_writer.hpp"
+#include "lookout/render/scene_renderer.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::render {
 

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "render/gl_context.hpp"
-#include "render/scene_style.hpp"
-#include "render/video_encoder.hpp"
-#include "scenarios/episode_observer.hpp"
+#include "lookout/render/gl_context.hpp"
+#include "lookout/render/scene_style.hpp"
+#include "lookout/render/video_encoder.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
 
 namespace lookout::render {
 

@@ -1,13 +1,13 @@
 // Several runs' paths on one map (see runs_plot.hpp).
 
-#include "render/runs_plot.hpp"
+#include "lookout/render/runs_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "render/colormap.hpp"
-#include "render/figure_file.hpp"
-#include "render/map_layer.hpp"
+#include "lookout/render/colormap.hpp"
+#include "lookout/render/figure_file.hpp"
+#include "lookout/render/map_layer.hpp"
 
 namespace lookout::render {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "render/map_figure.hpp"
-#include "render/plot_axes.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/render/map_figure.hpp"
+#include "lookout/render/plot_axes.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::render {
 

@@ -1,11 +1,11 @@
 // One function per layer of the scene (see scene_layers.hpp).
 
-#include "render/scene_layers.hpp"
+#include "lookout/render/scene_layers.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "render/colormap.hpp"
+#include "lookout/render/colormap.hpp"
 
 namespace lookout::render {
 

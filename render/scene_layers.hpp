@@ -5,12 +5,12 @@
 
 #include <vector>
 
-#include "perception/perception_result.hpp"
-#include "planner/local_planner.hpp"
-#include "render/camera.hpp"
-#include "render/primitives.hpp"
-#include "render/scene_style.hpp"
-#include "scenarios/step_record.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/render/camera.hpp"
+#include "lookout/render/primitives.hpp"
+#include "lookout/render/scene_style.hpp"
+#include "lookout/scenarios/step_record.hpp"
 
 namespace lookout::render {
 

@@ -1,19 +1,19 @@
 // Frame orchestration (see scene_renderer.hpp): background once, layers in
 // order, read-back under the HUD panel.
 
-#include "render/scene_renderer.hpp"
+#include "lookout/render/scene_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "render/map_layer.hpp"
-#include "render/hud_panel.hpp"
-#include "render/overlay.hpp"
-#include "render/primitives.hpp"
-#include "render/scene_layers.hpp"
-#include "render/triangulate.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "sim/field_checks.hpp"
+#include "lookout/render/map_layer.hpp"
+#include "lookout/render/hud_panel.hpp"
+#include "lookout/render/overlay.hpp"
+#include "lookout/render/primitives.hpp"
+#include "lookout/render/scene_layers.hpp"
+#include "lookout/render/triangulate.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::render {
 

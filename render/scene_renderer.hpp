@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "render/camera.hpp"
-#include "render/gl_context.hpp"
-#include "render/hud_panel.hpp"
-#include "render/image.hpp"
-#include "render/scene_style.hpp"
-#include "scenarios/episode_observer.hpp"
+#include "lookout/render/camera.hpp"
+#include "lookout/render/gl_context.hpp"
+#include "lookout/render/hud_panel.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/render/scene_style.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
 
 namespace lookout::render {
 

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "render/image.hpp"
-#include "render/map_layer.hpp"
-#include "render/canvas.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/render/map_layer.hpp"
+#include "lookout/render/canvas.hpp"
 
 namespace lookout::render {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "render/plots.hpp"
+#include "lookout/render/plots.hpp"
 
 namespace lookout::render {
 

@@ -1,7 +1,7 @@
 // Box filter for supersampling (see supersample.hpp). The 2 x 2 case, the
 // default, has its own loop because it runs on every frame.
 
-#include "render/supersample.hpp"
+#include "lookout/render/supersample.hpp"
 
 #include <algorithm>
 #include <cstdint>

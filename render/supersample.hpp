@@ -3,7 +3,7 @@
 // drawn at k times the size into one pixel (a box filter), flipping GL's
 // bottom-up rows into the image's top-down order on the way.
 
-#include "render/image.hpp"
+#include "lookout/render/image.hpp"
 
 namespace lookout::render {
 

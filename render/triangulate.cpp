@@ -1,7 +1,7 @@
 // Ear clipping (see triangulate.hpp): repeatedly cut off a convex corner whose
 // triangle holds no other vertex.
 
-#include "render/triangulate.hpp"
+#include "lookout/render/triangulate.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -3,7 +3,7 @@
 // the final close therefore run with SIGPIPE blocked in this thread, and a
 // SIGPIPE they caused is taken off the pending set before it is unblocked.
 
-#include "render/video_encoder.hpp"
+#include "lookout/render/video_encoder.hpp"
 
 #include <csignal>
 #include <cctype>
@@ -18,7 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 

@@ -1,6 +1,6 @@
-#include "scenarios/csv_log.hpp"
+#include "lookout/scenarios/csv_log.hpp"
 
-#include "scenarios/time_to_collision.hpp"
+#include "lookout/scenarios/time_to_collision.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <string>
 
-#include "scenarios/episode_observer.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
 
 namespace lookout::scenarios {
 

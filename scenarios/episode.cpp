@@ -1,4 +1,4 @@
-#include "scenarios/episode.hpp"
+#include "lookout/scenarios/episode.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -6,19 +6,19 @@
 #include <cstdio>
 #include <limits>
 
-#include "agents/crowd.hpp"
-#include "perception/perception.hpp"
-#include "planner/global/global_planner.hpp"
-#include "planner/profiles.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "scenarios/scenario_writer.hpp"
-#include "sim/clock.hpp"
-#include "sim/diff_drive.hpp"
-#include "sim/input_error.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/rng.hpp"
-#include "scenarios/variation.hpp"
-#include "sim/world.hpp"
+#include "lookout/agents/crowd.hpp"
+#include "lookout/perception/perception.hpp"
+#include "lookout/planner/global/global_planner.hpp"
+#include "lookout/planner/profiles.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_writer.hpp"
+#include "lookout/sim/clock.hpp"
+#include "lookout/sim/diff_drive.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/rng.hpp"
+#include "lookout/scenarios/variation.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace lookout::scenarios {
 

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/episode_observer.hpp"
-#include "scenarios/metrics.hpp"
-#include "scenarios/scenario.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
+#include "lookout/scenarios/metrics.hpp"
+#include "lookout/scenarios/scenario.hpp"
 
 namespace lookout::scenarios {
 

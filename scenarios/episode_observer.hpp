@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/step_record.hpp"
-#include "sim/occupancy_grid.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/scenarios/step_record.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,9 +1,9 @@
-#include "scenarios/field_yaml.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
 
 #include <cstdint>
 #include <optional>
 
-#include "sim/field_checks.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::scenarios {
 

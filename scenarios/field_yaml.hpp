@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "scenarios/yaml_fields.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/scenarios/yaml_fields.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::scenarios {
 

@@ -2,8 +2,8 @@
 // The body and the reaction are read from agents::humanFields(), the trigger
 // by readTrigger (trigger_fields.cpp); the route by hand.
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_fields.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
 

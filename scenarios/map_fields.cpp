@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "scenarios/scenario_fields.hpp"
-#include "sim/world.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,10 +1,10 @@
-#include "scenarios/metrics.hpp"
+#include "lookout/scenarios/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "scenarios/time_to_collision.hpp"
+#include "lookout/scenarios/time_to_collision.hpp"
 
 namespace lookout::scenarios {
 

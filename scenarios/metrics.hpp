@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/episode_observer.hpp"
-#include "sim/world.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace lookout::scenarios {
 

@@ -2,8 +2,8 @@
 // `perception:` block (tracker, invisible-human and passage detectors), both
 // read from the perception layer's field lists.
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_fields.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
 

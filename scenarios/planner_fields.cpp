@@ -1,7 +1,7 @@
 // The `planner:` block: the profile and the parameters of each planner.
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_fields.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
 

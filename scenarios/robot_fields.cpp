@@ -1,9 +1,9 @@
 // The `robot:` block: start, goal, footprint and the base's limits. The
 // sensors' blocks are read by the perception fields.
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "scenarios/scenario_fields.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,9 +1,9 @@
 // The `simulation:` and `render:` blocks: the clock, the seed, when an
 // episode ends, and how it is drawn (their lists: scenario_field_lists.cpp).
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "scenarios/scenario_fields.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
 

@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "agents/human.hpp"
-#include "perception/perception.hpp"
-#include "planner/profiles.hpp"
-#include "scenarios/episode_observer.hpp"
-#include "scenarios/variation.hpp"
-#include "sim/diff_drive.hpp"
-#include "sim/robot_description.hpp"
-#include "sim/walls.hpp"
+#include "lookout/agents/human.hpp"
+#include "lookout/perception/perception.hpp"
+#include "lookout/planner/profiles.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
+#include "lookout/scenarios/variation.hpp"
+#include "lookout/sim/diff_drive.hpp"
+#include "lookout/sim/robot_description.hpp"
+#include "lookout/sim/walls.hpp"
 
 namespace lookout::scenarios {
 

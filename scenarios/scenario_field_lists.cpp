@@ -2,7 +2,7 @@
 // settings, the variation drawn from the seed, the robot's and the map's
 // scalar keys. The readers in *_fields.cpp read the rest (lists, unions).
 
-#include "scenarios/scenario_field_lists.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
 
 namespace lookout::scenarios {
 

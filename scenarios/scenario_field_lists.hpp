@@ -3,8 +3,8 @@
 // blocks of lower layers have theirs beside their structs
 // (planner::tebConfigFields, sim::diffDriveLimitsFields, ...).
 
-#include "scenarios/scenario.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/scenarios/scenario.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::scenarios {
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "scenarios/scenario.hpp"
-#include "scenarios/yaml_fields.hpp"
+#include "lookout/scenarios/scenario.hpp"
+#include "lookout/scenarios/yaml_fields.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,12 +1,12 @@
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 #include <filesystem>
 #include <fstream>
 
-#include "scenarios/scenario_fields.hpp"
-#include "sim/field_list.hpp"
-#include "sim/ros_map.hpp"
-#include "sim/yaml_problem.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/ros_map.hpp"
+#include "lookout/sim/yaml_problem.hpp"
 
 namespace lookout::scenarios {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/scenarios/scenario.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,9 +1,9 @@
-#include "scenarios/scenario_warnings.hpp"
+#include "lookout/scenarios/scenario_warnings.hpp"
 
 #include <cstdio>
 
-#include "agents/line_of_sight.hpp"
-#include "planner/global/global_planner.hpp"
+#include "lookout/agents/line_of_sight.hpp"
+#include "lookout/planner/global/global_planner.hpp"
 
 namespace lookout::scenarios {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/scenarios/scenario.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,8 +1,8 @@
-#include "scenarios/scenario_writer.hpp"
+#include "lookout/scenarios/scenario_writer.hpp"
 
-#include "agents/triggers/trigger_registry.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "sim/field_text.hpp"
+#include "lookout/agents/triggers/trigger_registry.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/sim/field_text.hpp"
 
 namespace lookout::scenarios {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "scenarios/scenario.hpp"
+#include "lookout/scenarios/scenario.hpp"
 
 namespace lookout::scenarios {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "perception/perception_result.hpp"
-#include "planner/local_planner.hpp"
-#include "sim/geometry.hpp"
-#include "sim/world.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace lookout::scenarios {
 

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/metrics.hpp"
-#include "scenarios/version.hpp"
-#include "sim/text_file.hpp"
+#include "lookout/scenarios/metrics.hpp"
+#include "lookout/scenarios/version.hpp"
+#include "lookout/sim/text_file.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,4 +1,4 @@
-#include "scenarios/time_to_collision.hpp"
+#include "lookout/scenarios/time_to_collision.hpp"
 
 #include <algorithm>
 #include <cmath>

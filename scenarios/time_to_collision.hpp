@@ -5,8 +5,8 @@
 // navigation literature (SocNavBench, CoHAN's time-to-collision cost), with
 // the radii of both bodies (SocNavBench's code subtracts only the robot's).
 
-#include "scenarios/step_record.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/scenarios/step_record.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,10 +1,10 @@
 // A human's `trigger:`, of any kind in agents::triggerRegistry(): read by
 // the kind's field list, so this file names no kind.
 
-#include "agents/triggers/trigger_registry.hpp"
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_fields.hpp"
-#include "sim/field_text.hpp"
+#include "lookout/agents/triggers/trigger_registry.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
+#include "lookout/sim/field_text.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,13 +1,13 @@
 // Drawing one episode's variation (see variation.hpp).
 
-#include "scenarios/variation.hpp"
+#include "lookout/scenarios/variation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "scenarios/scenario.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/scenario.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 

@@ -14,8 +14,8 @@
 
 #include <optional>
 
-#include "sim/distance_field.hpp"
-#include "sim/rng.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::scenarios {
 

@@ -9,9 +9,9 @@
 //
 // or `variation: none`. Without the block, nothing varies.
 
-#include "scenarios/field_yaml.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "scenarios/scenario_fields.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/scenarios/scenario_fields.hpp"
 
 namespace lookout::scenarios {
 

@@ -1,4 +1,4 @@
-#include "scenarios/yaml_fields.hpp"
+#include "lookout/scenarios/yaml_fields.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -11,9 +11,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sim/field_list.hpp"
-#include "sim/geometry.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 

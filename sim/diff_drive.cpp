@@ -1,7 +1,7 @@
 // The differential-drive base: speed limits clip the command, acceleration
 // limits shape the ramp from the applied twist towards it.
 
-#include "sim/diff_drive.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 #include <algorithm>
 #include <cmath>

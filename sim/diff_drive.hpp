@@ -3,8 +3,8 @@
 // limits, then the applied twist moves towards it no faster than the
 // acceleration limits allow. The episode hands the applied twist to the world.
 
-#include "sim/field_list.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::sim {
 

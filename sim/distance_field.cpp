@@ -12,7 +12,7 @@
 // give, and stop once dx alone exceeds the best: the cost grows with the
 // clearance in cells, and stays small near walls, where it matters.
 
-#include "sim/distance_field.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 #include <algorithm>
 #include <cmath>

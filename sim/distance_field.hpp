@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::sim {
 

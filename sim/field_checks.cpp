@@ -1,4 +1,4 @@
-#include "sim/field_checks.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 #include <cmath>
 #include <optional>

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "sim/config_error.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/field_list.hpp"
+#include "lookout/sim/field_list.hpp"
 
 #include <cmath>
 #include <sstream>

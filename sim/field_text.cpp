@@ -1,4 +1,4 @@
-#include "sim/field_text.hpp"
+#include "lookout/sim/field_text.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "sim/field_checks.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::sim {
 

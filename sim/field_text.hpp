@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "sim/field_list.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::sim {
 

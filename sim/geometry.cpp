@@ -1,7 +1,7 @@
 // Plain 2D geometry: small exact predicates shared by every layer, written
 // out here once so that each layer does not grow its own variant.
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // converts colour to gray by luminance and 16-bit by gamma, unlike map_server,
 // which averages the colour channels of the raw values.
 
-#include "sim/gray_image.hpp"
+#include "lookout/sim/gray_image.hpp"
 
 #include <png.h>
 
@@ -14,8 +14,8 @@
 #include <iterator>
 #include <memory>
 
-#include "sim/input_error.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::sim {
 

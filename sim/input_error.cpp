@@ -1,7 +1,7 @@
 // The message of an InputError reads "FILE:LINE: KEY: RULE", the form
 // compilers use, so that editors can jump to the place.
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 #include <utility>
 

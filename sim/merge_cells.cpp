@@ -2,7 +2,7 @@
 // would make a floor plan tens of thousands of fixtures, and a disc sliding
 // along a wall of tiny boxes catches on their inner corners.
 
-#include "sim/merge_cells.hpp"
+#include "lookout/sim/merge_cells.hpp"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 // The occupancy grid's coordinate mapping: cell (cx, cy) covers
 // [origin + (cx, cy) * res, origin + (cx + 1, cy + 1) * res).
 
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

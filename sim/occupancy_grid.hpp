@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::sim {
 

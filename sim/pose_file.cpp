@@ -1,10 +1,10 @@
-#include "sim/pose_file.hpp"
+#include "lookout/sim/pose_file.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::sim {
 

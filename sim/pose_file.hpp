@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::sim {
 

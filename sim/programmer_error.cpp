@@ -1,6 +1,6 @@
 // The message of a ProgrammerError: "FOLDER/FILE:LINE: check failed: CONDITION: MESSAGE".
 
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::sim {
 

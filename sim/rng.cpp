@@ -1,11 +1,11 @@
 // xoshiro256** (Blackman and Vigna) seeded through splitmix64, with draws
 // written out by hand so that a seed means the same numbers everywhere.
 
-#include "sim/rng.hpp"
+#include "lookout/sim/rng.hpp"
 
 #include <cmath>
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::sim {
 

@@ -1,11 +1,11 @@
 // The robot description's check: the radius, then the limits' field list.
 
-#include "sim/robot_description.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 #include <sstream>
 
-#include "sim/config_error.hpp"
-#include "sim/field_checks.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::sim {
 

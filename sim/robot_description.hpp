@@ -5,7 +5,7 @@
 // limits in each planner's configuration. A scenario's `robot:` block fills
 // it (scenarios::RobotSpec::description()).
 
-#include "sim/diff_drive.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 namespace lookout::sim {
 

@@ -2,7 +2,7 @@
 // problem names its line and key; unknown keys are rejected (a typo such as
 // "occupied_tresh" would otherwise silently keep the default).
 
-#include "sim/ros_map.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <set>
 
-#include "sim/field_list.hpp"
-#include "sim/gray_image.hpp"
-#include "sim/input_error.hpp"
-#include "sim/yaml_problem.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/gray_image.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/yaml_problem.hpp"
 
 namespace lookout::sim {
 

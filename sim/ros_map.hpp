@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/text_file.hpp"
+#include "lookout/sim/text_file.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -4,14 +4,14 @@
 // still marks every cell it passes through, and the marked cells of a
 // connected wall are 4-connected (nothing leaks through a diagonal).
 
-#include "sim/walls.hpp"
+#include "lookout/sim/walls.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "sim/input_error.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::sim {
 

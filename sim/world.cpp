@@ -2,7 +2,7 @@
 // discs, 0 for the one static body), so that the contact listener can count
 // events by pair kind without a lookup table keyed by pointers.
 
-#include "sim/world.hpp"
+#include "lookout/sim/world.hpp"
 
 #include <box2d/box2d.h>
 
@@ -12,9 +12,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "sim/input_error.hpp"
-#include "sim/merge_cells.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/merge_cells.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::sim {
 

@@ -13,8 +13,8 @@
 #include <optional>
 #include <vector>
 
-#include "sim/geometry.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 class b2World;
 class b2Body;

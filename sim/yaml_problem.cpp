@@ -1,4 +1,4 @@
-#include "sim/yaml_problem.hpp"
+#include "lookout/sim/yaml_problem.hpp"
 
 #include <yaml-cpp/depthguard.h>
 

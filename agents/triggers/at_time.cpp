@@ -1,4 +1,4 @@
-#include "agents/triggers/at_time.hpp"
+#include "lookout/agents/triggers/at_time.hpp"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 #pragma once
 // `{at_time: S}`: the human walks from the first step at or after S seconds.
 
-#include "agents/triggers/start_trigger.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
 
 namespace lookout::agents {
 

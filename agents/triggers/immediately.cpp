@@ -1,4 +1,4 @@
-#include "agents/triggers/immediately.hpp"
+#include "lookout/agents/triggers/immediately.hpp"
 
 namespace lookout::agents {
 

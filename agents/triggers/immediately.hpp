@@ -1,7 +1,7 @@
 #pragma once
 // `immediately`: the human walks from the first step. The default trigger.
 
-#include "agents/triggers/start_trigger.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
 
 namespace lookout::agents {
 

@@ -1,4 +1,4 @@
-#include "agents/triggers/robot_crosses.hpp"
+#include "lookout/agents/triggers/robot_crosses.hpp"
 
 namespace lookout::agents {
 

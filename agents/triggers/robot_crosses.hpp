@@ -2,7 +2,7 @@
 // `{robot_crosses: [[x1, y1], [x2, y2]]}`: the human walks once the robot's
 // centre crosses the line, a segment (a doorway, a corridor's mouth).
 
-#include "agents/triggers/start_trigger.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
 
 namespace lookout::agents {
 

@@ -1,4 +1,4 @@
-#include "agents/triggers/robot_within.hpp"
+#include "lookout/agents/triggers/robot_within.hpp"
 
 #include <algorithm>
 

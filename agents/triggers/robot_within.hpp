@@ -2,7 +2,7 @@
 // `{robot_within: M}`: the human walks once the robot's centre is within M
 // metres of the human's centre.
 
-#include "agents/triggers/start_trigger.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
 
 namespace lookout::agents {
 

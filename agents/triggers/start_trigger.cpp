@@ -1,7 +1,7 @@
-#include "agents/triggers/start_trigger.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
 
-#include "agents/triggers/immediately.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/agents/triggers/immediately.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::agents {
 

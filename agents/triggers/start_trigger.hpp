@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "agents/triggers/trigger.hpp"
+#include "lookout/agents/triggers/trigger.hpp"
 
 namespace lookout::agents {
 

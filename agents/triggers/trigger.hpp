@@ -10,8 +10,8 @@
 #include <string>
 #include <utility>
 
-#include "sim/field_list.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::agents {
 

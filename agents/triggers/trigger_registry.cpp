@@ -1,14 +1,14 @@
 // The start-trigger table.
 
-#include "agents/triggers/trigger_registry.hpp"
+#include "lookout/agents/triggers/trigger_registry.hpp"
 
 #include <memory>
 
-#include "agents/triggers/at_time.hpp"
-#include "agents/triggers/immediately.hpp"
-#include "agents/triggers/robot_crosses.hpp"
-#include "agents/triggers/robot_within.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/agents/triggers/at_time.hpp"
+#include "lookout/agents/triggers/immediately.hpp"
+#include "lookout/agents/triggers/robot_crosses.hpp"
+#include "lookout/agents/triggers/robot_within.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::agents {
 

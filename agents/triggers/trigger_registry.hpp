@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/triggers/start_trigger.hpp"
+#include "lookout/agents/triggers/start_trigger.hpp"
 
 namespace lookout::agents {
 

@@ -1,4 +1,4 @@
-#include "experiments/eval/eval_maps.hpp"
+#include "lookout/experiments/eval/eval_maps.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenarios/maze/maze_map.hpp"
-#include "sim/input_error.hpp"
-#include "sim/rng.hpp"
+#include "lookout/scenarios/maze/maze_map.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::experiments {
 

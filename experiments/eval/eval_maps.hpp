@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/maze/maze.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::experiments {
 

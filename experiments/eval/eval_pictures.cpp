@@ -1,12 +1,12 @@
-#include "experiments/eval/eval_pictures.hpp"
+#include "lookout/experiments/eval/eval_pictures.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <memory>
 
-#include "render/png_io.hpp"
-#include "render/scene_renderer.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/render/png_io.hpp"
+#include "lookout/render/scene_renderer.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::experiments {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/eval/eval_run.hpp"
+#include "lookout/experiments/eval/eval_run.hpp"
 
 namespace lookout::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/eval/eval_pose.hpp"
+#include "lookout/experiments/eval/eval_pose.hpp"
 
 #include <algorithm>
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "groundtruth/emergence_points.hpp"
-#include "groundtruth/human_labels.hpp"
-#include "groundtruth/passage_labels.hpp"
-#include "perception/perception.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/groundtruth/emergence_points.hpp"
+#include "lookout/groundtruth/human_labels.hpp"
+#include "lookout/groundtruth/passage_labels.hpp"
+#include "lookout/perception/perception.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::experiments {
 

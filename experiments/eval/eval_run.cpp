@@ -1,10 +1,10 @@
-#include "experiments/eval/eval_run.hpp"
+#include "lookout/experiments/eval/eval_run.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <thread>
 
-#include "sim/ros_map.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::experiments {
 

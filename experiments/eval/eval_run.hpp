@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "experiments/eval/eval_maps.hpp"
-#include "experiments/eval/eval_pose.hpp"
+#include "lookout/experiments/eval/eval_maps.hpp"
+#include "lookout/experiments/eval/eval_pose.hpp"
 
 namespace lookout::experiments {
 

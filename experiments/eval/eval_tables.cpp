@@ -1,4 +1,4 @@
-#include "experiments/eval/eval_tables.hpp"
+#include "lookout/experiments/eval/eval_tables.hpp"
 
 #include <cstdio>
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/eval/eval_pose.hpp"
+#include "lookout/experiments/eval/eval_pose.hpp"
 
 namespace lookout::experiments {
 

@@ -1,6 +1,6 @@
 // The full scan into the result, where the tracker reads it.
 
-#include "perception/sensors/full_scan.hpp"
+#include "lookout/perception/sensors/full_scan.hpp"
 
 namespace lookout::perception {
 

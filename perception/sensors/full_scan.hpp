@@ -3,8 +3,8 @@
 // with its range noise and dropout. Its reading is result.full_scan, from
 // which the visible-human tracker sees the humans.
 
-#include "perception/lidar.hpp"
-#include "perception/sensors/sensor.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/perception/sensors/sensor.hpp"
 
 namespace lookout::perception {
 

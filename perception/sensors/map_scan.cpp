@@ -1,7 +1,7 @@
 // The map scan into the result, where the invisible-human and passage
 // detectors read it.
 
-#include "perception/sensors/map_scan.hpp"
+#include "lookout/perception/sensors/map_scan.hpp"
 
 namespace lookout::perception {
 

@@ -4,8 +4,8 @@
 // detection is the same on every robot. Its reading is result.map_scan, from
 // which the invisible-human and passage detectors work.
 
-#include "perception/lidar.hpp"
-#include "perception/sensors/sensor.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/perception/sensors/sensor.hpp"
 
 namespace lookout::perception {
 

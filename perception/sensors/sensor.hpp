@@ -7,9 +7,9 @@
 
 #include <vector>
 
-#include "perception/grid_ray_caster.hpp"
-#include "perception/perception_result.hpp"
-#include "sim/rng.hpp"
+#include "lookout/perception/grid_ray_caster.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::perception {
 

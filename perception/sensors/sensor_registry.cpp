@@ -1,10 +1,10 @@
 // The sensor table and the sensors made from it.
 
-#include "perception/sensors/sensor_registry.hpp"
+#include "lookout/perception/sensors/sensor_registry.hpp"
 
-#include "perception/sensors/full_scan.hpp"
-#include "perception/sensors/map_scan.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/perception/sensors/full_scan.hpp"
+#include "lookout/perception/sensors/map_scan.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::perception {
 

@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "perception/perception_config.hpp"
-#include "perception/sensors/sensor.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/perception/perception_config.hpp"
+#include "lookout/perception/sensors/sensor.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::perception {
 

@@ -1,11 +1,11 @@
 // Building, shifting and resizing the band.
 
-#include "planner/band/band.hpp"
+#include "lookout/planner/band/band.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planner/polyline.hpp"
+#include "lookout/planner/polyline.hpp"
 
 namespace lookout::planner {
 

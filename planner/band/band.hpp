@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "planner/local_planner.hpp"
-#include "sim/diff_drive.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 namespace lookout::planner {
 

@@ -1,20 +1,20 @@
 // The cost-term table and the profile's term list made from it.
 
-#include "planner/band/cost_term_registry.hpp"
+#include "lookout/planner/band/cost_term_registry.hpp"
 
-#include "planner/band/terms/acceleration_term.hpp"
-#include "planner/band/terms/directional_term.hpp"
-#include "planner/band/terms/human_obstacle_term.hpp"
-#include "planner/band/terms/human_safety_term.hpp"
-#include "planner/band/terms/invisible_human_term.hpp"
-#include "planner/band/terms/kinematics_term.hpp"
-#include "planner/band/terms/obstacle_term.hpp"
-#include "planner/band/terms/path_term.hpp"
-#include "planner/band/terms/time_term.hpp"
-#include "planner/band/terms/time_to_collision_term.hpp"
-#include "planner/band/terms/velocity_term.hpp"
-#include "planner/band/terms/visibility_term.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/planner/band/terms/acceleration_term.hpp"
+#include "lookout/planner/band/terms/directional_term.hpp"
+#include "lookout/planner/band/terms/human_obstacle_term.hpp"
+#include "lookout/planner/band/terms/human_safety_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_term.hpp"
+#include "lookout/planner/band/terms/kinematics_term.hpp"
+#include "lookout/planner/band/terms/obstacle_term.hpp"
+#include "lookout/planner/band/terms/path_term.hpp"
+#include "lookout/planner/band/terms/time_term.hpp"
+#include "lookout/planner/band/terms/time_to_collision_term.hpp"
+#include "lookout/planner/band/terms/velocity_term.hpp"
+#include "lookout/planner/band/terms/visibility_term.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/band/terms/cost_term.hpp"
-#include "planner/band/teb_config.hpp"
-#include "planner/band/teb_profile.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/planner/band/teb_config.hpp"
+#include "lookout/planner/band/teb_profile.hpp"
 
 namespace lookout::planner {
 

@@ -1,6 +1,6 @@
 // Piecewise-linear human prediction.
 
-#include "planner/band/human_motion.hpp"
+#include "lookout/planner/band/human_motion.hpp"
 
 #include <algorithm>
 #include <cmath>

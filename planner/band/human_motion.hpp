@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "planner/local_planner.hpp"
+#include "lookout/planner/local_planner.hpp"
 
 namespace lookout::planner {
 

@@ -1,10 +1,10 @@
 // Cutting the global path at the lookahead.
 
-#include "planner/band/local_goal.hpp"
+#include "lookout/planner/band/local_goal.hpp"
 
 #include <cmath>
 
-#include "planner/polyline.hpp"
+#include "lookout/planner/polyline.hpp"
 
 namespace lookout::planner {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::planner {
 

@@ -1,6 +1,6 @@
 // Mode switching with the hold after the last passage detection.
 
-#include "planner/band/planner_modes.hpp"
+#include "lookout/planner/band/planner_modes.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,10 +10,10 @@
 #include <optional>
 #include <vector>
 
-#include "perception/perception_result.hpp"
-#include "planner/planner_mode.hpp"
-#include "planner/band/teb_config.hpp"
-#include "sim/diff_drive.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/planner/planner_mode.hpp"
+#include "lookout/planner/band/teb_config.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 namespace lookout::planner {
 

@@ -1,6 +1,6 @@
 // AutoDiff seeds and the scatter back into the band's gradient.
 
-#include "planner/band/robot_motion_ad.hpp"
+#include "lookout/planner/band/robot_motion_ad.hpp"
 
 namespace lookout::planner {
 

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "planner/band/terms/cost_term.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
 
 namespace lookout::planner {
 

@@ -1,6 +1,6 @@
 // Interval twist and its derivatives, by hand.
 
-#include "planner/band/segment_velocity.hpp"
+#include "lookout/planner/band/segment_velocity.hpp"
 
 #include <cmath>
 

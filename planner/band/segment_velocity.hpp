@@ -6,7 +6,7 @@
 // mean heading m = yaw_k + wrap(yaw_{k+1} - yaw_k) / 2 (on a circular arc the
 // chord points along the mean heading, so v carries the driving direction);
 // turn rate w = wrap(yaw_{k+1} - yaw_k) / dt_k.
-#include "planner/band/terms/cost_term.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
 
 namespace lookout::planner {
 

@@ -17,21 +17,21 @@
 #include <limits>
 #include <vector>
 
-#include "planner/band/terms/acceleration_term.hpp"
-#include "planner/band/band.hpp"
-#include "planner/band/terms/directional_term.hpp"
-#include "planner/band/terms/human_obstacle_term.hpp"
-#include "planner/band/terms/human_safety_term.hpp"
-#include "planner/band/terms/invisible_human_term.hpp"
-#include "planner/band/terms/kinematics_term.hpp"
-#include "planner/band/terms/obstacle_term.hpp"
-#include "planner/band/terms/path_term.hpp"
-#include "planner/band/terms/time_term.hpp"
-#include "planner/band/terms/time_to_collision_term.hpp"
-#include "planner/band/terms/velocity_term.hpp"
-#include "planner/band/terms/visibility_term.hpp"
-#include "sim/field_checks.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/acceleration_term.hpp"
+#include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/terms/directional_term.hpp"
+#include "lookout/planner/band/terms/human_obstacle_term.hpp"
+#include "lookout/planner/band/terms/human_safety_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_term.hpp"
+#include "lookout/planner/band/terms/kinematics_term.hpp"
+#include "lookout/planner/band/terms/obstacle_term.hpp"
+#include "lookout/planner/band/terms/path_term.hpp"
+#include "lookout/planner/band/terms/time_term.hpp"
+#include "lookout/planner/band/terms/time_to_collision_term.hpp"
+#include "lookout/planner/band/terms/velocity_term.hpp"
+#include "lookout/planner/band/terms/visibility_term.hpp"
+#include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

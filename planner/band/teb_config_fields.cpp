@@ -2,11 +2,11 @@
 // unit, source and meaning; the cost terms' blocks come from their own lists
 // through the registry. The structs (teb_config.hpp) hold the defaults.
 
-#include "planner/band/teb_config.hpp"
+#include "lookout/planner/band/teb_config.hpp"
 
 #include <cmath>
 
-#include "planner/band/cost_term_registry.hpp"
+#include "lookout/planner/band/cost_term_registry.hpp"
 
 namespace lookout::planner {
 

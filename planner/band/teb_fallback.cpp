@@ -1,6 +1,6 @@
 // Shifted last plan, or braking.
 
-#include "planner/band/teb_fallback.hpp"
+#include "lookout/planner/band/teb_fallback.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "planner/local_planner.hpp"
-#include "sim/diff_drive.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/sim/diff_drive.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::planner {
 

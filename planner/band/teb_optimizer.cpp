@@ -1,6 +1,6 @@
 // NLopt on the band: packing, the objective, the best-point guard.
 
-#include "planner/band/teb_optimizer.hpp"
+#include "lookout/planner/band/teb_optimizer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/band/terms/cost_term.hpp"
-#include "planner/band/teb_config.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/planner/band/teb_config.hpp"
 
 namespace lookout::planner {
 

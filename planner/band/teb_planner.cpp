@@ -1,14 +1,14 @@
 // One control cycle of the band planner.
 
-#include "planner/band/teb_planner.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planner/band/cost_term_registry.hpp"
-#include "planner/band/local_goal.hpp"
-#include "planner/polyline.hpp"
-#include "planner/band/segment_velocity.hpp"
+#include "lookout/planner/band/cost_term_registry.hpp"
+#include "lookout/planner/band/local_goal.hpp"
+#include "lookout/planner/polyline.hpp"
+#include "lookout/planner/band/segment_velocity.hpp"
 
 namespace lookout::planner {
 

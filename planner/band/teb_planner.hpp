@@ -11,14 +11,14 @@
 #include <optional>
 #include <string>
 
-#include "planner/band/band.hpp"
-#include "planner/local_planner.hpp"
-#include "planner/band/planner_modes.hpp"
-#include "planner/band/teb_config.hpp"
-#include "planner/band/teb_fallback.hpp"
-#include "planner/band/teb_optimizer.hpp"
-#include "planner/band/teb_profile.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/planner/band/band.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/planner/band/planner_modes.hpp"
+#include "lookout/planner/band/teb_config.hpp"
+#include "lookout/planner/band/teb_fallback.hpp"
+#include "lookout/planner/band/teb_optimizer.hpp"
+#include "lookout/planner/band/teb_profile.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
 

@@ -1,10 +1,10 @@
 // The optimizing profiles: what each one knows.
 
-#include "planner/band/teb_profile.hpp"
+#include "lookout/planner/band/teb_profile.hpp"
 
 #include <algorithm>
 
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 

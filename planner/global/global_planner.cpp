@@ -1,7 +1,7 @@
 // Global planner: snap the ends onto the inflated grid, A*, turn the cell path
 // into points, shorten by line of sight, resample.
 
-#include "planner/global/global_planner.hpp"
+#include "lookout/planner/global/global_planner.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "planner/global/grid_search.hpp"
-#include "planner/global/path_shortcut.hpp"
-#include "planner/polyline.hpp"
-#include "sim/field_checks.hpp"
+#include "lookout/planner/global/grid_search.hpp"
+#include "lookout/planner/global/path_shortcut.hpp"
+#include "lookout/planner/polyline.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::planner {
 

@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "planner/global/grid_search.hpp"
-#include "planner/global/inflated_grid.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/field_list.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/planner/global/grid_search.hpp"
+#include "lookout/planner/global/inflated_grid.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
 

@@ -3,7 +3,7 @@
 // each cell's heap slot kept so that a cheaper path to an open cell moves it
 // up in place (decrease-key) instead of adding a duplicate.
 
-#include "planner/global/grid_search.hpp"
+#include "lookout/planner/global/grid_search.hpp"
 
 #include <algorithm>
 #include <cmath>

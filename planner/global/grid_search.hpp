@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "planner/global/inflated_grid.hpp"
+#include "lookout/planner/global/inflated_grid.hpp"
 
 namespace lookout::planner {
 

@@ -1,14 +1,14 @@
 // Inflated grid: per-cell traversability and cost factor, and the segment
 // checks that the path shortcut uses. See inflated_grid.hpp for the safety margin.
 
-#include "planner/global/inflated_grid.hpp"
+#include "lookout/planner/global/inflated_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 

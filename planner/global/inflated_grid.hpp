@@ -23,8 +23,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/distance_field.hpp"
-#include "sim/geometry.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/geometry.hpp"
 
 namespace lookout::planner {
 

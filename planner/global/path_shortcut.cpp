@@ -4,7 +4,7 @@
 // bisecting, rather than one point at a time, which would be quadratic on long
 // straight stretches.
 
-#include "planner/global/path_shortcut.hpp"
+#include "lookout/planner/global/path_shortcut.hpp"
 
 #include <algorithm>
 

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "planner/global/inflated_grid.hpp"
+#include "lookout/planner/global/inflated_grid.hpp"
 
 namespace lookout::planner {
 

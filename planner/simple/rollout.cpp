@@ -1,6 +1,6 @@
 // Exact unicycle integration of a constant twist.
 
-#include "planner/simple/rollout.hpp"
+#include "lookout/planner/simple/rollout.hpp"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 // planner reports when it plans by command rather than by trajectory (the
 // simple follower, the safe-stop fallback).
 
-#include "planner/local_planner.hpp"
+#include "lookout/planner/local_planner.hpp"
 
 namespace lookout::planner {
 

@@ -1,14 +1,14 @@
 // Pure pursuit with turn-in-place, goal slow-down and a stop for humans ahead.
 
-#include "planner/simple/simple_follower.hpp"
+#include "lookout/planner/simple/simple_follower.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "planner/polyline.hpp"
-#include "planner/simple/rollout.hpp"
-#include "sim/field_checks.hpp"
+#include "lookout/planner/polyline.hpp"
+#include "lookout/planner/simple/rollout.hpp"
+#include "lookout/sim/field_checks.hpp"
 
 namespace lookout::planner {
 

@@ -18,9 +18,9 @@
 
 #include <string>
 
-#include "planner/local_planner.hpp"
-#include "sim/field_list.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/geometry.hpp"
-#include "sim/name_table.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/name_table.hpp"
 
 namespace lookout::scenarios {
 

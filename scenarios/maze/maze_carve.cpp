@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
-#include "scenarios/maze/maze.hpp"
-#include "sim/input_error.hpp"
-#include "sim/rng.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::scenarios {
 

@@ -8,7 +8,7 @@
 #include <map>
 #include <tuple>
 
-#include "scenarios/maze/maze.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
 
 namespace lookout::scenarios {
 

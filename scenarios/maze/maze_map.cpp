@@ -1,4 +1,4 @@
-#include "scenarios/maze/maze_map.hpp"
+#include "lookout/scenarios/maze/maze_map.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/input_error.hpp"
-#include "sim/text_file.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/text_file.hpp"
 
 namespace lookout::scenarios {
 

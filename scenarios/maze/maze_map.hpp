@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "scenarios/maze/maze.hpp"
-#include "sim/gray_image.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
+#include "lookout/sim/gray_image.hpp"
 
 namespace lookout::scenarios {
 

@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "agents/crowd.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/occupancy_grid.hpp"
-#include "sim/world.hpp"
+#include "lookout/agents/crowd.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
+#include "lookout/sim/world.hpp"
 
 namespace lookout::agents::testing {
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "agents/triggers/at_time.hpp"
+#include "lookout/agents/triggers/at_time.hpp"
 #include "agents_fixture.hpp"
 
 namespace lookout::agents {

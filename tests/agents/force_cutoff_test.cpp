@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "agents/social_force.hpp"
+#include "lookout/agents/social_force.hpp"
 #include "agents_fixture.hpp"
 
 namespace lookout::agents {

@@ -1,13 +1,13 @@
 // A human the model cannot use is refused with the key that is wrong.
 
-#include "agents/human_checks.hpp"
+#include "lookout/agents/human_checks.hpp"
 
 #include <gtest/gtest.h>
 
-#include "agents/triggers/robot_within.hpp"
+#include "lookout/agents/triggers/robot_within.hpp"
 #include "agents_fixture.hpp"
-#include "sim/config_error.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::agents {
 namespace {

@@ -1,7 +1,7 @@
 // The grid traversal visits every cell a segment touches (corners included),
 // so a one-cell diagonal wall blocks sight; the field of view is +-fov/2.
 
-#include "agents/line_of_sight.hpp"
+#include "lookout/agents/line_of_sight.hpp"
 
 #include <gtest/gtest.h>
 

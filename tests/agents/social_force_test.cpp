@@ -1,6 +1,6 @@
 // The social force terms on configurations worked out by hand.
 
-#include "agents/social_force.hpp"
+#include "lookout/agents/social_force.hpp"
 
 #include <gtest/gtest.h>
 

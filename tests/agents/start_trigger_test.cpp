@@ -1,9 +1,9 @@
 // Each start trigger fires at the step worked out by hand. World steps are
 // 0.01 s; beforePhysics at step k is called with t = 0.01 k.
 
-#include "agents/triggers/at_time.hpp"
-#include "agents/triggers/robot_crosses.hpp"
-#include "agents/triggers/robot_within.hpp"
+#include "lookout/agents/triggers/at_time.hpp"
+#include "lookout/agents/triggers/robot_crosses.hpp"
+#include "lookout/agents/triggers/robot_within.hpp"
 
 #include <gtest/gtest.h>
 

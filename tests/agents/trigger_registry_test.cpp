@@ -3,18 +3,18 @@
 // by the name), defaults within their own rules, copies that do not share
 // parameters; and each kind's variation, worked by hand.
 
-#include "agents/triggers/trigger_registry.hpp"
+#include "lookout/agents/triggers/trigger_registry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "agents/triggers/at_time.hpp"
-#include "agents/triggers/immediately.hpp"
-#include "agents/triggers/robot_crosses.hpp"
-#include "agents/triggers/robot_within.hpp"
-#include "sim/field_checks.hpp"
-#include "sim/field_text.hpp"
+#include "lookout/agents/triggers/at_time.hpp"
+#include "lookout/agents/triggers/immediately.hpp"
+#include "lookout/agents/triggers/robot_crosses.hpp"
+#include "lookout/agents/triggers/robot_within.hpp"
+#include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/field_text.hpp"
 
 namespace lookout::agents {
 namespace {

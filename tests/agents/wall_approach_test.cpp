@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "agents_fixture.hpp"
-#include "sim/walls.hpp"
+#include "lookout/sim/walls.hpp"
 
 namespace lookout::agents {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "experiments/eval/eval_maps.hpp"
-#include "experiments/eval/eval_pose.hpp"
-#include "experiments/eval/eval_tables.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/experiments/eval/eval_maps.hpp"
+#include "lookout/experiments/eval/eval_pose.hpp"
+#include "lookout/experiments/eval/eval_tables.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::experiments {
 namespace {

@@ -1,6 +1,6 @@
 // Sample statistics of the sweep's tables, on samples worked by hand.
 
-#include "experiments/stats.hpp"
+#include "lookout/experiments/stats.hpp"
 
 #include <gtest/gtest.h>
 

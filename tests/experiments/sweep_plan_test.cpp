@@ -1,7 +1,7 @@
 // The runs of a sweep: their order, their folders, the shards that split
 // them, and sweep.json.
 
-#include "experiments/sweep_plan.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
 
 #include "fixtures/temp_dir.hpp"
 

@@ -1,16 +1,16 @@
 // The sweep's own syntax: seeds, grid axes, shards and the sweep file, with
 // errors that name where they were written.
 
-#include "experiments/sweep_spec.hpp"
+#include "lookout/experiments/sweep_spec.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/sweep_plan.hpp"
+#include "lookout/experiments/sweep_plan.hpp"
 #include "fixtures/temp_dir.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
 namespace {

@@ -13,16 +13,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/run_results.hpp"
+#include "lookout/experiments/run_results.hpp"
 #include "fixtures/scenario_texts.hpp"
 #include "fixtures/temp_dir.hpp"
-#include "experiments/sweep_outputs.hpp"
-#include "experiments/sweep_runner.hpp"
-#include "experiments/sweep_tables.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/experiments/sweep_outputs.hpp"
+#include "lookout/experiments/sweep_runner.hpp"
+#include "lookout/experiments/sweep_tables.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
 namespace {

@@ -1,8 +1,8 @@
 // The map image decoder (PGM by hand, PNG by libpng) on arbitrary bytes:
 // decodes or throws InputError.
 #include "fuzz_input.hpp"
-#include "sim/gray_image.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/gray_image.hpp"
+#include "lookout/sim/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = lookout::fuzz::writeInput("image", data, size);

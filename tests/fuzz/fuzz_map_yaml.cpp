@@ -1,8 +1,8 @@
 // The ROS map loader's YAML on arbitrary bytes, beside a valid 4 x 3 image
 // (free.pgm) that the YAML may name: loads or throws InputError.
 #include "fuzz_input.hpp"
-#include "sim/input_error.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string image = [] {

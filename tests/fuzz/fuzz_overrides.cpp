@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "fuzz_input.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace {
 

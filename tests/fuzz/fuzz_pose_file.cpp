@@ -4,8 +4,8 @@
 #include <cstdlib>
 
 #include "fuzz_input.hpp"
-#include "sim/input_error.hpp"
-#include "sim/pose_file.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/pose_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = lookout::fuzz::writeInput("poses.csv", data, size);

@@ -2,7 +2,7 @@
 // Hand-made maps for the referee's tests: a 10 x 10 m free grid at 5 cm
 // (origin (0, 0); off the grid counts as blocked) with boxes of wall cells.
 
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::groundtruth::testing {
 

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "groundtruth/emergence_points.hpp"
-#include "groundtruth/human_labels.hpp"
+#include "lookout/groundtruth/emergence_points.hpp"
+#include "lookout/groundtruth/human_labels.hpp"
 #include "groundtruth_maps.hpp"
 
 namespace lookout::groundtruth {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "groundtruth/passage_labels.hpp"
+#include "lookout/groundtruth/passage_labels.hpp"
 #include "groundtruth_maps.hpp"
 
 namespace lookout::groundtruth {

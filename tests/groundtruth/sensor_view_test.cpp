@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "groundtruth/sensor_view.hpp"
+#include "lookout/groundtruth/sensor_view.hpp"
 #include "groundtruth_maps.hpp"
 
 namespace lookout::groundtruth {

@@ -20,10 +20,10 @@ target_link_libraries(layer_probe_groundtruth PRIVATE lookout_groundtruth)
 add_library(layer_probe_groundtruth_beside OBJECT EXCLUDE_FROM_ALL groundtruth_beside_probe.cpp)
 target_link_libraries(layer_probe_groundtruth_beside PRIVATE lookout_groundtruth)
 
-set(header_upward planner/profiles.hpp)
-set(header_unlinked perception/lidar.hpp)
-set(header_groundtruth perception/lidar.hpp)
-set(header_groundtruth_beside agents/crowd.hpp)
+set(header_upward lookout/planner/profiles.hpp)
+set(header_unlinked lookout/perception/lidar.hpp)
+set(header_groundtruth lookout/perception/lidar.hpp)
+set(header_groundtruth_beside lookout/agents/crowd.hpp)
 foreach(probe allowed upward unlinked groundtruth groundtruth_beside)
   add_test(NAME layers.${probe}
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=layer_probe_${probe}

@@ -1,4 +1,4 @@
 // Compiled as part of groundtruth: agents is on the same floor, so this must not compile.
-#include "agents/crowd.hpp"
+#include "lookout/agents/crowd.hpp"
 
 int layerProbeGroundtruthBeside() { return 0; }

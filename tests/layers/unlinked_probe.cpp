@@ -1,4 +1,4 @@
 // Compiled as part of agents, which does not link perception: this must not compile.
-#include "perception/lidar.hpp"
+#include "lookout/perception/lidar.hpp"
 
 int layerProbeUnlinked() { return 0; }

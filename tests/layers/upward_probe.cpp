@@ -1,4 +1,4 @@
 // Compiled as part of perception: planner is a floor up, so this must not compile.
-#include "planner/profiles.hpp"
+#include "lookout/planner/profiles.hpp"
 
 int layerProbeUpward() { return 0; }

@@ -3,7 +3,7 @@
 // leak through one-pixel diagonal walls, jumps that change nothing, and
 // agreement with Box2D's own ray cast on those floor plans.
 
-#include "perception/grid_ray_caster.hpp"
+#include "lookout/perception/grid_ray_caster.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/distance_field.hpp"
-#include "sim/geometry.hpp"
-#include "sim/rng.hpp"
-#include "sim/ros_map.hpp"
-#include "sim/world.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/geometry.hpp"
+#include "lookout/sim/rng.hpp"
+#include "lookout/sim/ros_map.hpp"
+#include "lookout/sim/world.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {

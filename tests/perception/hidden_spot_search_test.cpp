@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "perception/hidden_spot_search.hpp"
-#include "perception/perception.hpp"
+#include "lookout/perception/hidden_spot_search.hpp"
+#include "lookout/perception/perception.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {

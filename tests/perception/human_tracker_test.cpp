@@ -2,7 +2,7 @@
 // forgotten, velocity comes from the observations, too few beams is not
 // enough, and the prediction walks on at constant velocity.
 
-#include "perception/human_tracker.hpp"
+#include "lookout/perception/human_tracker.hpp"
 
 #include <gtest/gtest.h>
 

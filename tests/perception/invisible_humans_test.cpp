@@ -2,14 +2,14 @@
 // options, and its two guarantees (hidden from the robot, clear of the map)
 // over random poses on the repository's floor plans (tests/fixtures/maps).
 
-#include "perception/invisible_humans.hpp"
+#include "lookout/perception/invisible_humans.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "perception/lidar.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/perception/lidar.hpp"
+#include "lookout/sim/ros_map.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {

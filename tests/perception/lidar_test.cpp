@@ -2,7 +2,7 @@
 // paper (walls, a mounted sensor, humans as circles), occlusion, and noise and
 // dropout drawn from the episode's generator.
 
-#include "perception/lidar.hpp"
+#include "lookout/perception/lidar.hpp"
 
 #include <gtest/gtest.h>
 

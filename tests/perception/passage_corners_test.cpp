@@ -4,12 +4,12 @@
 // pillar, a textbook wall passage, and nothing ahead. The map scan: 1081
 // rays from -135 deg, ray k at -135 + 0.25 k deg, 7 m.
 
-#include "perception/passage_corners.hpp"
+#include "lookout/perception/passage_corners.hpp"
 
 #include <gtest/gtest.h>
 
-#include "perception/invisible_humans.hpp"
-#include "perception/lidar.hpp"
+#include "lookout/perception/invisible_humans.hpp"
+#include "lookout/perception/lidar.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {

@@ -1,14 +1,14 @@
 // Passages (paper section III-B): a doorway, a pillar and a one-sided opening
 // built on the grid, and the limits of each test on hand-made inputs.
 
-#include "perception/passages.hpp"
+#include "lookout/perception/passages.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "perception/invisible_humans.hpp"
-#include "perception/lidar.hpp"
+#include "lookout/perception/invisible_humans.hpp"
+#include "lookout/perception/lidar.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {

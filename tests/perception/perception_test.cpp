@@ -2,7 +2,7 @@
 // together, replayable from the seed, and the static detection that
 // `lookout detect` runs.
 
-#include "perception/perception.hpp"
+#include "lookout/perception/perception.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // defined here, added to a copy of the registry, reaches the result with
 // nothing else changed.
 
-#include "perception/sensors/sensor_registry.hpp"
+#include "lookout/perception/sensors/sensor_registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <cmath>
 #include <functional>
 
-#include "perception/perception.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/perception/perception.hpp"
+#include "lookout/sim/programmer_error.hpp"
 #include "test_worlds.hpp"
 
 namespace lookout::perception {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/config_error.hpp"
-#include "sim/occupancy_grid.hpp"
-#include "sim/rng.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::perception::test_worlds {
 

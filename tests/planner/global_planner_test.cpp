@@ -2,7 +2,7 @@
 // comments, the shortcut and resampling, gaps, enclosed goals, snapping, and
 // the wall cost keeping the path in the middle of a corridor.
 
-#include "planner/global/global_planner.hpp"
+#include "lookout/planner/global/global_planner.hpp"
 
 #include <gtest/gtest.h>
 

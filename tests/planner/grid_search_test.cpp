@@ -3,7 +3,7 @@
 // same cells and returns the same path as a fresh one, and a search on a grid
 // of another size reallocates its nodes.
 
-#include "planner/global/grid_search.hpp"
+#include "lookout/planner/global/grid_search.hpp"
 
 #include <gtest/gtest.h>
 

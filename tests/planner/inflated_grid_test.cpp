@@ -2,14 +2,14 @@
 // grid of 0.1 m cells (1 m square) with one obstacle cell at (5, 5), the square
 // [0.5, 0.6] x [0.5, 0.6].
 
-#include "planner/global/inflated_grid.hpp"
+#include "lookout/planner/global/inflated_grid.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "planner_test_maps.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 namespace {

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "sim/distance_field.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::planner::testing {
 

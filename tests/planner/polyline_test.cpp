@@ -1,6 +1,6 @@
 // Polyline helpers on a 3-4-5 path: (0, 0) -> (3, 0) -> (3, 4), 7 m long.
 
-#include "planner/polyline.hpp"
+#include "lookout/planner/polyline.hpp"
 
 #include <gtest/gtest.h>
 

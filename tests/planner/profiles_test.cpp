@@ -1,13 +1,13 @@
 // The profile registry: the built-ins, the error for an unknown name, and a
 // host program's own planner registered and built by name.
 
-#include "planner/profiles.hpp"
+#include "lookout/planner/profiles.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
 namespace {

@@ -2,17 +2,17 @@
 // place, the goal ramp, the human-ahead slow-down and stop, and a closed loop
 // along an L-shaped path.
 
-#include "planner/simple/simple_follower.hpp"
+#include "lookout/planner/simple/simple_follower.hpp"
 
-#include "sim/diff_drive.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "planner/polyline.hpp"
+#include "lookout/planner/polyline.hpp"
 #include "planner_test_maps.hpp"
-#include "sim/config_error.hpp"
+#include "lookout/sim/config_error.hpp"
 
 namespace lookout::planner {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner/band/teb_planner.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {

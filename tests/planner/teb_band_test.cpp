@@ -1,13 +1,13 @@
 // The band: a fresh one along the path with a trapezoidal timing, the warm
 // start that drops passed poses, and resizing with hysteresis.
 
-#include "planner/band/band.hpp"
+#include "lookout/planner/band/band.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "planner/polyline.hpp"
+#include "lookout/planner/polyline.hpp"
 
 namespace lookout::planner {
 namespace {

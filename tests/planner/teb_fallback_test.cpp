@@ -7,11 +7,11 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/band/cost_term_registry.hpp"
-#include "planner/band/teb_fallback.hpp"
-#include "planner/band/teb_planner.hpp"
-#include "sim/config_error.hpp"
-#include "sim/programmer_error.hpp"
+#include "lookout/planner/band/cost_term_registry.hpp"
+#include "lookout/planner/band/teb_fallback.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 #include "planner_test_maps.hpp"
 #include "teb_loop_fixture.hpp"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "planner/band/teb_planner.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/band/cost_term_registry.hpp"
-#include "planner/band/teb_optimizer.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/cost_term_registry.hpp"
+#include "lookout/planner/band/teb_optimizer.hpp"
+#include "lookout/sim/field_list.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "planner/polyline.hpp"
-#include "sim/diff_drive.hpp"
+#include "lookout/planner/polyline.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 namespace lookout::planner::testing {
 

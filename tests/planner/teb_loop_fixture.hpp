@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "perception/perception_result.hpp"
-#include "planner/local_planner.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/perception/perception_result.hpp"
+#include "lookout/planner/local_planner.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner::testing {
 

@@ -1,7 +1,7 @@
 // Mode switching: Pass Through on a passage, held 3 s after the last one;
 // Approaching Goal within 1 m of the goal; Pass Through wins when both apply.
 
-#include "planner/band/planner_modes.hpp"
+#include "lookout/planner/band/planner_modes.hpp"
 
 #include <gtest/gtest.h>
 

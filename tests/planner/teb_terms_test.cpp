@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/band/cost_term_registry.hpp"
-#include "planner/band/terms/invisible_human_stopping_term.hpp"
-#include "planner/band/terms/invisible_human_term.hpp"
-#include "planner/band/terms/kinematics_term.hpp"
-#include "planner/band/teb_planner.hpp"
-#include "planner/band/terms/time_term.hpp"
-#include "planner/band/terms/velocity_term.hpp"
+#include "lookout/planner/band/cost_term_registry.hpp"
+#include "lookout/planner/band/terms/invisible_human_stopping_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_term.hpp"
+#include "lookout/planner/band/terms/kinematics_term.hpp"
+#include "lookout/planner/band/teb_planner.hpp"
+#include "lookout/planner/band/terms/time_term.hpp"
+#include "lookout/planner/band/terms/velocity_term.hpp"
 #include "teb_loop_fixture.hpp"
 
 namespace lookout::planner {

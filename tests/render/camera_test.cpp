@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/camera.hpp"
+#include "lookout/render/camera.hpp"
 
 namespace lookout::render {
 namespace {

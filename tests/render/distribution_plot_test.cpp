@@ -9,11 +9,11 @@
 #include <iterator>
 #include <limits>
 
-#include "render/distribution_plot.hpp"
-#include "render/figure_file.hpp"
-#include "render/png_io.hpp"
+#include "lookout/render/distribution_plot.hpp"
+#include "lookout/render/figure_file.hpp"
+#include "lookout/render/png_io.hpp"
 #include "render_fixture.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "render/colormap.hpp"
-#include "render/image.hpp"
-#include "render/supersample.hpp"
+#include "lookout/render/colormap.hpp"
+#include "lookout/render/image.hpp"
+#include "lookout/render/supersample.hpp"
 
 namespace lookout::render {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "render/plot_axes.hpp"
+#include "lookout/render/plot_axes.hpp"
 
 namespace lookout::render {
 namespace {

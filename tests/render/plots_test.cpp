@@ -19,11 +19,11 @@
 #include <set>
 #include <sstream>
 
-#include "render/plot_observer.hpp"
-#include "render/plots.hpp"
-#include "render/png_io.hpp"
+#include "lookout/render/plot_observer.hpp"
+#include "lookout/render/plots.hpp"
+#include "lookout/render/png_io.hpp"
 #include "render_fixture.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/png_io.hpp"
+#include "lookout/render/png_io.hpp"
 #include "render_fixture.hpp"
 
 namespace lookout::render {

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "render/video_encoder.hpp"
+#include "lookout/render/video_encoder.hpp"
 
 namespace lookout::render::testing {
 

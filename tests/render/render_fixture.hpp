@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/episode_observer.hpp"
-#include "scenarios/step_record.hpp"
-#include "sim/occupancy_grid.hpp"
+#include "lookout/scenarios/episode_observer.hpp"
+#include "lookout/scenarios/step_record.hpp"
+#include "lookout/sim/occupancy_grid.hpp"
 
 namespace lookout::render::testing {
 

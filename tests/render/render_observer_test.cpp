@@ -8,12 +8,12 @@
 #include <fstream>
 
 #include "probe_fixture.hpp"
-#include "render/frame_writer.hpp"
-#include "render/png_io.hpp"
-#include "render/render_observer.hpp"
+#include "lookout/render/frame_writer.hpp"
+#include "lookout/render/png_io.hpp"
+#include "lookout/render/render_observer.hpp"
 #include "render_fixture.hpp"
-#include "sim/config_error.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 namespace {

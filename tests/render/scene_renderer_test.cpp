@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "render/hud_panel.hpp"
-#include "render/scene_renderer.hpp"
+#include "lookout/render/hud_panel.hpp"
+#include "lookout/render/scene_renderer.hpp"
 #include "render_fixture.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "render/triangulate.hpp"
+#include "lookout/render/triangulate.hpp"
 
 namespace lookout::render {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 
 #include "probe_fixture.hpp"
-#include "render/video_encoder.hpp"
+#include "lookout/render/video_encoder.hpp"
 #include "render_fixture.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::render {
 namespace {

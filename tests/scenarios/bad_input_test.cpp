@@ -9,17 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "agents/human.hpp"
-#include "agents/triggers/trigger_registry.hpp"
-#include "perception/perception_config.hpp"
-#include "planner/band/teb_config.hpp"
-#include "planner/global/global_planner.hpp"
-#include "planner/simple/simple_follower.hpp"
+#include "lookout/agents/human.hpp"
+#include "lookout/agents/triggers/trigger_registry.hpp"
+#include "lookout/perception/perception_config.hpp"
+#include "lookout/planner/band/teb_config.hpp"
+#include "lookout/planner/global/global_planner.hpp"
+#include "lookout/planner/simple/simple_follower.hpp"
 #include "scenario_file_fixture.hpp"
-#include "scenarios/scenario_field_lists.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/scenario_field_lists.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 namespace {

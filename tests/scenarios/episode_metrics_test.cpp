@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "scenario_file_fixture.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 namespace lookout::scenarios {
 namespace {

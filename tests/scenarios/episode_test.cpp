@@ -1,7 +1,7 @@
 // Episodes end to end: the built-in scenarios run to the goal with the
 // `simple` planner, the end rules fire, and a run replays bit for bit.
 
-#include "scenarios/episode.hpp"
+#include "lookout/scenarios/episode.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "scenario_file_fixture.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 namespace {

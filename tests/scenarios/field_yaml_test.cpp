@@ -6,12 +6,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "planner/band/teb_config.hpp"
-#include "scenarios/field_yaml.hpp"
+#include "lookout/planner/band/teb_config.hpp"
+#include "lookout/scenarios/field_yaml.hpp"
 #include "scenario_file_fixture.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/field_checks.hpp"
-#include "sim/field_text.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/field_text.hpp"
 
 namespace lookout::scenarios {
 namespace {

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "scenario_file_fixture.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 namespace lookout::scenarios {
 namespace {

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <set>
 
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/distance_field.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 namespace lookout::scenarios {
 namespace {

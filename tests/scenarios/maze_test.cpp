@@ -8,11 +8,11 @@
 #include <deque>
 
 #include "fixtures/temp_dir.hpp"
-#include "scenarios/maze/maze.hpp"
-#include "scenarios/maze/maze_map.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/input_error.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/scenarios/maze/maze.hpp"
+#include "lookout/scenarios/maze/maze_map.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::scenarios {
 namespace {

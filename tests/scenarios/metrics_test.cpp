@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "scenarios/metrics.hpp"
-#include "scenarios/time_to_collision.hpp"
+#include "lookout/scenarios/metrics.hpp"
+#include "lookout/scenarios/time_to_collision.hpp"
 
 namespace lookout::scenarios {
 namespace {

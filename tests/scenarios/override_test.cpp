@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "scenario_file_fixture.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 namespace {

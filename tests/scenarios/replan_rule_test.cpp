@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 namespace lookout::scenarios {
 namespace {

@@ -1,16 +1,16 @@
 // The scenario loader: defaults, and each class of bad input gives an
 // InputError naming the file, the line and the key.
 
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "scenario_file_fixture.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/field_text.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/field_text.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 namespace {

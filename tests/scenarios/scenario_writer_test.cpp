@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "scenario_file_fixture.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "scenarios/scenario_writer.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_writer.hpp"
 
 namespace lookout::scenarios {
 namespace {

@@ -14,8 +14,8 @@
 #include <limits>
 #include <string>
 
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
 
 namespace lookout::scenarios {
 namespace {

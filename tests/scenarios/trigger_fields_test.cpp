@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "agents/triggers/trigger_registry.hpp"
+#include "lookout/agents/triggers/trigger_registry.hpp"
 #include "scenario_file_fixture.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "scenarios/scenario_writer.hpp"
-#include "sim/field_text.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/scenarios/scenario_writer.hpp"
+#include "lookout/sim/field_text.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 namespace {

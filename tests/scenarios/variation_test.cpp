@@ -3,7 +3,7 @@
 // run the scenario as written, and every built-in scenario's log changes
 // with the seed and repeats with it.
 
-#include "scenarios/variation.hpp"
+#include "lookout/scenarios/variation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,15 +11,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "agents/human_checks.hpp"
-#include "agents/triggers/robot_crosses.hpp"
-#include "agents/triggers/robot_within.hpp"
+#include "lookout/agents/human_checks.hpp"
+#include "lookout/agents/triggers/robot_crosses.hpp"
+#include "lookout/agents/triggers/robot_within.hpp"
 #include "fixtures/scenario_texts.hpp"
 #include "scenario_file_fixture.hpp"
-#include "scenarios/csv_log.hpp"
-#include "scenarios/episode.hpp"
-#include "scenarios/scenario_loader.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/scenarios/csv_log.hpp"
+#include "lookout/scenarios/episode.hpp"
+#include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
 namespace {

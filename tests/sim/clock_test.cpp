@@ -1,6 +1,6 @@
 // The fixed-step clock: control ticks on exact physics steps.
 
-#include "sim/clock.hpp"
+#include "lookout/sim/clock.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // acceleration ramp, with the PR2 limits (0.7 / 0.4 m/s, 1.2 rad/s,
 // 0.3 m/s^2, 0.4 rad/s^2).
 
-#include "sim/diff_drive.hpp"
+#include "lookout/sim/diff_drive.hpp"
 
 #include <gtest/gtest.h>
 

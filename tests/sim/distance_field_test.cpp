@@ -1,14 +1,14 @@
 // The distance field against brute force on random grids, and on hand-drawn
 // grids whose distances can be counted on paper.
 
-#include "sim/distance_field.hpp"
+#include "lookout/sim/distance_field.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "sim/rng.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::sim {
 namespace {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/field_checks.hpp"
-#include "sim/field_list.hpp"
-#include "sim/field_text.hpp"
+#include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/field_text.hpp"
 
 namespace lookout::sim {
 namespace {

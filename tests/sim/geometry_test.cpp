@@ -1,6 +1,6 @@
 // Geometry predicates on shapes whose answers are known on paper.
 
-#include "sim/geometry.hpp"
+#include "lookout/sim/geometry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "fixtures/temp_dir.hpp"
-#include "sim/gray_image.hpp"
-#include "sim/input_error.hpp"
-#include "sim/ros_map.hpp"
+#include "lookout/sim/gray_image.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 namespace lookout::sim {
 namespace {

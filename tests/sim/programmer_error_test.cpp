@@ -1,6 +1,6 @@
 // Programmer errors (LOOKOUT_CHECK) and the robot description's check.
 
-#include "sim/programmer_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <limits>
 #include <string>
 
-#include "sim/config_error.hpp"
-#include "sim/input_error.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/sim/config_error.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::sim {
 namespace {

@@ -1,7 +1,7 @@
 // The episode generator: reproducible, matches the reference algorithm, and
 // its draws have the right moments.
 
-#include "sim/rng.hpp"
+#include "lookout/sim/rng.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // and the repository's floor plans (tests/fixtures/maps, drawn by its
 // draw_maps.py) cell for cell where their drawing says.
 
-#include "sim/ros_map.hpp"
+#include "lookout/sim/ros_map.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "sim/gray_image.hpp"
-#include "sim/input_error.hpp"
+#include "lookout/sim/gray_image.hpp"
+#include "lookout/sim/input_error.hpp"
 
 namespace lookout::sim {
 namespace {

@@ -1,6 +1,6 @@
 // Scenario walls: their polygons, and which cells they mark on the grid.
 
-#include "sim/walls.hpp"
+#include "lookout/sim/walls.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <utility>
 
-#include "sim/rng.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::sim {
 namespace {

@@ -1,18 +1,18 @@
 // The Box2D world: merged static geometry, bodies driven by velocity that stop
 // at walls, contact events by pair kind, static ray casts, determinism.
 
-#include "sim/world.hpp"
+#include "lookout/sim/world.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "sim/input_error.hpp"
-#include "sim/merge_cells.hpp"
-#include "sim/programmer_error.hpp"
-#include "sim/rng.hpp"
-#include "sim/walls.hpp"
+#include "lookout/sim/input_error.hpp"
+#include "lookout/sim/merge_cells.hpp"
+#include "lookout/sim/programmer_error.hpp"
+#include "lookout/sim/rng.hpp"
+#include "lookout/sim/walls.hpp"
 
 namespace lookout::sim {
 namespace {

@@ -1,13 +1,13 @@
 // Acceleration limits between intervals, from the measured twist, and to rest
 // at the goal.
 
-#include "planner/band/terms/acceleration_term.hpp"
+#include "lookout/planner/band/terms/acceleration_term.hpp"
 
 #include <cmath>
 #include <vector>
 
-#include "planner/band/segment_velocity.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/segment_velocity.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

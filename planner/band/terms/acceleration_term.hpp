@@ -6,8 +6,8 @@
 // v_start + a dt_0 / 2), and, when the band ends at the goal, into rest,
 // -2 v_last / dt_last. weight * (|a| - (limit - margin))^2 above.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

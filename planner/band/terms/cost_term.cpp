@@ -1,6 +1,6 @@
 // The gradient buffer.
 
-#include "planner/band/terms/cost_term.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
 
 namespace lookout::planner {
 

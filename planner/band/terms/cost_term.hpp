@@ -14,10 +14,10 @@
 #include <memory>
 #include <vector>
 
-#include "planner/band/band.hpp"
-#include "planner/band/human_motion.hpp"
-#include "sim/distance_field.hpp"
-#include "sim/robot_description.hpp"
+#include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/human_motion.hpp"
+#include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
 

@@ -1,14 +1,14 @@
 // CoHAN's directional cost, by AutoDiff (only where it is active).
 
-#include "planner/band/terms/directional_term.hpp"
+#include "lookout/planner/band/terms/directional_term.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "planner/band/robot_motion_ad.hpp"
-#include "planner/band/terms/human_reach.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/robot_motion_ad.hpp"
+#include "lookout/planner/band/terms/human_reach.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -5,8 +5,8 @@
 // v_r the robot's velocity on the pose's interval; weight * (c - threshold)^2
 // above the threshold. Gradient by Eigen AutoDiff.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

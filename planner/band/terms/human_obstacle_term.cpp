@@ -1,8 +1,8 @@
 // Visible humans as static obstacles at their current position.
 
-#include "planner/band/terms/human_obstacle_term.hpp"
+#include "lookout/planner/band/terms/human_obstacle_term.hpp"
 
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -4,8 +4,8 @@
 // same two-level penalty as ObstacleTerm on the robot surface to human disc
 // distance.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/band/band.hpp"
-#include "planner/band/human_motion.hpp"
+#include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/human_motion.hpp"
 
 namespace lookout::planner {
 

@@ -1,9 +1,9 @@
 // Safety distance to the visible humans' predicted positions.
 
-#include "planner/band/terms/human_safety_term.hpp"
+#include "lookout/planner/band/terms/human_safety_term.hpp"
 
-#include "planner/band/term_fields.hpp"
-#include "planner/band/terms/human_reach.hpp"
+#include "lookout/planner/band/term_fields.hpp"
+#include "lookout/planner/band/terms/human_reach.hpp"
 
 namespace lookout::planner {
 

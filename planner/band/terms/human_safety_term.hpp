@@ -4,8 +4,8 @@
 // weight * (min_distance - d)^2 below min_distance. Depends on t_k through the
 // human's motion.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

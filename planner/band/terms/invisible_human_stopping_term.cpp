@@ -1,8 +1,8 @@
 // The invisible-human cost on the robot's stopping way (see the header).
 
-#include "planner/band/terms/invisible_human_stopping_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_stopping_term.hpp"
 
-#include "planner/band/terms/footprint_gap.hpp"
+#include "lookout/planner/band/terms/footprint_gap.hpp"
 
 namespace lookout::planner {
 

@@ -17,8 +17,8 @@
 // robot stops short of the corner. Here slower and farther lower the cost,
 // waiting does not: standing still costs V reaction_time / d, whenever.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "planner/band/terms/invisible_human_term.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_term.hpp"
 
 namespace lookout::planner {
 

@@ -1,12 +1,12 @@
 // The paper's equation (6).
 
-#include "planner/band/terms/invisible_human_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_term.hpp"
 
 #include <algorithm>
 
-#include "planner/band/terms/footprint_gap.hpp"
-#include "planner/band/terms/invisible_human_stopping_term.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/terms/footprint_gap.hpp"
+#include "lookout/planner/band/terms/invisible_human_stopping_term.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -9,9 +9,9 @@
 
 #include <memory>
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
-#include "sim/name_table.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
+#include "lookout/sim/name_table.hpp"
 
 namespace lookout::planner {
 

@@ -1,10 +1,10 @@
 // Non-holonomic arc condition and forward driving.
 
-#include "planner/band/terms/kinematics_term.hpp"
+#include "lookout/planner/band/terms/kinematics_term.hpp"
 
 #include <cmath>
 
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -4,8 +4,8 @@
 // (dx, dy) the step); the squared residual is penalised, and so is driving
 // backwards, max(-(dx cos a + dy sin a), 0)^2, more lightly.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

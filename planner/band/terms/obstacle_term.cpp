@@ -1,10 +1,10 @@
 // Static clearance from the distance field.
 
-#include "planner/band/terms/obstacle_term.hpp"
+#include "lookout/planner/band/terms/obstacle_term.hpp"
 
 #include <cmath>
 
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -5,8 +5,8 @@
 // gradient of the clearance is the unit vector from the nearest obstacle point
 // (DistanceField::nearestSquare) to the pose; zero inside an obstacle cell.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

@@ -1,9 +1,9 @@
 // Pull towards the global path.
 
-#include "planner/band/terms/path_term.hpp"
+#include "lookout/planner/band/terms/path_term.hpp"
 
-#include "planner/polyline.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/polyline.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -3,8 +3,8 @@
 // path)^2, pulling each free pose back to the route the global planner chose.
 // The gradient is 2 weight (p - q), q the pose's projection on the path.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

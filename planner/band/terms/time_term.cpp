@@ -1,8 +1,8 @@
 // Time: the band's duration.
 
-#include "planner/band/terms/time_term.hpp"
+#include "lookout/planner/band/terms/time_term.hpp"
 
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

@@ -2,8 +2,8 @@
 // The time term: weight * (sum of the intervals), the band's duration. The
 // pull towards the goal that every other term trades against.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

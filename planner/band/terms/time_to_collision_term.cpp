@@ -1,12 +1,12 @@
 // Time to collision with the visible humans, by AutoDiff.
 
-#include "planner/band/terms/time_to_collision_term.hpp"
+#include "lookout/planner/band/terms/time_to_collision_term.hpp"
 
 #include <cmath>
 
-#include "planner/band/robot_motion_ad.hpp"
-#include "planner/band/terms/human_reach.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/robot_motion_ad.hpp"
+#include "lookout/planner/band/terms/human_reach.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

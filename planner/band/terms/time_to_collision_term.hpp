@@ -7,8 +7,8 @@
 // takes the cost to zero as the course becomes a graze, so the cost is
 // continuous where a collision course appears. Gradient by Eigen AutoDiff.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

@@ -1,11 +1,11 @@
 // Velocity limits on each interval.
 
-#include "planner/band/terms/velocity_term.hpp"
+#include "lookout/planner/band/terms/velocity_term.hpp"
 
 #include <cmath>
 
-#include "planner/band/segment_velocity.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/segment_velocity.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

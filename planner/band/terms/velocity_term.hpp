@@ -3,8 +3,8 @@
 // interval: weight * (excess over limit - margin)^2 for each. The limits are the
 // scene's, so Pass Through's lower speed applies here.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 

@@ -1,12 +1,12 @@
 // CoHAN's visibility cost, by AutoDiff (only where it is active).
 
-#include "planner/band/terms/visibility_term.hpp"
+#include "lookout/planner/band/terms/visibility_term.hpp"
 
 #include <cmath>
 
-#include "planner/band/robot_motion_ad.hpp"
-#include "planner/band/terms/human_reach.hpp"
-#include "planner/band/term_fields.hpp"
+#include "lookout/planner/band/robot_motion_ad.hpp"
+#include "lookout/planner/band/terms/human_reach.hpp"
+#include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
 

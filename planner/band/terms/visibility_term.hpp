@@ -6,8 +6,8 @@
 // weight * c^2. Standing humans (facing unknown) cost nothing. Gradient by
 // Eigen AutoDiff.
 
-#include "planner/band/terms/cost_term.hpp"
-#include "sim/field_list.hpp"
+#include "lookout/planner/band/terms/cost_term.hpp"
+#include "lookout/sim/field_list.hpp"
 
 namespace lookout::planner {
 
