@@ -135,6 +135,7 @@ install(FILES ${PROJECT_BINARY_DIR}/lookoutConfig.cmake ${PROJECT_BINARY_DIR}/lo
 if(LOOKOUT_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(tests/layers)
+  add_subdirectory(tests/package)
 endif()
 if(LOOKOUT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,20 @@
+# See CMakeLists.txt.
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR} -DLOOKOUT_BUILD_TESTS=OFF
+                        -DLOOKOUT_BUILD_BENCHMARKS=OFF
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "configuring for use failed:\n${out}${err}")
+endif()
+file(READ ${WORK_DIR}/CMakeCache.txt cache)
+foreach(unwanted GTest_DIR GTEST_INCLUDE_DIR benchmark_DIR)
+  string(REGEX MATCH "\n${unwanted}:" found "${cache}")
+  if(found)
+    message(FATAL_ERROR "a build for use looked for ${unwanted}")
+  endif()
+endforeach()
+if(NOT EXISTS ${WORK_DIR}/lookoutConfig.cmake)
+  message(FATAL_ERROR "a build for use writes no lookoutConfig.cmake")
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
+message(STATUS "configured for use without GoogleTest or Google Benchmark")
