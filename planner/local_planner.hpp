@@ -50,6 +50,10 @@ struct LocalPlannerInput {
   Pose2 goal;
   const std::vector<Vec2>* global_path = nullptr;  // from the robot towards the goal
   const sim::DistanceField* field = nullptr;       // static map clearance (and its grid)
+  // The lidar's scan this step (walls and people). Its hit_human is the
+  // simulator's labelling of the rays, which Lookout's own planners never
+  // read: they know people only through `humans`.
+  const perception::Scan* scan = nullptr;
   std::vector<PlannedHuman> humans;                // visible humans
   std::vector<InvisibleHuman> invisible_humans;
   perception::Passage passage;  // the passage detected this step (kind None when none)

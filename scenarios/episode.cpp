@@ -191,6 +191,7 @@ struct Episode::State {
     const std::vector<sim::Vec2> ahead = pathAhead(global_path, record.robot.position());
     input.global_path = &ahead;
     input.field = &field;
+    input.scan = &record.perception.full_scan;
     // Every track, seen now or within the tracker's forget time: a person
     // who left the field of view is planned around where the prediction
     // puts it now, its disc grown by the track's uncertainty.

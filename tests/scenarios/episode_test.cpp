@@ -164,6 +164,44 @@ TEST(Episode, ARegisteredPlannerProfileRunsAnEpisode) {
   EXPECT_NEAR(s.path_length_m, 0.0, 1e-9);
 }
 
+// What a registered planner is given is what the built-ins are given. At the
+// door's first step (t = 0): the lidar's scan, whole (the default 721 rays;
+// the door scenario does not change them), the global path ahead ending at
+// the goal, the distance field, the goal itself.
+class RecordFirstInput : public planner::LocalPlanner {
+ public:
+  explicit RecordFirstInput(std::vector<std::string>* seen) : seen_(seen) {}
+  planner::LocalPlannerOutput plan(const planner::LocalPlannerInput& input) override {
+    if (seen_->empty()) {
+      seen_->push_back("scan " + std::to_string(input.scan != nullptr ? input.scan->ranges.size() : 0));
+      seen_->push_back("field " + std::string(input.field != nullptr ? "yes" : "no"));
+      const bool ends_at_goal = input.global_path != nullptr && !input.global_path->empty() &&
+                                (input.global_path->back() - input.goal.position()).norm() < 0.1;
+      seen_->push_back("path to goal " + std::string(ends_at_goal ? "yes" : "no"));
+    }
+    return {};
+  }
+  std::string name() const override { return "record-first-input"; }
+
+ private:
+  std::vector<std::string>* seen_;
+};
+
+TEST(Episode, ARegisteredPlannerIsGivenTheScanThePathAndTheField) {
+  static std::vector<std::string> seen;
+  planner::registerPlannerProfile(
+      "record-first-input", "records what it is given",
+      [](const planner::PlannerParams&, const sim::RobotDescription&) -> std::unique_ptr<planner::LocalPlanner> {
+        return std::make_unique<RecordFirstInput>(&seen);
+      });
+  EpisodeOptions options;
+  options.planner = "record-first-input";
+  Scenario scenario = loadScenario(library("door"));
+  scenario.simulation.time_limit = 0.2;
+  runScenario(scenario, "", options);
+  EXPECT_EQ(seen, (std::vector<std::string>{"scan 721", "field yes", "path to goal yes"}));
+}
+
 TEST(Episode, UnknownPlannerOverrideIsBadInput) {
   EpisodeOptions options;
   options.planner = "teleport";
