@@ -120,7 +120,7 @@ add_library(lookout::lookout ALIAS lookout_all)
 # find_package(lookout), which sets LOOKOUT_SCENARIO_DIR to them.
 install(TARGETS lookout_all EXPORT lookoutTargets)
 install(TARGETS lookout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY scenarios/library scenarios/maps DESTINATION ${CMAKE_INSTALL_DATADIR}/lookout/scenarios)
+install(DIRECTORY scenarios/library scenarios/maps scenarios/tracks DESTINATION ${CMAKE_INSTALL_DATADIR}/lookout/scenarios)
 install(EXPORT lookoutTargets NAMESPACE lookout:: DESTINATION ${LOOKOUT_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
 set(LOOKOUT_SCENARIO_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/lookout/scenarios)

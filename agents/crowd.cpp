@@ -23,6 +23,7 @@
 #include "lookout/agents/human_checks.hpp"
 #include "lookout/agents/line_of_sight.hpp"
 #include "lookout/agents/route_follower.hpp"
+#include "lookout/agents/track_player.hpp"
 
 namespace lookout::agents {
 
@@ -40,6 +41,14 @@ bool seesRobot(const HumanConfig& human, const HumanState& state, const sim::Occ
          lineOfSight(grid, state.position, robot);
 }
 
+// Where the human will go first: its first waypoint, or its track's points.
+std::vector<Vec2> firstMoves(const HumanConfig& human) {
+  std::vector<Vec2> out;
+  if (!human.route.empty()) out.push_back(human.route.front().position);
+  for (const TrackPoint& p : human.track.points) out.push_back(p.position);
+  return out;
+}
+
 Vec2 capSpeed(const Vec2& velocity, double max_speed) {
   const double speed = velocity.norm();
   if (speed <= max_speed) return velocity;
@@ -50,6 +59,10 @@ Vec2 capSpeed(const Vec2& velocity, double max_speed) {
 
 Crowd::Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::DistanceField& field)
     : configs_(std::move(configs)), world_(world), field_(field) {
+  // A recorded person starts where its track does.
+  for (HumanConfig& human : configs_) {
+    if (!human.track.empty()) human.start = human.track.points.front().position;
+  }
   for (int i = 0; i < size(); ++i) checkHuman(configs_[i], i, field_);
   states_.resize(configs_.size());
   forces_.resize(configs_.size());
@@ -58,10 +71,12 @@ Crowd::Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::Dis
     HumanState& state = states_[i];
     state.position = human.start;
     state.leg_start = human.start;
-    // Facing the first waypoint until it moves.
-    if (!human.route.empty() && human.route.front().position != human.start) {
-      const Vec2 d = human.route.front().position - human.start;
+    // Facing the first waypoint (or the track's first move) until it moves.
+    for (const Vec2& next : firstMoves(human)) {
+      if (next == human.start) continue;
+      const Vec2 d = next - human.start;
       state.yaw = std::atan2(d.y(), d.x());
+      break;
     }
     bodies_.push_back(world_.addHuman(human.start, human.radius));
   }
@@ -72,15 +87,24 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
   const std::optional<Vec2> robot_before =
       has_last_robot_ ? std::optional<Vec2>(last_robot_position_) : std::nullopt;
 
-  // Triggers, sight and route progress, each human on its own.
+  // Triggers, sight and route or track progress, each human on its own.
   for (int i = 0; i < size(); ++i) {
-    const HumanConfig& human = configs_[i];
+    HumanConfig& human = configs_[i];
     HumanState& state = states_[i];
     if (!state.started && human.trigger.fires({time, state.position, robot_position, robot_before})) {
-      startRoute(human, time, state);
+      if (human.track.empty()) {
+        startRoute(human, time, state);
+      } else {
+        startTrack(time, state);
+      }
     }
+    if (switchesToSocialForce(human, state, robot_position)) switchToSocialForce(human, time, state);
     state.sees_robot = seesRobot(human, state, field_.grid(), robot_position);
-    advanceRoute(human, dt, state);
+    if (state.replaying) {
+      advanceTrack(human, time, state);
+    } else {
+      advanceRoute(human, dt, state);
+    }
   }
 
   // The neighbour grid, when someone has a cut-off (cells of the largest).
@@ -102,6 +126,11 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     f = ForceTerms{};
     if (!state.started) {
       world_.setVelocity(bodies_[i], Vec2::Zero(), 0.0);
+      continue;
+    }
+    // A recorded person replays its track, pushed by nothing.
+    if (state.replaying) {
+      world_.setVelocity(bodies_[i], playbackVelocity(human, state, time, dt), 0.0);
       continue;
     }
     const Disc self{state.position, human.radius, state.velocity};

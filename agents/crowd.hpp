@@ -1,6 +1,7 @@
 #pragma once
 // All humans of an episode: their bodies in the world, their triggers, route
-// following and social-force avoidance. Stepped once per physics step.
+// following or track replay, and social-force avoidance. Stepped once per
+// physics step.
 
 #include <vector>
 
@@ -27,13 +28,17 @@ class Crowd {
   // model cannot use or a start or waypoint overlapping a wall (checkHuman).
   Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::DistanceField& field);
 
-  // Before world.step(): fires triggers, advances routes, computes the social
-  // force and sets each body's velocity for this step.
+  // Before world.step(): fires triggers, advances routes and tracks (and
+  // switches a recorded person to the social force when the robot is close),
+  // computes the social force and sets each body's velocity for this step.
   void beforePhysics(double time, double dt, const RobotView& robot);
   // After world.step(): reads the bodies' new positions and velocities.
   void afterPhysics();
 
   const std::vector<HumanState>& states() const { return states_; }
+  // The configs as walked: a recorded person's start is its track's first
+  // point, and once switched to the social force its route is the rest of
+  // its track.
   const std::vector<HumanConfig>& configs() const { return configs_; }
   sim::BodyId body(int human) const { return bodies_[human]; }
   int size() const { return static_cast<int>(configs_.size()); }

@@ -1,10 +1,12 @@
 #pragma once
 // A scripted human: a route of waypoints walked at a preferred speed, waits at
-// waypoints, a route that ends or loops, and a start trigger.
+// waypoints, a route that ends or loops, and a start trigger; or a recorded
+// person replaying a track (track.hpp) until the robot comes close.
 
 #include <string>
 #include <vector>
 
+#include "lookout/agents/track.hpp"
 #include "lookout/agents/triggers/start_trigger.hpp"
 #include "lookout/sim/field_list.hpp"
 #include "lookout/sim/geometry.hpp"
@@ -50,10 +52,10 @@ struct RouteParams {
 
 // The scalar fields and the reaction are in humanFields() with their rules,
 // units and meanings, the trigger's in its kind's list (agents/triggers/);
-// the route is read by hand.
+// the route is read by hand, the track by trackFields().
 struct HumanConfig {
   std::string name;
-  Vec2 start = Vec2::Zero();
+  Vec2 start = Vec2::Zero();     // for a track, its first point
   double radius = 0.3;           // m
   double preferred_speed = 1.3;  // m/s
   std::vector<Waypoint> route;   // walked in order after the start
@@ -63,6 +65,7 @@ struct HumanConfig {
   double sight_range = 20.0;        // m
   SocialForceParams social;
   RouteParams route_params;
+  TrackConfig track;             // empty: the route; else replayed from the trigger on
 };
 
 // The keys of `reaction:`: field_of_view_deg, sight_range and the social
@@ -77,7 +80,9 @@ struct HumanState {
   Vec2 velocity = Vec2::Zero();
   double yaw = 0.0;          // heading, along the last non-zero velocity
   bool started = false;      // the trigger has fired
-  bool active = false;       // started, and walking or waiting on its route (not finished)
+  bool active = false;       // started, and walking or waiting on its route (not finished),
+                             // or replaying a track between its first and last rows
+  bool replaying = false;    // started on a track and not yet switched to the social force
   bool finished = false;     // reached the end of a non-looping route
   bool sees_robot = false;   // line of sight and field of view, this step
   double start_time = -1.0;  // s, when the trigger fired

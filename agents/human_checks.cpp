@@ -8,6 +8,7 @@
 #include <string>
 
 #include "lookout/sim/field_checks.hpp"
+#include "lookout/sim/field_list.hpp"
 #include "lookout/sim/input_error.hpp"
 
 namespace lookout::agents {
@@ -45,6 +46,28 @@ class Checker {
   std::string prefix_;
 };
 
+// A recorded person: the track's own keys, its rows (which the CSV reader
+// has checked for a file; a config built in code is checked here), and no
+// route beside it.
+void checkTrack(const HumanConfig& human, const Checker& c) {
+  const TrackConfig& track = human.track;
+  sim::checkFields(trackFields(), track, c.prefix() + "track.");
+  c.require(human.route.empty(), "route", "a recorded person follows its track: give a route or a track, not both");
+  c.require(!human.loop, "loop", "a recorded person loops with track.loop");
+  c.require(track.points.size() >= 2, "track", "a track needs at least 2 rows");
+  for (std::size_t k = 0; k < track.points.size(); ++k) {
+    const TrackPoint& p = track.points[k];
+    const std::string key = "track.points[" + std::to_string(k) + "]";
+    c.require(std::isfinite(p.time), key, "the time must be finite");
+    c.finite(p.position, key);
+    c.require(k == 0 || p.time > track.points[k - 1].time, key, "times must increase strictly");
+  }
+  const double gap = (track.points.back().position - track.points.front().position).norm();
+  c.require(!track.loop || gap <= kTrackLoopGap, "track.loop",
+            "a looping track must end within " + sim::numberText(kTrackLoopGap) + " m of its first point (it ends " +
+                sim::numberText(gap) + " m from it)");
+}
+
 }  // namespace
 
 void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& field) {
@@ -70,6 +93,7 @@ void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& f
     c.nonNegative(human.route[k].wait_s, key + ".wait");
     c.clear(field, human.route[k].position, human.radius, key);
   }
+  if (!human.track.empty()) checkTrack(human, c);
 }
 
 }  // namespace lookout::agents

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
 #include "lookout/agents/crowd.hpp"
@@ -84,8 +85,18 @@ std::string resolvedScenarioHash(const Scenario& resolved, const sim::OccupancyG
   };
   Scenario portable = resolved;
   portable.map.file.clear();
+  // A track by its file's name and its rows, not by its path.
+  for (auto& human : portable.humans) {
+    human.track.file = std::filesystem::path(human.track.file).filename().string();
+  }
   const std::string text = writeScenarioYaml(portable);
   add(text.data(), text.size());
+  for (const auto& human : portable.humans) {
+    for (const agents::TrackPoint& p : human.track.points) {
+      const double row[3] = {p.time, p.position.x(), p.position.y()};
+      add(row, sizeof(row));
+    }
+  }
   const double geometry[3] = {grid.resolution(), grid.origin().x(), grid.origin().y()};
   add(geometry, sizeof(geometry));
   const int size[2] = {grid.width(), grid.height()};

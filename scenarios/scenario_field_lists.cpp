@@ -86,11 +86,13 @@ const FieldListOf<HumanVariation>& humanVariationFields() {
   static const FieldListOf<V> list = [] {
     FieldListOf<V> l("How each human varies with the seed (half-widths of uniform draws).");
     l.number("start_radius", &V::start_radius, between(0.0, 5.0)).unitIs("m")
-        .means("a disc around each human's start, redrawn until clear of walls");
+        .means("a disc around each human's start, redrawn until clear of walls (a recorded person's track is "
+               "not moved)");
     l.number("speed", &V::speed, between(0.0, 2.0)).unitIs("m/s").means("around each human's speed");
     l.number("trigger_distance", &V::trigger_distance, between(0.0, 10.0)).unitIs("m")
         .means("robot_within's distance, and robot_crosses's line moved along its normal");
-    l.number("trigger_time", &V::trigger_time, between(0.0, 600.0)).unitIs("s").means("at_time's time");
+    l.number("trigger_time", &V::trigger_time, between(0.0, 600.0)).unitIs("s")
+        .means("at_time's time; a recorded person's track is also played that much later");
     l.number("relaxation_time", &V::relaxation_time, between(0.0, 5.0)).unitIs("s").means("the social force's tau");
     l.number("robot_strength", &V::robot_strength, between(0.0, 50.0)).unitIs("m/s^2")
         .means("the robot's repulsion A");

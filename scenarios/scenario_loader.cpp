@@ -159,7 +159,7 @@ void checkStartsApart(const Scenario& scenario) {
   const RobotSpec& robot = scenario.robot;
   for (size_t i = 0; i < scenario.humans.size(); ++i) {
     const agents::HumanConfig& human = scenario.humans[i];
-    const std::string key = "humans[" + std::to_string(i) + "].start";
+    const std::string key = "humans[" + std::to_string(i) + "]." + (human.track.empty() ? "start" : "track");
     const int line = scenario.lines.human_start[i];
     checkApart(scenario, human.start, human.radius, robot.start.position(), robot.radius, line, key,
                "human '" + human.name + "' starts overlapping the robot");
@@ -183,8 +183,15 @@ void validatePlacement(const Scenario& scenario, const sim::DistanceField& field
     const agents::HumanConfig& human = scenario.humans[i];
     const std::string key = "humans[" + std::to_string(i) + "]";
     const std::string who = "human '" + human.name + "'";
-    checkDisc(scenario, field, human.start, human.radius, scenario.lines.human_start[i], key + ".start",
-              who + "'s start");
+    if (human.track.empty()) {
+      checkDisc(scenario, field, human.start, human.radius, scenario.lines.human_start[i], key + ".start",
+                who + "'s start");
+    } else {
+      // The body is made there; later rows near a wall are warnings (scenario_warnings.cpp).
+      const agents::TrackPoint& first = human.track.points.front();
+      checkDisc(scenario, field, first.position, human.radius, scenario.lines.human_start[i], key + ".track",
+                who + "'s first track point (" + human.track.file + ":" + std::to_string(first.line) + ")");
+    }
     for (size_t k = 0; k < human.route.size(); ++k) {
       checkDisc(scenario, field, human.route[k].position, human.radius, scenario.lines.human_route[i][k],
                 key + ".route[" + std::to_string(k) + "]", who + "'s waypoint " + std::to_string(k));

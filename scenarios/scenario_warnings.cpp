@@ -41,6 +41,39 @@ void routeWarnings(const Scenario& s, const sim::OccupancyGrid& grid, std::vecto
   }
 }
 
+// A recorded person walks where the recording says, walls or not: a row
+// whose disc overlaps a wall (or lies off the map) holds the body against
+// the wall while the track moves on, usually a track not yet moved into the
+// scene's frame. And a speed no one walks, usually frames taken for seconds.
+constexpr double kTrackSpeedWarning = 3.0;  // m/s, a run is about 3-5 m/s
+
+void trackWarnings(const Scenario& s, const sim::DistanceField& field, std::vector<ScenarioWarning>& out) {
+  for (size_t i = 0; i < s.humans.size(); ++i) {
+    const agents::HumanConfig& h = s.humans[i];
+    const std::vector<agents::TrackPoint>& points = h.track.points;
+    const std::string key = "humans[" + std::to_string(i) + "].track";
+    int blocked = 0;
+    const agents::TrackPoint* first_blocked = nullptr;
+    for (const agents::TrackPoint& p : points) {
+      if (field.grid().contains(p.position) && field.clearance(p.position) >= h.radius) continue;
+      if (blocked++ == 0) first_blocked = &p;
+    }
+    if (first_blocked != nullptr) {
+      out.push_back({h.track.file, first_blocked->line, key,
+                     h.name + "'s track at " + point(first_blocked->position) + " (and " + std::to_string(blocked - 1) +
+                         " rows more) is off the map or closer to a wall than the radius: the body is held there"});
+    }
+    for (size_t k = 1; k < points.size(); ++k) {
+      const double speed = (points[k].position - points[k - 1].position).norm() / (points[k].time - points[k - 1].time);
+      if (speed <= kTrackSpeedWarning) continue;
+      out.push_back({h.track.file, points[k].line, key,
+                     h.name + "'s track moves at " + std::to_string(speed) +
+                         " m/s here: are the times in seconds and the positions in metres?"});
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<ScenarioWarning> scenarioWarnings(const Scenario& s, const sim::DistanceField& field) {
@@ -56,6 +89,7 @@ std::vector<ScenarioWarning> scenarioWarnings(const Scenario& s, const sim::Dist
                    "(the run would end at once with no_path)"});
   }
   routeWarnings(s, field.grid(), out);
+  trackWarnings(s, field, out);
   return out;
 }
 

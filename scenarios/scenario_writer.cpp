@@ -48,10 +48,11 @@ std::string trigger(const agents::StartTrigger& t) {
 }
 
 // One `humans:` item: the listed keys (name, start, radius, speed, loop,
-// reaction), then the route and the trigger.
+// reaction), then the route or the track, and the trigger.
 std::string human(const agents::HumanConfig& h) {
   std::string out = fields(agents::humanFields(), h, 4);
   out.replace(0, 4, "  - ");
+  if (!h.track.empty()) out += "    track:\n" + fields(agents::trackFields(), h.track, 6);
   if (!h.route.empty()) {
     out += "    route:\n";
     for (const auto& w : h.route) out += "      - {at: " + point(w.position) + ", wait: " + sim::yamlNumber(w.wait_s) + "}\n";
@@ -143,7 +144,7 @@ std::string handReadSection() {
          row("humans[].route", "list", "empty",
              "items `[x, y]` or `{at: [x, y], wait: s}` with wait >= 0; a looping route needs 2 or more; no waypoint "
              "overlapping a wall",
-             "m, s", "the waypoints walked in order after the start") +
+             "m, s", "the waypoints walked in order after the start (not with `track`)") +
          row("planner.profile", "choice", planner_defaults.params.profile, "one of: " + profiles, "",
              "the local planner and its cost terms (`--planner` overrides it)") +
          row("planner.replan_period", "number", sim::yamlNumber(planner_defaults.replan_period), "> 0", "s",
@@ -174,6 +175,7 @@ std::string writeScenarioReference() {
   out += section("robot.sensors", "robot.sensors.", perception::sensorFields());
   out += section("perception", "perception.", perception::perceptionFields());
   out += section("humans[]", "humans[].", agents::humanFields());
+  out += section("humans[].track", "humans[].track.", agents::trackFields());
   out += triggerSection("humans[].trigger.");
   out += section("planner.global", "planner.global.", planner::globalPlannerFields());
   out += section("planner.simple", "planner.simple.", planner::simpleFollowerFields());

@@ -45,8 +45,13 @@ void varyRobot(Scenario& scenario, const sim::DistanceField& field, sim::Rng& rn
 
 void varyHuman(Scenario& scenario, agents::HumanConfig& human, const sim::DistanceField& field, sim::Rng& rng) {
   const HumanVariation& v = scenario.variation.humans;
-  human.start = clearPointInDisc(rng, human.start, v.start_radius, human.radius, field, scenario,
-                                 "human '" + human.name + "'");
+  // A recorded person's path is the record: it is not moved (its start is
+  // its track's first point), only shifted in time below.
+  const bool tracked = !human.track.empty();
+  if (!tracked) {
+    human.start = clearPointInDisc(rng, human.start, v.start_radius, human.radius, field, scenario,
+                                   "human '" + human.name + "'");
+  }
   // A person who stands still in the file stays still; the others stay
   // within the speed rule of the human's field list (at most 5 m/s).
   if (human.preferred_speed > 0.0) {
@@ -58,6 +63,9 @@ void varyHuman(Scenario& scenario, agents::HumanConfig& human, const sim::Distan
   const double distance = around(rng, v.trigger_distance);
   const double time = around(rng, v.trigger_time);
   human.trigger.vary(distance, time);
+  // Played `time` later, as an at_time trigger is: the file's time at the
+  // trigger moves back by it.
+  if (tracked) human.track.time_offset -= time;
   agents::SocialForceParams& social = human.social;
   social.relaxation_time = std::max(0.05, social.relaxation_time + around(rng, v.relaxation_time));
   social.robot_strength = std::max(0.0, social.robot_strength + around(rng, v.robot_strength));

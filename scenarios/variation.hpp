@@ -11,6 +11,11 @@
 // human written at 1.3 m/s draws uniformly from [1.1, 1.5] m/s. Positions are
 // drawn uniformly over a disc around the written one, again until the disc
 // of the body is clear of walls (at most kPlacementTries draws).
+//
+// A recorded person (a human with a `track:`) is not moved: its track is the
+// record. Its speed (walked after a switch to the social force), trigger,
+// reaction and social force vary as any human's, and the trigger_time shift
+// also plays its track that much later (track.time_offset minus the shift).
 
 #include <optional>
 

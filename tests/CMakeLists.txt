@@ -84,6 +84,9 @@ if(Python3_Interpreter_FOUND)
   # The soak's own NaN check (scripts/soak), on hand-made logs.
   add_test(NAME soak.nan_check
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/soak --self-test)
+  # The ETH/UCY converter (docs/recorded-tracks.md) on its built-in sample.
+  add_test(NAME scripts.convert_eth_ucy
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/convert_eth_ucy.py --self-test)
 else()
   add_test(NAME corpus.bad_input COMMAND sh -c "echo 'no python3: cannot run tests/corpus'; exit 77")
   set_tests_properties(corpus.bad_input PROPERTIES SKIP_RETURN_CODE 77)

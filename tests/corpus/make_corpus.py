@@ -484,6 +484,58 @@ def sweep_files(c):
     c.case("w_missing", 2, "no such sweep file", f"sweep --spec {CASES}/absent.yaml --out {{out}}")
 
 
+# A recorded person's track file (docs/recorded-tracks.md) behind the valid
+# room: person a's start and route become `track: {file: NAME.csv}` (line 14).
+# A row's error names the CSV file, its line and the column.
+def track_files(c):
+    def room(name, track="", rest=""):
+        return edited("    start: [2.0, 0.6]\n    route: [[2.0, 2.4]]\n",
+                      "    track: {file: " + name + ".csv" + track + "}\n" + rest)
+
+    def csv_case(name, text, line, key, rule, track=""):
+        csv = c.file(name + ".csv", text)
+        path = c.file(name + ".yaml", room(name, track))
+        c.case(name, 2, "error: " + where(csv, line, key) + rule, f"validate {path}")
+
+    ok = "0,2.0,0.6\n2,2.0,2.4\n"
+    csv_case("tr_bad_header", "t,x,y\n" + ok, 1, "header", "the columns time, x and y")
+    csv_case("tr_header_twice", "time,x,y,x\n0,2,0.6,0\n2,2,2.4,0\n", 1, "header", "'x' is named twice")
+    csv_case("tr_empty", "", 0, "header", "holds no header line")
+    csv_case("tr_binary", "\x00\x01\x02\n\xff\xfe\n", 1, "header", "the columns time, x and y")
+    csv_case("tr_header_only", "time,x,y\n", 0, "", "a track needs at least 2 rows, has 0")
+    csv_case("tr_one_row", "# one person\ntime,x,y\n0,2.0,0.6\n", 0, "", "a track needs at least 2 rows, has 1")
+    csv_case("tr_text_cell", "time,x,y\n0,2.0,0.6\n1,two,2.4\n", 3, "x", "expects a finite number, got 'two'")
+    csv_case("tr_nan", "time,x,y\n0,2.0,0.6\n1,2.0,nan\n", 3, "y", "expects a finite number")
+    csv_case("tr_inf_time", "time,x,y\n0,2.0,0.6\ninf,2.0,2.4\n", 3, "time", "expects a finite number")
+    csv_case("tr_huge", "time,x,y\n0,2.0,0.6\n1,1e400,2.4\n", 3, "x", "expects a finite number")
+    csv_case("tr_far", "time,x,y\n0,2.0,0.6\n1,2e6,2.4\n", 3, "x", "must be between")
+    csv_case("tr_empty_cell", "time,x,y\n0,2.0,0.6\n1,,2.4\n", 3, "x", "expects a finite number, got ''")
+    csv_case("tr_short_row", "time,x,y\n0,2.0,0.6\n1,2.0\n", 3, "row", "expects 3 cells like the header, got 2")
+    csv_case("tr_same_time", "time,x,y\n0,2.0,0.6\n\n0,2.0,2.4\n", 4, "time", re.escape("times must increase strictly: 0 after 0 (line 2)"))
+    csv_case("tr_backwards", "time,x,y\n1,2.0,0.6\n0.5,2.0,2.4\n", 3, "time", "times must increase strictly")
+    two = "time,id,x,y\n0,1,2.0,0.6\n0,2,3.0,0.6\n2,1,2.0,2.4\n2,2,3.0,2.4\n"
+    csv_case("tr_id_needed", two, 1, "id", "give track.id, one of: 1, 2")
+    csv_case("tr_id_absent", two, 0, "id", "no row has the id '9'", track=", id: \"9\"")
+    csv_case("tr_id_no_column", "time,x,y\n" + ok, 1, "id", "the file has no id column", track=", id: a")
+    csv_case("tr_id_empty", "time,id,x,y\n0,,2.0,0.6\n", 2, "id", "expects an id")
+
+    s = c.scenario
+    s("tr_missing", room("tr_missing"), 14, "humans[0].track.file", "no such track file")
+    c.file("tr_in_wall.csv", "time,x,y\n0,2.0,0.1\n2,2.0,2.4\n")
+    s("tr_in_wall", room("tr_in_wall"), 14, "humans[0].track", "first track point .* is inside a wall")
+    c.file("tr_loop_open.csv", "time,x,y\n" + ok)
+    s("tr_loop_open", room("tr_loop_open", ", loop: true"), 14, "humans[0].track.loop", "a looping track must end within 0.1 m")
+    c.file("tr_with_route.csv", "time,x,y\n" + ok)
+    s("tr_with_route", room("tr_with_route", rest="    route: [[2.0, 2.4]]\n"), 15, "humans[0].route", "a route or a track, not both")
+    c.file("tr_other_start.csv", "time,x,y\n" + ok)
+    s("tr_other_start", room("tr_other_start", rest="    start: [2.0, 1.0]\n"), 15, "humans[0].start", "starts at its track's first point")
+    c.file("tr_bad_key.csv", "time,x,y\n" + ok)
+    s("tr_bad_key", room("tr_bad_key", ", speed: 2"), 14, "humans[0].track.speed", "unknown key")
+    c.file("tr_negative_within.csv", "time,x,y\n" + ok)
+    s("tr_negative_within", room("tr_negative_within", ", switch_to_social_force: {within: -1}"), 14,
+      "humans[0].track.switch_to_social_force.within", "must be between 0 and 100")
+
+
 def build():
     c = Corpus()
     scenario_structure(c)
@@ -493,6 +545,7 @@ def build():
     map_yaml(c)
     images(c)
     pose_files(c)
+    track_files(c)
     command_lines(c)
     sweep_files(c)
     return c

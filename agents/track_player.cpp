@@ -1,0 +1,65 @@
+// Replaying a recorded track (track_player.hpp).
+
+#include "lookout/agents/track_player.hpp"
+
+#include <cmath>
+
+namespace lookout::agents {
+
+namespace {
+
+Vec2 capNorm(const Vec2& v, double max) {
+  const double norm = v.norm();
+  return norm > max ? Vec2(v * (max / norm)) : v;
+}
+
+}  // namespace
+
+void startTrack(double time, HumanState& state) {
+  state.started = true;
+  state.start_time = time;
+  state.replaying = true;
+}
+
+void advanceTrack(const HumanConfig& human, double time, HumanState& state) {
+  if (!state.replaying) return;
+  const TrackPhase phase = sampleTrack(human.track, trackTime(human.track, time, state.start_time)).phase;
+  state.active = phase == TrackPhase::Playing;
+  state.finished = phase == TrackPhase::After;
+}
+
+Vec2 playbackVelocity(const HumanConfig& human, const HumanState& state, double time, double dt) {
+  const double t = trackTime(human.track, time, state.start_time);
+  const TrackSample now = sampleTrack(human.track, t);
+  const TrackSample next = sampleTrack(human.track, t + dt);
+  const Vec2 along = (next.position - now.position) / dt;
+  const Vec2 back = capNorm((now.position - state.position) / dt, kTrackCatchUpSpeed);
+  const Vec2 velocity = along + back;
+  return velocity.allFinite() ? velocity : Vec2::Zero();
+}
+
+bool switchesToSocialForce(const HumanConfig& human, const HumanState& state, const Vec2& robot) {
+  const double within = human.track.switch_to_social_force.within;
+  return state.replaying && within > 0.0 && (robot - state.position).norm() <= within;
+}
+
+void switchToSocialForce(HumanConfig& human, double time, HumanState& state) {
+  const TrackConfig& track = human.track;
+  double t = trackTime(track, time, state.start_time);
+  const double first = track.points.front().time;
+  const double span = track.points.back().time - first;
+  if (track.loop && t >= track.points.back().time && span > 0.0) t = first + std::fmod(t - first, span);
+  human.route.clear();
+  human.loop = false;
+  for (const TrackPoint& p : track.points) {
+    if (p.time > t) human.route.push_back({p.position, 0.0});
+  }
+  state.replaying = false;
+  state.leg_start = state.position;
+  state.next_waypoint = 0;
+  state.wait_left = 0.0;
+  state.finished = human.route.empty();
+  state.active = !state.finished;
+}
+
+}  // namespace lookout::agents
