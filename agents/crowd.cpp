@@ -59,9 +59,9 @@ Vec2 capSpeed(const Vec2& velocity, double max_speed) {
 
 Crowd::Crowd(std::vector<HumanConfig> configs, sim::World& world, const sim::DistanceField& field)
     : configs_(std::move(configs)), world_(world), field_(field) {
-  // A recorded person starts where its track does.
+  // A recorded person starts where its track starts playing.
   for (HumanConfig& human : configs_) {
-    if (!human.track.empty()) human.start = human.track.points.front().position;
+    if (!human.track.empty()) human.start = trackStart(human.track);
   }
   for (int i = 0; i < size(); ++i) checkHuman(configs_[i], i, field_);
   states_.resize(configs_.size());

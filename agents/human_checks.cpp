@@ -86,7 +86,9 @@ void checkHuman(const HumanConfig& human, int index, const sim::DistanceField& f
   c.nonNegative(r.pass_radius, "route_params.pass_radius");
   c.positive(r.stop_deceleration, "route_params.stop_deceleration");
 
-  c.clear(field, human.start, human.radius, "start");
+  // A recorded person's start is on its record, checked by the loader where
+  // the file puts it; a varied time_offset may move it near a wall.
+  if (human.track.empty()) c.clear(field, human.start, human.radius, "start");
   for (std::size_t k = 0; k < human.route.size(); ++k) {
     const std::string key = "route[" + std::to_string(k) + "]";
     c.finite(human.route[k].position, key);

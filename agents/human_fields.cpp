@@ -93,7 +93,7 @@ const sim::FieldListOf<HumanConfig>& humanFields() {
                           "on a trigger and reacts to the robot once it sees it.");
     l.text("name", &H::name).means("unique among the humans; default h<index>");
     l.point("start", &H::start).unitIs("m")
-        .means("where the disc's centre starts (required, unless the human has a track: its first point)");
+        .means("where the disc's centre starts (required, unless the human has a track: where it starts playing)");
     l.number("radius", &H::radius, sim::between(0.05, 2.0)).unitIs("m")
         .means("the disc, in the physics and for every sensor (at least ten times Box2D's 0.5 cm linear slop)")
         .from(FieldSource::Paper, "0.3 m");

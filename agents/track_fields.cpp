@@ -22,15 +22,15 @@ const sim::FieldListOf<TrackConfig>& trackFields() {
   static const sim::FieldListOf<T> list = [] {
     sim::FieldListOf<T> l("A recorded person: positions over time read from a CSV file (`time,x,y`, optionally "
                           "`id`; docs/recorded-tracks.md), played back by linear interpolation instead of a "
-                          "route. The person stands at the first point before the first row's time and at the "
-                          "last point after the last row's.");
+                          "route. The person starts where the track is at time_offset, stands at the first point "
+                          "before the first row's time and at the last point after the last row's.");
     l.text("file", &T::file)
         .means("the CSV file, relative to the scenario file (required)");
     l.text("id", &T::id)
         .means("the rows whose id column holds this value; needed when the file has an id column");
     l.number("time_offset", &T::time_offset, sim::between(-1e6, 1e6)).unitIs("s")
-        .means("the file's time played when the trigger fires (then one second per second); shifted by "
-               "variation.humans.trigger_time");
+        .means("the file's time played when the trigger fires (then one second per second); the person "
+               "stands where the track is then until the trigger fires; shifted by variation.humans.trigger_time");
     l.boolean("loop", &T::loop)
         .means("after the last row, from the first again (the last point must lie within 0.1 m of the first)");
     l.block("switch_to_social_force", &T::switch_to_social_force, switchToSocialForceFields());

@@ -15,6 +15,8 @@ Vec2 capNorm(const Vec2& v, double max) {
 
 }  // namespace
 
+Vec2 trackStart(const TrackConfig& track) { return sampleTrack(track, track.time_offset).position; }
+
 void startTrack(double time, HumanState& state) {
   state.started = true;
   state.start_time = time;

@@ -13,6 +13,11 @@ namespace lookout::agents {
 // few tenths of a second, without a jump Box2D would turn into a blow.
 constexpr double kTrackCatchUpSpeed = 1.0;
 
+// Where the person stands until its trigger fires and starts playing from:
+// the track at the file's time time_offset (its first point when the offset
+// is at or before the first row).
+Vec2 trackStart(const TrackConfig& track);
+
 // Begins the replay once the trigger has fired at `time`.
 void startTrack(double time, HumanState& state);
 

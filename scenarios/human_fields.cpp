@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "lookout/agents/track_file.hpp"
+#include "lookout/agents/track_player.hpp"
 #include "lookout/scenarios/field_yaml.hpp"
 #include "lookout/scenarios/scenario_fields.hpp"
 
@@ -61,12 +62,13 @@ void readTrack(const YAML::Node& node, const std::string& file, const std::strin
   }
 }
 
-// A recorded person starts at its track's first point; a `start` written
-// beside the track (`lookout config --print` writes one) must be that point.
+// A recorded person starts on its track, where it starts playing (its first
+// point unless time_offset is later); a `start` written beside the track
+// (`lookout config --print` writes one) must be that point.
 void placeTracked(FieldReader& f, agents::HumanConfig& human) {
-  const sim::Vec2 first = human.track.points.front().position;
+  const sim::Vec2 first = agents::trackStart(human.track);
   if (f.has("start") && (human.start - first).norm() > 1e-9) {
-    f.fail("start", "a recorded person starts at its track's first point (" + sim::numberText(first.x()) + ", " +
+    f.fail("start", "a recorded person starts on its track, at (" + sim::numberText(first.x()) + ", " +
                         sim::numberText(first.y()) + "): leave start out");
   }
   if (f.has("route")) f.fail("route", "a recorded person follows its track: give a route or a track, not both");

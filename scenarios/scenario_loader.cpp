@@ -187,10 +187,10 @@ void validatePlacement(const Scenario& scenario, const sim::DistanceField& field
       checkDisc(scenario, field, human.start, human.radius, scenario.lines.human_start[i], key + ".start",
                 who + "'s start");
     } else {
-      // The body is made there; later rows near a wall are warnings (scenario_warnings.cpp).
-      const agents::TrackPoint& first = human.track.points.front();
-      checkDisc(scenario, field, first.position, human.radius, scenario.lines.human_start[i], key + ".track",
-                who + "'s first track point (" + human.track.file + ":" + std::to_string(first.line) + ")");
+      // The body is made there; rows near a wall are warnings (scenario_warnings.cpp).
+      checkDisc(scenario, field, human.start, human.radius, scenario.lines.human_start[i], key + ".track",
+                who + "'s start on its track (" + human.track.file + " at time_offset " +
+                    sim::numberText(human.track.time_offset) + " s)");
     }
     for (size_t k = 0; k < human.route.size(); ++k) {
       checkDisc(scenario, field, human.route[k].position, human.radius, scenario.lines.human_route[i][k],

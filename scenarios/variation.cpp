@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "lookout/agents/track_player.hpp"
 #include "lookout/scenarios/scenario.hpp"
 #include "lookout/sim/input_error.hpp"
 
@@ -46,7 +47,7 @@ void varyRobot(Scenario& scenario, const sim::DistanceField& field, sim::Rng& rn
 void varyHuman(Scenario& scenario, agents::HumanConfig& human, const sim::DistanceField& field, sim::Rng& rng) {
   const HumanVariation& v = scenario.variation.humans;
   // A recorded person's path is the record: it is not moved (its start is
-  // its track's first point), only shifted in time below.
+  // on its track), only shifted in time below.
   const bool tracked = !human.track.empty();
   if (!tracked) {
     human.start = clearPointInDisc(rng, human.start, v.start_radius, human.radius, field, scenario,
@@ -65,7 +66,10 @@ void varyHuman(Scenario& scenario, agents::HumanConfig& human, const sim::Distan
   human.trigger.vary(distance, time);
   // Played `time` later, as an at_time trigger is: the file's time at the
   // trigger moves back by it.
-  if (tracked) human.track.time_offset -= time;
+  if (tracked) {
+    human.track.time_offset -= time;
+    human.start = agents::trackStart(human.track);
+  }
   agents::SocialForceParams& social = human.social;
   social.relaxation_time = std::max(0.05, social.relaxation_time + around(rng, v.relaxation_time));
   social.robot_strength = std::max(0.0, social.robot_strength + around(rng, v.robot_strength));

@@ -104,11 +104,13 @@ TEST(TrackPlayback, TheBodyIsWhereTheTrackSaysAtItsSpeed) {
 }
 
 TEST(TrackPlayback, TheOffsetShiftsTheFilesClock) {
-  // time_offset 1: at t = 0.5 s the file's 1.5 s is played, x = 1.5.
+  // time_offset 1: the person starts where the track is at 1 s, (1, 0), and
+  // at t = 0.5 s the file's 1.5 s is played, x = 1.5.
   TrackConfig t = track({{0.0, {0.0, 0.0}}, {2.0, {2.0, 0.0}}});
   t.time_offset = 1.0;
   SmallWorld w = openWorld();
   Crowd crowd({recorded(t)}, w.world, w.field);
+  EXPECT_EQ(crowd.configs()[0].start, Vec2(1.0, 0.0));
   run(w, crowd, 50);
   EXPECT_NEAR(crowd.states()[0].position.x(), 1.5, kFloat);
 }

@@ -56,7 +56,9 @@ TEST(TrackScenario, TheFileIsFoundNextToTheScenario) {
   ASSERT_EQ(t.points.size(), 2u);
   EXPECT_EQ(t.points[1].line, 3);
   EXPECT_EQ(t.time_offset, 0.5);
-  EXPECT_EQ(s.humans[0].start, sim::Vec2(2.0, 0.6));  // the track's first point
+  // It starts where the track is at 0.5 s: a quarter of the way, y = 0.6 + 1.8 / 4.
+  EXPECT_DOUBLE_EQ(s.humans[0].start.x(), 2.0);
+  EXPECT_NEAR(s.humans[0].start.y(), 1.05, 1e-12);
 }
 
 TEST(TrackScenario, AMissingFileIsNamedAtTheScenariosLine) {
@@ -92,21 +94,23 @@ TEST(TrackScenario, ATrackExcludesARouteAnotherStartAndTheHumansLoop) {
     EXPECT_EQ(e.key(), c.key) << c.extra;
     EXPECT_EQ(e.line(), 15) << c.extra;
   }
-  // The first point itself is a start the file may repeat (config --print does).
-  EXPECT_NO_THROW(loadScenario(dir.write("ok.yaml", roomWith("  - name: a\n    start: [2.0, 0.6]\n    track: {file: a.csv}\n"))));
+  // The start on the track itself the file may repeat (config --print does).
+  const std::string repeated = roomWith("  - name: a\n    start: [2.0, 0.6]\n    track: {file: a.csv}\n");
+  EXPECT_NO_THROW(loadScenario(dir.write("ok.yaml", repeated)));
 }
 
-TEST(TrackScenario, ALoopMustCloseAndTheFirstPointBeClearOfWalls) {
+TEST(TrackScenario, ALoopMustCloseAndTheStartBeClearOfWalls) {
   TempDir dir;
   dir.write("a.csv", kTrack);
-  const sim::InputError open = errorOf(dir.write("loop.yaml", roomWith("  - name: a\n    track: {file: a.csv, loop: true}\n")));
+  const sim::InputError open =
+      errorOf(dir.write("loop.yaml", roomWith("  - name: a\n    track: {file: a.csv, loop: true}\n")));
   EXPECT_EQ(open.key(), "humans[0].track.loop");
   EXPECT_NE(open.rule().find("within 0.1 m"), std::string::npos) << open.rule();
   dir.write("wall.csv", "time,x,y\n0,2.0,0.1\n2,2.0,2.4\n");
   const sim::InputError wall = errorOf(dir.write("wall.yaml", roomWith("  - name: a\n    track: {file: wall.csv}\n")));
   EXPECT_EQ(wall.key(), "humans[0].track");
   EXPECT_EQ(wall.line(), 14);
-  EXPECT_NE(wall.rule().find("first track point"), std::string::npos) << wall.rule();
+  EXPECT_NE(wall.rule().find("start on its track"), std::string::npos) << wall.rule();
 }
 
 TEST(TrackScenario, ALaterRowInAWallOrTooFastIsAWarning) {
