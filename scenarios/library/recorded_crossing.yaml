@@ -7,7 +7,9 @@
 #     must keep out of its way.
 #   - crosser waits by the lower wall, then crosses the hall at t = 6-11 s,
 #     in front of the robot; once the robot is within 2 m it stops replaying
-#     and walks the rest of its track by the social force, giving way.
+#     and walks the rest of its track by the social force, avoiding the
+#     robot (a robot that drives on into its way is still touched: simple
+#     and smb are, canonically, at 9.1 s).
 # It tests the replay (interpolation of 0.4 s rows, playback in time, the
 # bodies' contacts) and the switch to the social force on the robot's
 # approach; the robot must reach the goal without touching anyone.

@@ -6,15 +6,19 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "scenario_file_fixture.hpp"
+#include "lookout/agents/track_player.hpp"
 #include "lookout/scenarios/csv_log.hpp"
 #include "lookout/scenarios/episode.hpp"
 #include "lookout/scenarios/scenario_loader.hpp"
 #include "lookout/scenarios/scenario_warnings.hpp"
+#include "lookout/scenarios/variation.hpp"
 #include "lookout/sim/input_error.hpp"
 
 namespace lookout::scenarios {
@@ -140,6 +144,27 @@ TEST(TrackScenario, TheRecordedCrossingReachesTheGoalWithoutContact) {
     EXPECT_EQ(summary.contacts.robot_human, 0);
     EXPECT_EQ(summary.contacts.robot_wall, 0);
   }
+}
+
+TEST(TrackScenario, VariationShiftsARecordedPersonInTimeNotInSpace) {
+  // recorded_crossing's trigger_time 0.5: each person's time_offset moves by
+  // at most 0.5 s, and its start is where the track then is.
+  const Scenario written = loadScenario(kCrossing);
+  const sim::DistanceField field(buildStaticMap(written).grid);
+  bool shifted = false;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Scenario varied = written;
+    sim::Rng rng(seed);
+    applyVariation(varied, field, rng);
+    for (size_t i = 0; i < varied.humans.size(); ++i) {
+      const agents::HumanConfig& h = varied.humans[i];
+      EXPECT_LE(std::abs(h.track.time_offset), 0.5);
+      shifted = shifted || h.track.time_offset != 0.0;
+      EXPECT_EQ(h.start, agents::trackStart(h.track));
+      EXPECT_EQ(h.track.points.size(), written.humans[i].track.points.size());
+    }
+  }
+  EXPECT_TRUE(shifted);
 }
 
 std::string logOf(const Scenario& scenario, const EpisodeOptions& options) {
