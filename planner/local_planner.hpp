@@ -53,6 +53,9 @@ struct LocalPlannerInput {
   std::vector<PlannedHuman> humans;                // visible humans
   std::vector<InvisibleHuman> invisible_humans;
   perception::Passage passage;  // the passage detected this step (kind None when none)
+  // Everything sensed this step (the scans among it), for a planner that
+  // reads more than the above (a Python planner's observation); may be null.
+  const perception::PerceptionResult* perception = nullptr;
 };
 
 // How much one cost term of an optimizing planner contributed to its plan.

@@ -15,6 +15,7 @@
 #include "lookout/sim/clock.hpp"
 #include "lookout/sim/diff_drive.hpp"
 #include "lookout/sim/input_error.hpp"
+#include "lookout/sim/programmer_error.hpp"
 #include "lookout/sim/distance_field.hpp"
 #include "lookout/sim/rng.hpp"
 #include "lookout/scenarios/variation.hpp"
@@ -124,6 +125,16 @@ struct Episode::State {
   double last_replan = -1e9;  // the last time a replan was due
   double last_plan = -1e9;    // the last time the global planner ran
   int record_index = 0;
+  double last_progress = -1e9;  // the last time progress was reported
+
+  // The control step sensed and not yet acted on.
+  StepRecord record;
+  planner::LocalPlannerInput input;
+  std::vector<sim::Vec2> ahead;      // the global path ahead, input.global_path's
+  std::optional<EpisodeEnd> ending;  // set when the sensed step ends the episode
+  bool started = false;
+  bool ended = false;                // the ending step was acted on
+  std::chrono::steady_clock::time_point wall_start;
 
   State(const Scenario& s, const EpisodeOptions& o, StaticMap static_map, sim::DistanceField static_field,
         const sim::Rng& seeded)
@@ -173,9 +184,12 @@ struct Episode::State {
     if (path.found) global_path = path.points;
   }
 
-  // Senses, plans and records one control step; returns the record.
-  StepRecord controlStep(double time) {
-    StepRecord record;
+  // Senses the control step at `time`: the record's sensed half (robot,
+  // perception, humans, contacts), the local planner's input and whether
+  // this step ends the episode. The command half is act()'s.
+  void sense(double time) {
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+    record = StepRecord();
     record.index = record_index++;
     record.time = time;
     record.robot = robotPose();
@@ -184,11 +198,11 @@ struct Episode::State {
     record.perception = perception.update(time, record.robot, humanCircles(), rng);
 
     replanIfDue(time, record.robot);
-    planner::LocalPlannerInput input;
+    input = planner::LocalPlannerInput();
     input.time = time;
     input.robot = {record.robot, record.twist};
     input.goal = scenario.robot.goal;
-    const std::vector<sim::Vec2> ahead = pathAhead(global_path, record.robot.position());
+    ahead = pathAhead(global_path, record.robot.position());
     input.global_path = &ahead;
     input.field = &field;
     // Every track, seen now or within the tracker's forget time: a person
@@ -209,16 +223,8 @@ struct Episode::State {
     }
     input.invisible_humans = record.perception.invisible_humans;
     input.passage = record.perception.passage;
+    input.perception = &record.perception;
 
-    const auto start = std::chrono::steady_clock::now();
-    planner::LocalPlannerOutput output = local_planner->plan(input);
-    record.planner_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-    drive.command(output.command);
-    record.command = drive.target();
-    record.plan = std::move(output.trajectory);
-    record.mode = output.mode;
-    record.planner_ok = output.ok;
     record.global_path = ahead;
     record.contacts = world.contacts();
     for (int i = 0; i < crowd.size(); ++i) {
@@ -235,7 +241,55 @@ struct Episode::State {
       }
       record.humans.push_back(human);
     }
-    return record;
+    ending = endOf(record);
+  }
+
+  // Whether the sensed step ends the episode: at the goal, by the collision
+  // rule, with no global path, or at the time limit, in that order.
+  std::optional<EpisodeEnd> endOf(const StepRecord& sensed) const {
+    EpisodeEnd end;
+    end.time = sensed.time;
+    const double to_goal = (sensed.robot.position() - scenario.robot.goal.position()).norm();
+    if (to_goal <= scenario.robot.goal_tolerance) {
+      end.reason = EndReason::Goal;
+    } else if (collided()) {
+      end.reason = EndReason::Collision;
+    } else if (global_path.empty()) {
+      end.reason = EndReason::NoPath;
+    } else if (sensed.time >= scenario.simulation.time_limit - 1e-9) {
+      end.reason = EndReason::TimeLimit;
+    } else {
+      return std::nullopt;
+    }
+    return end;
+  }
+
+  // Completes the sensed step with the planner's output and reports it;
+  // unless it ended the episode, runs the physics to the next control step
+  // and senses that.
+  void act(planner::LocalPlannerOutput output, double planner_ms) {
+    record.planner_ms = planner_ms;
+    drive.command(output.command);
+    record.command = drive.target();
+    record.plan = std::move(output.trajectory);
+    record.mode = output.mode;
+    record.planner_ok = output.ok;
+    metrics.controlStep(record);
+    // The first global plan, from the start: the shortest collision-free path.
+    if (record.index == 0) metrics.setShortestPath(pathLength(global_path));
+    for (auto* o : observers) o->step(record);
+    if (ending) {
+      ended = true;
+      return;
+    }
+    if (options.progress && record.time - last_progress >= 1.0) {
+      options.progress(record.time, scenario.simulation.time_limit);
+      last_progress = record.time;
+    }
+    do {
+      physicsStep();
+    } while (!clock.isControlStep());
+    sense(clock.time());
   }
 
   void physicsStep() {
@@ -326,60 +380,65 @@ void Episode::addObserver(EpisodeObserver* observer) { state_->observers.push_ba
 const EpisodeInfo& Episode::info() const { return state_->info; }
 
 Summary Episode::run() {
+  start();
+  while (!ended()) step();
+  return finish();
+}
+
+void Episode::start() {
   State& s = *state_;
-  const auto wall_start = std::chrono::steady_clock::now();
-  const Scenario& scenario = s.scenario;
+  LOOKOUT_CHECK(!s.started, "Episode::start: the episode was started already");
+  s.started = true;
+  s.wall_start = std::chrono::steady_clock::now();
   for (auto* o : s.observers) o->begin(s.info);
-
-  EpisodeEnd end;
-  bool reached = false;
-  double last_progress = -1e9;
   s.metrics.physicsStep(s.physicsSample(0.0));  // the start, before any step
-  while (true) {
-    if (s.clock.isControlStep()) {
-      if (s.options.cancel != nullptr && s.options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
-      const double time = s.clock.time();
-      const StepRecord record = s.controlStep(time);
-      s.metrics.controlStep(record);
-      // The first global plan, from the start: the shortest collision-free path.
-      if (record.index == 0) s.metrics.setShortestPath(pathLength(s.global_path));
-      for (auto* o : s.observers) o->step(record);
+  s.sense(s.clock.time());  // the clock starts on a control step
+}
 
-      const double to_goal = (record.robot.position() - scenario.robot.goal.position()).norm();
-      end.time = time;
-      if (to_goal <= scenario.robot.goal_tolerance) {
-        reached = true;
-        end.reason = EndReason::Goal;
-        break;
-      }
-      if (s.collided()) {
-        end.reason = EndReason::Collision;
-        break;
-      }
-      if (s.global_path.empty()) {
-        end.reason = EndReason::NoPath;
-        break;
-      }
-      if (time >= scenario.simulation.time_limit - 1e-9) {
-        end.reason = EndReason::TimeLimit;
-        break;
-      }
-      if (s.options.progress && time - last_progress >= 1.0) {
-        s.options.progress(time, scenario.simulation.time_limit);
-        last_progress = time;
-      }
-    }
-    s.physicsStep();
-  }
+bool Episode::ended() const { return state_->ended; }
 
+const std::optional<EpisodeEnd>& Episode::ending() const { return state_->ending; }
+
+const StepRecord& Episode::sensedStep() const { return state_->record; }
+
+const planner::LocalPlannerInput& Episode::plannerInput() const { return state_->input; }
+
+const Scenario& Episode::scenario() const { return state_->scenario; }
+
+void Episode::step() {
+  State& s = *requireSensed("Episode::step");
+  const auto start = std::chrono::steady_clock::now();
+  planner::LocalPlannerOutput output = s.local_planner->plan(s.input);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.act(std::move(output), ms);
+}
+
+void Episode::step(const sim::Twist& command) {
+  State& s = *requireSensed("Episode::step");
+  planner::LocalPlannerOutput output;
+  output.command = command;
+  s.act(std::move(output), 0.0);
+}
+
+Episode::State* Episode::requireSensed(const char* what) {
+  LOOKOUT_CHECK(state_->started && !state_->ended,
+                std::string(what) + ": no control step is sensed (call start() first, and nothing after the end)");
+  return state_.get();
+}
+
+Summary Episode::finish() {
+  State& s = *state_;
+  LOOKOUT_CHECK(s.ended, "Episode::finish: the episode has not ended");
+  const Scenario& scenario = s.scenario;
+  const EpisodeEnd end = *s.ending;
   for (auto* o : s.observers) o->end(end);
-  Summary summary = s.metrics.finish(end, s.world.contacts(), reached);
+  Summary summary = s.metrics.finish(end, s.world.contacts(), end.reason == EndReason::Goal);
   summary.scenario = scenario.name;
   summary.planner = s.info.planner;
   summary.seed = s.options.seed.value_or(scenario.simulation.seed);
   summary.canonical = s.options.canonical || !scenario.variation.enabled;
   summary.scenario_hash = s.scenario_hash;
-  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.wall_start).count();
   return summary;
 }
 

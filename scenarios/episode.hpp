@@ -61,12 +61,38 @@ class Episode {
   // Observers are not owned and must outlive run().
   void addObserver(EpisodeObserver* observer);
 
+  // The whole episode: start(), then step() until ended(), then finish().
   Summary run();
 
+  // Stepping from outside, for a caller that plans itself (the Python
+  // environment) or looks at each step. start() senses the first control
+  // step; each step() acts on the sensed step with a command, the profile's
+  // planner's or the caller's, reports it to the observers and, unless that
+  // step ended the episode, runs the physics to the next control step and
+  // senses it. ending() is set once the sensed step ends the episode (it is
+  // still acted on and recorded, as run() does); after that step, ended()
+  // is true and finish() gives the summary. Throws Cancelled as run() does.
+  void start();
+  void step();                           // the profile's local planner's command
+  void step(const sim::Twist& command);  // the caller's, limited by the base as any command
+  bool ended() const;
+  const std::optional<EpisodeEnd>& ending() const;
+  Summary finish();
+
+  // The sensed step (robot, perception, humans; its command once acted on)
+  // and what the profile's planner is given for it (the input's global path
+  // lives as long as the step).
+  const StepRecord& sensedStep() const;
+  const planner::LocalPlannerInput& plannerInput() const;
+
   const EpisodeInfo& info() const;
+  // The scenario as this episode runs it: the run's variation and the
+  // options applied.
+  const Scenario& scenario() const;
 
  private:
   struct State;
+  State* requireSensed(const char* what);
   std::unique_ptr<State> state_;
 };
 
