@@ -62,6 +62,26 @@ if(LOOKOUT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+# The Python module (python/): on when pybind11 (Debian's pybind11-dev) and
+# Python's headers are found, and never a reason for the configure to fail.
+# Debian's /usr/bin/python3 is the one its pybind11 and python3-numpy serve,
+# so it is preferred to whatever python3 comes first on PATH (a pyenv shim).
+if(NOT DEFINED LOOKOUT_BUILD_PYTHON OR LOOKOUT_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 of the module and the tests")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_Development.Module_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+option(LOOKOUT_BUILD_PYTHON "Build the Python module lookout (needs pybind11-dev, python3-dev)" ${pybind11_FOUND})
+if(LOOKOUT_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(WARNING "LOOKOUT_BUILD_PYTHON is on but pybind11 or Python's headers were not found: "
+                  "the Python module is not built (scripts/setup installs pybind11-dev and python3-dev)")
+  set(LOOKOUT_BUILD_PYTHON OFF)
+endif()
+
 # One library per layer, lowest first (see ../shared/DESIGN.md, "Layers").
 # lookout_layer(NAME PUBLIC deps... PRIVATE deps...) builds lookout_NAME
 # (lookout::NAME, installed and exported as such) from NAME/*.cpp (main.cpp
@@ -132,9 +152,16 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/lookoutConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/lookoutConfig.cmake ${PROJECT_BINARY_DIR}/lookoutConfigVersion.cmake
         DESTINATION ${LOOKOUT_CMAKE_DIR})
 
+if(LOOKOUT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(LOOKOUT_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(tests/layers)
+  if(LOOKOUT_BUILD_PYTHON)
+    add_subdirectory(tests/python)
+  endif()
 endif()
 if(LOOKOUT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
