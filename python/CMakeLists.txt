@@ -1,10 +1,11 @@
-# The Python module `lookout` (python/README in the top README's "Python"):
-# the compiled part _lookout (pybind11) and the pure-Python package around
-# it, both laid out in build/python/lookout/ so that
-# PYTHONPATH=build/python finds them, and installed into
-# LOOKOUT_PYTHON_INSTALL_DIR (lib/python3/dist-packages under the prefix,
-# Debian's place for modules of any Python 3).
-set(LOOKOUT_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages
+# The Python module `lookout` (README, "Python"): the compiled part _lookout
+# (pybind11) and the pure-Python package around it, both laid out in
+# build/python/lookout/ so that PYTHONPATH=build/python finds them, and
+# installed into LOOKOUT_PYTHON_INSTALL_DIR under the prefix:
+# lib/python3.X/dist-packages, X the minor version the module is built for
+# (its file name says so too), which Debian's python3 reads under /usr/local
+# (the default prefix) and /usr alike.
+set(LOOKOUT_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
     CACHE PATH "Where cmake --install puts the Python package lookout (relative to the prefix)")
 set(package_dir ${PROJECT_BINARY_DIR}/python/lookout)
 
