@@ -63,10 +63,13 @@ if(LOOKOUT_BUILD_BENCHMARKS)
 endif()
 
 # The Python module (python/): on when pybind11 (Debian's pybind11-dev) and
-# Python's headers are found, and never a reason for the configure to fail.
-# Debian's /usr/bin/python3 is the one its pybind11 and python3-numpy serve,
-# so it is preferred to whatever python3 comes first on PATH (a pyenv shim).
-if(NOT DEFINED LOOKOUT_BUILD_PYTHON OR LOOKOUT_BUILD_PYTHON)
+# Python's headers are found, and never a reason for the configure to fail;
+# off by default in a sanitized build, whose module no unsanitized python3
+# could load. Debian's /usr/bin/python3 is the one its pybind11 and
+# python3-numpy serve, so it is preferred to whatever python3 comes first on
+# PATH (a pyenv shim).
+set(lookout_python_default OFF)
+if(NOT LOOKOUT_SANITIZE AND (NOT DEFINED LOOKOUT_BUILD_PYTHON OR LOOKOUT_BUILD_PYTHON))
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 of the module and the tests")
   endif()
@@ -74,8 +77,11 @@ if(NOT DEFINED LOOKOUT_BUILD_PYTHON OR LOOKOUT_BUILD_PYTHON)
   if(Python3_Development.Module_FOUND)
     find_package(pybind11 CONFIG QUIET)
   endif()
+  if(pybind11_FOUND)
+    set(lookout_python_default ON)
+  endif()
 endif()
-option(LOOKOUT_BUILD_PYTHON "Build the Python module lookout (needs pybind11-dev, python3-dev)" ${pybind11_FOUND})
+option(LOOKOUT_BUILD_PYTHON "Build the Python module lookout (needs pybind11-dev, python3-dev)" ${lookout_python_default})
 if(LOOKOUT_BUILD_PYTHON AND NOT pybind11_FOUND)
   message(WARNING "LOOKOUT_BUILD_PYTHON is on but pybind11 or Python's headers were not found: "
                   "the Python module is not built (scripts/setup installs pybind11-dev and python3-dev)")
