@@ -62,6 +62,9 @@ class Env:
         self._distance = _to_goal(obs)
         return obs, info
 
+    def close(self):
+        """Gymnasium's; an episode holds nothing to release."""
+
     def step(self, action):
         v, w = (float(x) for x in action)
         obs, info = self._core.step(v, w)

@@ -81,10 +81,11 @@ def test_registering_a_name_again_replaces_the_planner_and_builtins_are_refused(
         lookout.register_planner("test-not-callable", 42)
 
 
-def test_an_exception_in_the_planner_reaches_the_caller():
-    def broken(obs):
-        raise ZeroDivisionError("the planner's own bug")
+def broken(obs):
+    raise ZeroDivisionError("the planner's own bug")
 
+
+def test_an_exception_in_the_planner_reaches_the_caller():
     lookout.register_planner("test-broken", broken)
     with pytest.raises(ZeroDivisionError, match="the planner's own bug"):
         lookout.run(DOOR, planner="test-broken")
@@ -95,6 +96,7 @@ def test_an_exception_in_the_planner_reaches_the_caller():
 
 def test_a_sweep_runs_a_python_profile_on_two_threads_and_reports_its_failures(tmp_path):
     lookout.register_planner("test-sweep-pure-pursuit", PurePursuit)
+    lookout.register_planner("test-broken", broken)
     rows = lookout.sweep(DOOR, planners="test-sweep-pure-pursuit,test-broken", seeds=[1, 2], jobs=2)
     by_profile = {(r["profile"], r["seed"]): r for r in rows}
     assert all(by_profile[("test-sweep-pure-pursuit", s)]["end_reason"] == "goal" for s in (1, 2))

@@ -2,7 +2,10 @@
 it, and bad input as lookout.InputError."""
 
 import json
+import os
+import signal
 import subprocess
+import threading
 
 import pytest
 
@@ -66,3 +69,18 @@ def test_sweep_without_out_leaves_nothing_behind():
     rows = lookout.sweep([DOOR], planners=["simple"], seeds="1", grid={"simulation.time_limit": [1, 2]})
     assert [r["point"] for r in rows] == [{"simulation.time_limit": "1"}, {"simulation.time_limit": "2"}]
     assert [r["sim_time_s"] for r in rows] == [1.0, 2.0]
+
+
+def test_ctrl_c_stops_a_run_from_the_main_thread():
+    # A standing robot never reaches the goal: only the interrupt ends the
+    # run before its 3000 s, at the next simulated second.
+    lookout.register_planner("test-standing", lambda obs: (0.0, 0.0))
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    try:
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            lookout.run(DOOR, planner="test-standing", set={"simulation.time_limit": 3000})
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
