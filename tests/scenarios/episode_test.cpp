@@ -173,7 +173,7 @@ class RecordFirstInput : public planner::LocalPlanner {
   explicit RecordFirstInput(std::vector<std::string>* seen) : seen_(seen) {}
   planner::LocalPlannerOutput plan(const planner::LocalPlannerInput& input) override {
     if (seen_->empty()) {
-      seen_->push_back("scan " + std::to_string(input.scan != nullptr ? input.scan->ranges.size() : 0));
+      seen_->push_back("scan " + std::to_string(input.perception != nullptr ? input.perception->full_scan.ranges.size() : 0));
       seen_->push_back("field " + std::string(input.field != nullptr ? "yes" : "no"));
       const bool ends_at_goal = input.global_path != nullptr && !input.global_path->empty() &&
                                 (input.global_path->back() - input.goal.position()).norm() < 0.1;
