@@ -72,6 +72,12 @@ std::vector<std::string> plannerProfileNames() {
   return names;
 }
 
+std::vector<std::string> builtInPlannerProfileNames() {
+  std::vector<std::string> names;
+  for (const PlannerProfile& profile : builtIns()) names.push_back(profile.name);
+  return names;
+}
+
 bool isPlannerProfile(const std::string& name) {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);

@@ -49,6 +49,10 @@ std::vector<PlannerProfile> plannerProfiles();
 // Their names, in the same order (the order `lookout --help` lists them).
 std::vector<std::string> plannerProfileNames();
 
+// The built-ins' names alone (what Lookout's own reference lists, whatever a
+// host program registered in the same process).
+std::vector<std::string> builtInPlannerProfileNames();
+
 bool isPlannerProfile(const std::string& name);
 
 // What is said of a name isPlannerProfile refuses: "unknown planner profile

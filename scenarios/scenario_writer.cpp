@@ -122,7 +122,8 @@ std::string triggerSection(const std::string& prefix) {
 // the generated tables; the defaults are read from the structs.
 std::string handReadSection() {
   std::string profiles;
-  for (const auto& name : planner::plannerProfileNames()) profiles += (profiles.empty() ? "" : ", ") + name;
+  // Lookout's own profiles, not those a host registered (planner/profiles.hpp).
+  for (const auto& name : planner::builtInPlannerProfileNames()) profiles += (profiles.empty() ? "" : ", ") + name;
   const PlannerSpec planner_defaults;
   auto row = [](const std::string& key, const std::string& type, const std::string& value,
                 const std::string& rule, const std::string& unit, const std::string& meaning) {
@@ -145,7 +146,7 @@ std::string handReadSection() {
              "items `[x, y]` or `{at: [x, y], wait: s}` with wait >= 0; a looping route needs 2 or more; no waypoint "
              "overlapping a wall",
              "m, s", "the waypoints walked in order after the start (not with `track`)") +
-         row("planner.profile", "choice", planner_defaults.params.profile, "one of: " + profiles, "",
+         row("planner.profile", "choice", planner_defaults.params.profile, "one of: " + profiles + ", or one a host program registered", "",
              "the local planner and its cost terms (`--planner` overrides it)") +
          row("planner.replan_period", "number", sim::yamlNumber(planner_defaults.replan_period), "> 0", "s",
              "time between global re-plans from the robot's pose") +
