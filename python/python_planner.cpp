@@ -1,5 +1,6 @@
 #include "python_planner.hpp"
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -60,7 +61,12 @@ class PythonPlanner : public planner::LocalPlanner {
                            "; expected the command (v, w)");
     }
     const auto values = result.cast<py::sequence>();
-    return {values[0].cast<double>(), values[1].cast<double>()};
+    const planner::Twist twist{values[0].cast<double>(), values[1].cast<double>()};
+    if (!std::isfinite(twist.v) || !std::isfinite(twist.w)) {
+      throw py::value_error("planner '" + name_ + "' returned " + py::str(py::repr(result)).cast<std::string>() +
+                            "; the command (v, w) must be finite");
+    }
+    return twist;
   }
 
   std::string name_;

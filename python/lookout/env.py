@@ -67,6 +67,8 @@ class Env:
 
     def step(self, action):
         v, w = (float(x) for x in action)
+        if not (math.isfinite(v) and math.isfinite(w)):
+            raise ValueError(f"Env.step: the command ({v}, {w}) is not finite")
         obs, info = self._core.step(v, w)
         distance = _to_goal(obs)
         reward = self._distance - distance

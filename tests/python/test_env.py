@@ -29,6 +29,16 @@ def test_a_constant_command_moves_the_robot_by_the_ramped_distance():
     assert obs["robot"][3] == pytest.approx(0.5, abs=1e-6)
 
 
+def test_a_command_that_is_not_finite_is_refused():
+    env = lookout.Env(DOOR, canonical=True)
+    env.reset()
+    for action in ((math.nan, 0.0), (0.2, math.inf)):
+        with pytest.raises(ValueError, match="not finite"):
+            env.step(action)
+    obs, *_ = env.step((0.0, 0.0))  # the episode goes on after a refusal
+    assert obs["time"] == pytest.approx(0.1)
+
+
 def test_the_reward_is_the_progress_towards_the_goal():
     env = lookout.Env(DOOR, canonical=True)
     obs, _ = env.reset()

@@ -92,6 +92,9 @@ def test_an_exception_in_the_planner_reaches_the_caller():
     lookout.register_planner("test-bad-command", lambda obs: 0.5)
     with pytest.raises(TypeError, match=r"expected the command \(v, w\)"):
         lookout.run(DOOR, planner="test-bad-command")
+    lookout.register_planner("test-nan-command", lambda obs: (float("nan"), 0.0))
+    with pytest.raises(ValueError, match=r"must be finite"):
+        lookout.run(DOOR, planner="test-nan-command")
 
 
 def test_a_sweep_runs_a_python_profile_on_two_threads_and_reports_its_failures(tmp_path):
