@@ -74,6 +74,10 @@ Vec2 stopOn(const HumanConfig& human, const HumanState& state, const Vec2& targe
 void startRoute(const HumanConfig& human, double time, HumanState& state) {
   state.started = true;
   state.start_time = time;
+  beginRoute(human, state);
+}
+
+void beginRoute(const HumanConfig& human, HumanState& state) {
   state.leg_start = state.position;
   state.next_waypoint = 0;
   state.wait_left = 0.0;

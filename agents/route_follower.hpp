@@ -10,6 +10,9 @@ namespace lookout::agents {
 // Begins the route once the trigger has fired at `time`: the first leg starts
 // where the human stands. A human with an empty route is finished at once.
 void startRoute(const HumanConfig& human, double time, HumanState& state);
+// The route's first leg from where the person stands, without touching the
+// start time (startRoute, and a recorded person's hand-over to its route).
+void beginRoute(const HumanConfig& human, HumanState& state);
 
 // This step's progress along the route from the human's position: arrival
 // (within arrival_radius, or passing the waypoint within pass_radius), the wait

@@ -13,8 +13,7 @@ TrackSample sampleTrack(const TrackConfig& track, double time) {
   if (track.points.empty()) return sample;
   const TrackPoint& first = track.points.front();
   const TrackPoint& last = track.points.back();
-  const double span = last.time - first.time;
-  if (track.loop && time >= last.time && span > 0.0) time = first.time + std::fmod(time - first.time, span);
+  time = wrapTrackTime(track, time);
   if (time < first.time) {
     sample.position = first.position;
     return sample;
@@ -35,6 +34,14 @@ TrackSample sampleTrack(const TrackConfig& track, double time) {
   sample.velocity = (b.position - a.position) / duration;
   sample.phase = TrackPhase::Playing;
   return sample;
+}
+
+double wrapTrackTime(const TrackConfig& track, double time) {
+  if (track.points.empty()) return time;
+  const double first = track.points.front().time;
+  const double last = track.points.back().time;
+  const double span = last - first;
+  return track.loop && time >= last && span > 0.0 ? first + std::fmod(time - first, span) : time;
 }
 
 double trackTime(const TrackConfig& track, double time, double start_time) {

@@ -58,6 +58,10 @@ struct TrackSample {
 };
 TrackSample sampleTrack(const TrackConfig& track, double time);
 
+// A looping track's time past its last row wrapped back into its span; any
+// other time as it is.
+double wrapTrackTime(const TrackConfig& track, double time);
+
 // The file's time that is played at episode time `time` for a person whose
 // trigger fired at `start_time`.
 double trackTime(const TrackConfig& track, double time, double start_time);

@@ -2,7 +2,7 @@
 
 #include "lookout/agents/track_player.hpp"
 
-#include <cmath>
+#include "lookout/agents/route_follower.hpp"
 
 namespace lookout::agents {
 
@@ -47,21 +47,14 @@ bool switchesToSocialForce(const HumanConfig& human, const HumanState& state, co
 
 void switchToSocialForce(HumanConfig& human, double time, HumanState& state) {
   const TrackConfig& track = human.track;
-  double t = trackTime(track, time, state.start_time);
-  const double first = track.points.front().time;
-  const double span = track.points.back().time - first;
-  if (track.loop && t >= track.points.back().time && span > 0.0) t = first + std::fmod(t - first, span);
+  const double t = wrapTrackTime(track, trackTime(track, time, state.start_time));
   human.route.clear();
   human.loop = false;
   for (const TrackPoint& p : track.points) {
     if (p.time > t) human.route.push_back({p.position, 0.0});
   }
   state.replaying = false;
-  state.leg_start = state.position;
-  state.next_waypoint = 0;
-  state.wait_left = 0.0;
-  state.finished = human.route.empty();
-  state.active = !state.finished;
+  beginRoute(human, state);
 }
 
 }  // namespace lookout::agents
