@@ -19,6 +19,7 @@
 
 #include "lookout/planner/band/terms/acceleration_term.hpp"
 #include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/patience.hpp"
 #include "lookout/planner/band/terms/directional_term.hpp"
 #include "lookout/planner/band/terms/human_obstacle_term.hpp"
 #include "lookout/planner/band/terms/human_safety_term.hpp"
@@ -97,6 +98,7 @@ struct TebConfig {
   OptimizerConfig optimizer;
   ModeConfig modes;
   FallbackConfig fallback;
+  PatienceConfig patience;
 
   // One block per cost term, named by its `planner.teb.<name>` key (the
   // registry's order).

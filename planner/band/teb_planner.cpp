@@ -49,7 +49,8 @@ TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, const
       profile_(profile),
       robot_(validated(robot)),
       optimizer_(config.optimizer, std::move(terms)),
-      modes_(config.modes) {}
+      modes_(config.modes),
+      patience_(config.patience) {}
 
 LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   const Pose2& pose = input.robot.pose;
@@ -80,9 +81,20 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   scene.limits = limitsInMode(mode, robot_.limits, config_.modes, modes_.passageDistance(pose.position()));
   const sim::DiffDriveLimits& limits = scene.limits;
   scene.field = input.field;
+  // Patience (patience.hpp): the human-aware profiles, held without
+  // progress, plan people's discs smaller.
+  relief_ = profile_.knows(Knowledge::HumanAware)
+                ? patience_.update(input.time, remainingAlong(*input.global_path, pose.position()))
+                : 0.0;
   for (const PlannedHuman& human : input.humans) {
     if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
-      scene.humans.emplace_back(human);
+      if (relief_ > 0.0) {
+        PlannedHuman smaller = human;
+        smaller.radius -= relief_;
+        scene.humans.emplace_back(smaller);
+      } else {
+        scene.humans.emplace_back(human);
+      }
     }
   }
   for (const InvisibleHuman& human : input.invisible_humans) {

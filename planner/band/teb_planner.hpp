@@ -13,6 +13,7 @@
 
 #include "lookout/planner/band/band.hpp"
 #include "lookout/planner/local_planner.hpp"
+#include "lookout/planner/band/patience.hpp"
 #include "lookout/planner/band/planner_modes.hpp"
 #include "lookout/planner/band/teb_config.hpp"
 #include "lookout/planner/band/teb_fallback.hpp"
@@ -42,6 +43,7 @@ class TebPlanner : public LocalPlanner {
   // The last cycle's solve and band (for tests and benchmarks).
   const OptimizerResult& lastResult() const { return last_result_; }
   int lastCycleEvaluations() const { return cycle_evaluations_; }  // all solves of the last cycle
+  double lastRelief() const { return relief_; }  // m, patience.hpp: the last cycle's
   const Band& band() const { return band_; }
 
  private:
@@ -54,9 +56,11 @@ class TebPlanner : public LocalPlanner {
   sim::RobotDescription robot_;
   TebOptimizer optimizer_;
   ModeSwitcher modes_;
+  Patience patience_;
   Band band_;
   OptimizerResult last_result_;
   int cycle_evaluations_ = 0;
+  double relief_ = 0.0;
   std::optional<StoredPlan> last_good_;
 };
 

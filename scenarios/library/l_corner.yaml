@@ -29,8 +29,13 @@ humans:
   - name: oncoming
     start: [9.0, 9.0]
     speed: 1.3
+    # round the inner corner tightly, as people do, but clear of it: the
+    # wall's outer corner is at (8.1, 1.9), the turn point 0.64 m from it,
+    # 0.34 m more than her radius (a leg cutting the corner would hold her
+    # against the wall)
     route:
       - [8.7, 2.7]
+      - [8.55, 1.45]
       - [0.8, 1.1]
     # the person is round the corner about when the robot gets there: it
     # walks 6.3 m (4.8 s) to the corner while the robot, at about 0.6 m/s,
