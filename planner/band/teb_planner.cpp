@@ -81,11 +81,17 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   scene.limits = limitsInMode(mode, robot_.limits, config_.modes, modes_.passageDistance(pose.position()));
   const sim::DiffDriveLimits& limits = scene.limits;
   scene.field = input.field;
-  // Patience (patience.hpp): the human-aware profiles, held without
-  // progress, plan people's discs smaller.
-  relief_ = profile_.knows(Knowledge::HumanAware)
-                ? patience_.update(input.time, remainingAlong(*input.global_path, pose.position()))
-                : 0.0;
+  // Patience (patience.hpp): held without progress, back away from the
+  // person who holds the robot, then (the human-aware profiles) plan people's
+  // discs smaller.
+  const PatienceStep wait = patience_.update(input.time, remainingAlong(*input.global_path, pose.position()));
+  relief_ = profile_.knows(Knowledge::HumanAware) ? wait.relief : 0.0;
+  if (wait.retreat) {
+    if (std::optional<LocalPlannerOutput> back = retreat(input)) {
+      back->mode = mode;
+      return *back;
+    }
+  }
   for (const PlannedHuman& human : input.humans) {
     if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
       if (relief_ > 0.0) {
@@ -156,6 +162,36 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
                              std::clamp(s.w, -limits.max_turn, limits.max_turn)});
   }
   last_good_ = std::move(stored);
+  return out;
+}
+
+std::optional<LocalPlannerOutput> TebPlanner::retreat(const LocalPlannerInput& input) const {
+  const Pose2& pose = input.robot.pose;
+  const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  bool held = false;
+  for (const PlannedHuman& human : input.humans) {
+    if (!human.position.allFinite()) continue;
+    const Vec2 offset = human.position - pose.position();
+    const double distance = offset.norm();
+    if (offset.dot(heading) < 0.0 && distance < config_.patience.retreat_near + robot_.radius) return std::nullopt;
+    held = held || distance <= config_.patience.retreat_near;
+  }
+  if (!held) return std::nullopt;
+  Twist command{-std::min(config_.patience.retreat_speed, robot_.limits.max_backward), 0.0};
+  if (input.field != nullptr) {
+    command.v = admissibleSpeed(pose, command, robot_.limits, config_.control_period, *input.field,
+                                robot_.radius + config_.fallback.wall_margin);
+  }
+  LocalPlannerOutput out;
+  out.command = command;
+  out.ok = true;
+  // The backing away for the rest of the period and a second on, as the plan.
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 0.1 * i;
+    out.trajectory.push_back({Pose2{pose.x + command.v * t * heading.x(), pose.y + command.v * t * heading.y(),
+                                    pose.yaw},
+                              t});
+  }
   return out;
 }
 

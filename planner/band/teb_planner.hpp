@@ -48,6 +48,10 @@ class TebPlanner : public LocalPlanner {
 
  private:
   LocalPlannerOutput fallback(const LocalPlannerInput& input, const Twist& twist, PlannerMode mode);
+  // Patience's backing away: straight back at retreat_speed, slowed so
+  // that braking keeps off the walls; nothing when no visible person is
+  // near or one is behind the robot.
+  std::optional<LocalPlannerOutput> retreat(const LocalPlannerInput& input) const;
   bool solve(const PlanningScene& scene, Band& band, OptimizerResult& result, int outer);
   bool feasible(const sim::DistanceField* field) const;
 

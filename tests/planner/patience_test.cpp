@@ -1,4 +1,4 @@
-// Patience (planner/band/patience.hpp): the relief by hand, and a robot that
+// Patience (planner/band/patience.hpp): the steps by hand, and a robot that
 // a standing person would hold for good getting by.
 
 #include <gtest/gtest.h>
@@ -13,20 +13,43 @@
 namespace lookout::planner {
 namespace {
 
-TEST(PatienceTest, ReliefGrowsAfterTheWaitAndEndsAtTheNextProgress) {
-  // Defaults: after 10 s, progress 0.3 m, 0.05 m/s, at most 0.45 m.
+TEST(PatienceTest, BackingAwayThenReliefAfterTheWaitBothEndAtTheNextProgress) {
+  // Defaults: after 10 s, progress 0.3 m, then 3 s backing away, then
+  // 0.05 m/s of relief, at most 0.45 m.
   Patience patience;
-  EXPECT_DOUBLE_EQ(patience.update(0.0, 20.0), 0.0);  // the reference: 20 m at t = 0
-  EXPECT_DOUBLE_EQ(patience.update(5.0, 19.8), 0.0);  // 0.2 m is not progress, and 5 s < 10 s
-  EXPECT_DOUBLE_EQ(patience.update(10.0, 19.8), 0.0);  // waited exactly `after`
-  EXPECT_NEAR(patience.update(14.0, 19.75), 0.05 * 4.0, 1e-12);  // 4 s beyond: 0.2 m
-  EXPECT_NEAR(patience.update(30.0, 19.75), 0.45, 1e-12);  // 20 s beyond: 1.0 m, capped at 0.45
-  // 19.7 m: 0.3 m less than the reference, progress: relief 0, a new wait from t = 31.
-  EXPECT_DOUBLE_EQ(patience.update(31.0, 19.7), 0.0);
-  EXPECT_NEAR(patience.update(43.0, 19.7), 0.05 * 2.0, 1e-12);  // 12 s after 31: 2 s beyond
+  PatienceStep step = patience.update(0.0, 20.0);  // the reference: 20 m at t = 0
+  EXPECT_FALSE(step.retreat);
+  EXPECT_DOUBLE_EQ(step.relief, 0.0);
+  EXPECT_FALSE(patience.update(5.0, 19.8).retreat);   // 0.2 m is not progress, and 5 s < 10 s
+  EXPECT_FALSE(patience.update(10.0, 19.8).retreat);  // waited exactly `after`
+  step = patience.update(11.0, 19.9);                 // 1 s beyond: backing away (19.9 m: it went back)
+  EXPECT_TRUE(step.retreat);
+  EXPECT_DOUBLE_EQ(step.relief, 0.0);
+  EXPECT_TRUE(patience.update(12.5, 20.4).retreat);  // 2.5 s beyond: still backing away
+  step = patience.update(17.0, 20.4);                // 7 s beyond: 4 s of relief at 0.05 m/s
+  EXPECT_FALSE(step.retreat);
+  EXPECT_NEAR(step.relief, 0.2, 1e-12);
+  // Backing away again every 13 s: 13 + 10 < t < 26, here t = 24, with
+  // the relief growing on: 24 - 10 - 3 = 11 s of it, 0.55 capped at 0.45.
+  step = patience.update(24.0, 20.4);
+  EXPECT_TRUE(step.retreat);
+  EXPECT_NEAR(step.relief, 0.45, 1e-12);
+  EXPECT_FALSE(patience.update(27.0, 20.4).retreat);  // 27 mod 13 = 1: waiting again
+  EXPECT_NEAR(patience.update(40.0, 19.75).relief, 0.45, 1e-12);  // 27 s of relief: 1.35 m, capped
+  // 19.7 m: 0.3 m less than the reference, progress: a new wait from t = 41,
+  // the 0.45 m relief fading at 0.05 m/s: 0.45 - 0.05 * 4 = 0.25 at t = 45,
+  // gone by t = 50.
+  step = patience.update(41.0, 19.7);
+  EXPECT_FALSE(step.retreat);
+  EXPECT_NEAR(step.relief, 0.45, 1e-12);
+  EXPECT_NEAR(patience.update(45.0, 19.7).relief, 0.25, 1e-12);
+  step = patience.update(52.0, 19.7);  // 1 s beyond the new wait: backing away, nothing carried
+  EXPECT_TRUE(step.retreat);
+  EXPECT_DOUBLE_EQ(step.relief, 0.0);
+  EXPECT_NEAR(patience.update(56.0, 19.7).relief, 0.1, 1e-12);  // 5 s beyond: 2 s of relief
   // An earlier time is a new episode: the wait starts again.
-  EXPECT_DOUBLE_EQ(patience.update(0.0, 19.7), 0.0);
-  EXPECT_DOUBLE_EQ(patience.update(10.5, 19.7), 0.05 * 0.5);
+  EXPECT_FALSE(patience.update(0.0, 19.7).retreat);
+  EXPECT_FALSE(patience.update(10.0, 19.7).retreat);
 }
 
 TEST(PatienceTest, DisabledGivesNoRelief) {
@@ -34,7 +57,8 @@ TEST(PatienceTest, DisabledGivesNoRelief) {
   config.enabled = false;
   Patience patience(config);
   patience.update(0.0, 5.0);
-  EXPECT_DOUBLE_EQ(patience.update(100.0, 5.0), 0.0);
+  EXPECT_FALSE(patience.update(11.0, 5.0).retreat);
+  EXPECT_DOUBLE_EQ(patience.update(100.0, 5.0).relief, 0.0);
 }
 
 TEST(PatienceTest, RemainingIsThePathLeftFromTheRobotsProjection) {
@@ -54,8 +78,9 @@ TEST(PatienceTest, APersonStandingInANarrowCorridorNoLongerHoldsTheRobot) {
   // 0.1 m): 0.81 m from her centre, a surface gap of 0.81 - 0.64 = 0.17 m,
   // far less than the 0.6 m the safety term keeps. Without patience the
   // robot waits before her to the time limit; with it, after 10 s without
-  // progress, her disc shrinks by 0.05 m a second up to 0.45 m, so the term
-  // asks for 0.15 m and the robot gets by without touching (gap > 0).
+  // progress it backs away for 3 s, then her disc shrinks by 0.05 m a second
+  // up to 0.45 m, so the term asks for 0.15 m and the robot gets by without
+  // touching (gap > 0).
   const sim::DistanceField field(
       testing::boxWorld(10.0, 5.0, {{0.0, 0.0, 10.0, 1.8}, {0.0, 3.4, 10.0, 5.0}}));
   testing::LoopSetup setup;

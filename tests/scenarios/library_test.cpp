@@ -135,5 +135,36 @@ TEST(Library, TheSimpleProfileGivesWayInTheHeadOnDoorway) {
   }
 }
 
+
+// Patience (planner/band/patience.hpp) against the two freezes the library
+// showed: `cohan` in the ward at seed 10 (the visitor stands at the end of
+// her route, before the door the robot must enter, nearer the way than the
+// safety distance allows), and `smb` in the head-on doorway at seed 18 (the
+// person wants through the door the robot stands in; each waits for the
+// other). Without patience both wait to the time limit (120 s, 60 s); with
+// it the robot backs away after 10 s without progress, then (cohan) plans
+// people's discs smaller, and both reach the goal.
+TEST(Library, PatienceEndsTheBandPlannersFreezes) {
+  struct Freeze {
+    const char* scene;
+    const char* planner;
+    std::uint64_t seed;
+  };
+  for (const Freeze& freeze : {Freeze{"ward", "cohan", 10}, Freeze{"doorway", "smb", 18}}) {
+    for (const bool patient : {true, false}) {
+      Scenario scenario = loadScenario((kLibrary / (std::string(freeze.scene) + ".yaml")).string());
+      scenario.planner.params.teb.patience.enabled = patient;
+      EpisodeOptions options;
+      options.planner = freeze.planner;
+      options.seed = freeze.seed;
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_EQ(s.reached_goal, patient) << freeze.scene << " " << freeze.planner << " patient " << patient;
+      if (patient) {
+        EXPECT_EQ(s.contacts.robot_wall, 0) << freeze.scene;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lookout::scenarios
