@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "lookout/planner/polyline.hpp"
@@ -13,6 +14,10 @@
 namespace lookout::planner {
 
 namespace {
+
+// The control period the admissible speed assumes a command is held for (as
+// the band planner's control_period).
+constexpr double kControlPeriod = 0.1;
 
 bool finitePose(const Pose2& pose) {
   return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.yaw);
@@ -32,6 +37,48 @@ bool chordClear(const sim::DistanceField& field, const Vec2& a, const Vec2& b, d
   }
   return true;
 }
+
+// The least clearance along the chord from a to b (the same samples).
+double chordClearance(const sim::DistanceField& field, const Vec2& a, const Vec2& b) {
+  const double length = (b - a).norm();
+  const int samples = std::max(1, static_cast<int>(std::ceil(length / 0.025)));
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= samples; ++i) {
+    least = std::min(least, field.clearance(a + (b - a) * (static_cast<double>(i) / samples)));
+  }
+  return least;
+}
+
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+double distanceToPolyline(const Vec2& p, const std::vector<Vec2>& points) {
+  if (points.empty()) return std::numeric_limits<double>::infinity();
+  double least = (p - points.front()).norm();
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    least = std::min(least, distanceToSegment(p, points[i], points[i + 1]));
+  }
+  return least;
+}
+
+// The points of `points` strictly between arc lengths from and to, then the
+// point at `to` (nothing when to <= from).
+void appendBetween(const std::vector<Vec2>& points, double from, double to, std::vector<Vec2>& out) {
+  if (!(to > from)) return;
+  double arc = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) arc += (points[i] - points[i - 1]).norm();
+    if (arc >= to) break;
+    if (arc > from) out.push_back(points[i]);
+  }
+  out.push_back(pointAtArcLength(points, to));
+}
+
+double towards(double x, double target, double step) { return x + std::clamp(target - x, -step, step); }
 
 }  // namespace
 
@@ -70,6 +117,14 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
         .means("backing away, at most robot.limits.max_backward");
     l.number("yield_time", &C::yield_time, aboveUpTo(0.0, 60.0)).unitIs("s")
         .means("how long each backing away lasts; then the robot waits yield_after again");
+    l.number("pass_still_speed", &C::pass_still_speed, between(0.0, 10.0)).unitIs("m/s")
+        .means("held at a stop (yield_after) by a human slower than this, the robot goes round them on a "
+               "detour clear of the walls, if either side has room, instead of backing away (0: never)");
+    l.number("pass_gap", &C::pass_gap, between(0.0, 10.0)).unitIs("m")
+        .means("surface to surface, the gap the detour keeps from the standing human");
+    l.boolean("admissible_speed", &C::admissible_speed)
+        .means("lower the forward speed until braking to rest from it keeps the robot radius plus "
+               "clearance_margin from the walls (true), or not (false)");
     l.number("plan_horizon", &C::plan_horizon, aboveUpTo(0.0, 60.0)).unitIs("s").means("length of the reported trajectory");
     l.number("plan_dt", &C::plan_dt, between(0.001, 10.0)).unitIs("s").means("time between the reported trajectory's poses");
     l.relation("plan_horizon", "must be at most 1000 plan_dt steps",
@@ -77,6 +132,8 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
     l.relation("min_lookahead", "must not exceed lookahead", [](const C& c) { return c.min_lookahead <= c.lookahead; });
     l.relation("stop_distance", "must be less than slow_distance",
                [](const C& c) { return c.stop_distance < c.slow_distance; });
+    l.relation("pass_gap", "must exceed corridor_margin (the human beside the detour must be out of its way)",
+               [](const C& c) { return c.pass_still_speed == 0.0 || c.pass_gap > c.corridor_margin; });
     return l;
   }();
   return list;
@@ -88,23 +145,107 @@ SimpleFollower::SimpleFollower(const SimpleFollowerConfig& config, const sim::Ro
   sim::checkRobotDescription(robot);
 }
 
-double humanSpeedScale(const Pose2& pose, double robot_radius, const std::vector<PlannedHuman>& humans,
-                       const SimpleFollowerConfig& config) {
+std::vector<Vec2> wayAhead(const Vec2& robot, const std::vector<Vec2>& route, double carrot_arc, double end_arc) {
+  std::vector<Vec2> way{robot};
+  if (route.empty()) return way;
+  way.push_back(pointAtArcLength(route, carrot_arc));
+  appendBetween(route, carrot_arc, end_arc, way);
+  return way;
+}
+
+HumanAhead humanAhead(const Pose2& pose, double robot_radius, const std::vector<Vec2>& route, double route_arc,
+                      double carrot_arc, const std::vector<PlannedHuman>& humans, const SimpleFollowerConfig& config) {
   const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
-  const Vec2 left(-heading.y(), heading.x());
-  double scale = 1.0;
-  for (const PlannedHuman& human : humans) {
+  HumanAhead ahead;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < humans.size(); ++i) {
+    const PlannedHuman& human = humans[i];
     if (!human.position.allFinite() || !std::isfinite(human.radius)) continue;
-    // In the corridor: ahead of the robot's centre, the disc overlapping its width plus margin.
+    // Ahead of the robot's centre, the disc within the half-width of the way ahead.
     const Vec2 offset = human.position - pose.position();
+    if (offset.dot(heading) <= 0.0) continue;
     const double half_width = robot_radius + config.corridor_margin + human.radius;
-    if (offset.dot(heading) <= 0.0 || std::abs(offset.dot(left)) >= half_width) continue;
+    const double end_arc =
+        std::max(carrot_arc, route_arc + config.slow_distance + 2.0 * (robot_radius + human.radius) +
+                                 config.corridor_margin);
+    if (distanceToPolyline(human.position, wayAhead(pose.position(), route, carrot_arc, end_arc)) >= half_width) {
+      continue;
+    }
     const double gap = offset.norm() - robot_radius - human.radius;
-    const double factor =
-        (gap - config.stop_distance) / (config.slow_distance - config.stop_distance);
-    scale = std::min(scale, std::clamp(factor, 0.0, 1.0));
+    const double factor = std::clamp((gap - config.stop_distance) / (config.slow_distance - config.stop_distance),
+                                     0.0, 1.0);
+    if (factor < ahead.scale || (factor == ahead.scale && ahead.index >= 0 && gap < nearest)) {
+      ahead.scale = factor;
+      ahead.index = static_cast<int>(i);
+      nearest = gap;
+    }
   }
-  return scale;
+  return ahead;
+}
+
+std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path, const PlannedHuman& human,
+                                double robot_radius, const SimpleFollowerConfig& config,
+                                const sim::DistanceField* field, double* pass_end) {
+  if (field == nullptr || path.size() < 2 || !robot.allFinite() || !human.position.allFinite() ||
+      !std::isfinite(human.radius)) {
+    return {};
+  }
+  const PathProjection at_human = projectOntoPath(path, human.position);
+  if (at_human.arc_length <= projectOntoPath(path, robot).arc_length) return {};
+  Vec2 t = path[at_human.segment + 1] - path[at_human.segment];
+  if (!(t.norm() > 1e-9)) return {};
+  t.normalize();
+  const Vec2 n(-t.y(), t.x());
+  const double d = robot_radius + human.radius + config.pass_gap;  // pass_distance
+  const double clearance = robot_radius + config.clearance_margin;
+  const double first_floor = std::min(clearance, field->clearance(robot)) - 1e-3;
+  const double keep_out = robot_radius + config.corridor_margin + human.radius;
+  const Vec2 back_on = pointAtArcLength(path, at_human.arc_length + 2.0 * d);
+  std::vector<Vec2> best;
+  double best_clearance = -1.0;
+  for (const double side : {1.0, -1.0}) {
+    const Vec2 a = human.position - d * t + side * d * n;
+    const Vec2 b = human.position + d * t + side * d * n;
+    const std::vector<Vec2> legs{robot, a, b, back_on};
+    bool ok = chordClear(*field, robot, a, first_floor);
+    for (std::size_t i = 1; ok && i + 1 < legs.size(); ++i) ok = chordClear(*field, legs[i], legs[i + 1], clearance);
+    for (std::size_t i = 0; ok && i + 1 < legs.size(); ++i) {
+      ok = distanceToSegment(human.position, legs[i], legs[i + 1]) >= keep_out;
+    }
+    if (!ok) continue;
+    const double side_clearance = chordClearance(*field, a, b);
+    if (side_clearance > best_clearance) {
+      best_clearance = side_clearance;
+      best = legs;
+    }
+  }
+  if (best.empty()) return best;
+  if (pass_end != nullptr) *pass_end = (best[1] - best[0]).norm() + (best[2] - best[1]).norm();
+  appendBetween(path, at_human.arc_length + 2.0 * d, at_human.arc_length + 2.0 * d + 3.0, best);
+  return best;
+}
+
+bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& command,
+                       const sim::DiffDriveLimits& limits, double period, const sim::DistanceField& field,
+                       double clearance) {
+  if (!finitePose(pose) || !std::isfinite(command.v) || !std::isfinite(command.w)) return false;
+  constexpr double kDt = 0.02;
+  const double floor = std::min(clearance, field.clearance(pose.position())) - 1e-3;
+  double v = std::isfinite(twist.v) ? twist.v : 0.0;
+  double w = std::isfinite(twist.w) ? twist.w : 0.0;
+  Pose2 p = pose;
+  const int held = std::max(1, static_cast<int>(std::lround(period / kDt)));
+  for (int i = 0; i < held + 1000; ++i) {
+    const double target_v = i < held ? command.v : 0.0;
+    if (i >= held && v == 0.0) break;
+    v = towards(v, target_v, limits.max_linear_accel * kDt);
+    w = towards(w, command.w, limits.max_angular_accel * kDt);
+    p.x += v * kDt * std::cos(p.yaw);
+    p.y += v * kDt * std::sin(p.yaw);
+    p.yaw += w * kDt;
+    if (field.clearance(p.position()) < floor) return false;
+  }
+  return true;
 }
 
 Twist SimpleFollower::yieldCommand(const LocalPlannerInput& input) const {
@@ -142,16 +283,24 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   const double to_end = (path.back() - robot).norm();
   if (to_end <= config_.goal_tolerance) return stop(true);
 
-  // The carrot: lookahead metres on from the robot's projection onto the path.
-  const PathProjection projection = projectOntoPath(path, robot);
-  const double remaining = std::max(to_end, polylineLength(path) - projection.arc_length);
+  // Going round a standing human: the detour is the route until the robot is past them.
+  if (!detour_.empty()) {
+    const PathProjection on_detour = projectOntoPath(detour_, robot);
+    if (on_detour.arc_length >= detour_end_ || on_detour.distance > 1.0) detour_.clear();
+  }
+  const std::vector<Vec2>& route = detour_.empty() ? path : detour_;
+
+  // The carrot: lookahead metres on from the robot's projection onto the route.
+  const PathProjection projection = projectOntoPath(route, robot);
+  const double remaining =
+      std::max(to_end, polylineLength(path) - projectOntoPath(path, robot).arc_length);
   double lookahead = config_.lookahead;
-  Vec2 carrot = pointAtArcLength(path, projection.arc_length + lookahead);
+  Vec2 carrot = pointAtArcLength(route, projection.arc_length + lookahead);
   if (input.field != nullptr) {
     const double clearance = robot_.radius + config_.clearance_margin;
     while (lookahead > config_.min_lookahead && !chordClear(*input.field, robot, carrot, clearance)) {
       lookahead = std::max(config_.min_lookahead, 0.5 * lookahead);
-      carrot = pointAtArcLength(path, projection.arc_length + lookahead);
+      carrot = pointAtArcLength(route, projection.arc_length + lookahead);
     }
   }
   const Vec2 to_carrot = carrot - robot;
@@ -172,9 +321,12 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   } else {
     // Speed: the limit, the goal ramp, the humans ahead; then the arc through the carrot.
     double v = std::min(limits.max_forward, std::sqrt(2.0 * config_.goal_decel * remaining));
-    const double scale = humanSpeedScale(pose, robot_.radius, input.humans, config_);
-    // Giving way (see the header): held at a stop long enough, back away for
-    // yield_time whatever the gap does meanwhile, then wait again.
+    const HumanAhead ahead = humanAhead(pose, robot_.radius, route, projection.arc_length,
+                                        projection.arc_length + lookahead, input.humans, config_);
+    const double scale = ahead.scale;
+    // Giving way (see the header): held at a stop long enough, go round a
+    // standing human, or back away for yield_time whatever the gap does
+    // meanwhile, then wait again.
     const bool yielding = yield_until_ >= 0.0 && input.time < yield_until_;
     if (config_.yield_after <= 0.0 || (scale > 0.0 && !yielding)) {
       held_since_ = -1.0;
@@ -186,6 +338,21 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
       }
       if (held_since_ < 0.0) held_since_ = input.time;
       if (yield_until_ < 0.0 && input.time - held_since_ >= config_.yield_after) {
+        const PlannedHuman* holder = ahead.index >= 0 ? &input.humans[static_cast<std::size_t>(ahead.index)] : nullptr;
+        if (holder != nullptr && config_.pass_still_speed > 0.0 && holder->velocity.allFinite() &&
+            holder->velocity.norm() < config_.pass_still_speed) {
+          double pass_end = 0.0;
+          std::vector<Vec2> detour =
+              passingDetour(robot, path, *holder, robot_.radius, config_, input.field, &pass_end);
+          if (!detour.empty()) {
+            // Take the detour from here: the hold starts over on it.
+            detour_ = std::move(detour);
+            detour_end_ = pass_end;
+            held_since_ = -1.0;
+            return plan(input);
+          }
+        }
+        detour_.clear();
         yield_until_ = input.time + config_.yield_time;
       }
     }
@@ -200,6 +367,23 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
     if (std::abs(curvature) * v > max_turn) v = max_turn / std::abs(curvature);
     command.v = v;
     command.w = std::clamp(v * curvature, -max_turn, max_turn);
+    // Admissible speed (see the header): the turn rate kept, the speed lowered
+    // until braking from it keeps off the walls.
+    if (config_.admissible_speed && input.field != nullptr && command.v > 0.0) {
+      const double clearance = robot_.radius + config_.clearance_margin;
+      auto keeps_clear = [&](double speed) {
+        return brakingKeepsClear(pose, input.robot.twist, {speed, command.w}, limits, kControlPeriod,
+                                 *input.field, clearance);
+      };
+      if (!keeps_clear(command.v)) {
+        double good = 0.0, bad = 1.0;  // fractions of command.v
+        for (int i = 0; i < 7; ++i) {
+          const double mid = 0.5 * (good + bad);
+          (keeps_clear(mid * command.v) ? good : bad) = mid;
+        }
+        command.v *= good;
+      }
+    }
   }
 
   out.command = command;

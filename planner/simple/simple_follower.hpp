@@ -2,21 +2,59 @@
 // The `simple` profile: pure pursuit on the global path within the robot's
 // speed limits, turning in place when the path is far off the heading, slowing
 // towards the goal, and slowing then stopping for a visible human close ahead.
-// It knows nothing of invisible humans: the baseline of the paper's comparison.
+// It knows nothing of invisible humans, and it predicts nobody: the baseline
+// of the paper's comparison. Three rules keep it from hitting walls and from
+// standing for good in front of a person.
 //
-// Human ahead: a visible human whose disc overlaps the forward corridor (ahead of
-// the robot's centre, half-width robot radius + corridor_margin) scales the
-// speed by clamp((gap - stop_distance) / (slow_distance - stop_distance), 0, 1),
-// gap measured surface to surface. The nearest such human decides.
+// Human ahead: a visible human ahead of the robot's centre (in the half-plane
+// its heading faces) whose disc comes within robot radius + corridor_margin of
+// the way ahead scales the speed by
+// clamp((gap - stop_distance) / (slow_distance - stop_distance), 0, 1), gap
+// measured surface to surface. The way ahead is the chord from the robot to
+// the carrot, then the path on from the carrot, as far as a human slowing the
+// robot could stand beside it (slow_distance + 2 (robot radius + human radius)
+// + corridor_margin along the path from the robot). The nearest such human
+// decides. (It was a straight corridor along the heading: a person standing
+// where the path turns away, as at the end of the ward's corridor, held the
+// robot for good.)
 //
 // Giving way: a robot held at a stop by a human ahead for yield_after seconds
-// backs straight away from them at yield_speed for yield_time seconds, while
-// the way behind stays clear of walls, then waits again. Without it, a person
-// coming head-on through a door and the robot stopped in it stand facing each
-// other until the time limit (the social force holds the person as the stop
-// holds the robot).
+// either goes round them or backs away.
+// - Going round: when that human is standing (speed under pass_still_speed,
+//   as the tracker measures it), the robot follows a detour instead of the
+//   path: from where it is to A, level with a point pass_distance before the
+//   human, then to B, level with a point pass_distance past them, then back to
+//   the path pass_distance further on, where pass_distance = robot radius +
+//   human radius + pass_gap and "level" means moved sideways by pass_distance
+//   from the human along the normal of the path at the human's projection onto
+//   it. A and B lie on the side of the human where the detour keeps the most
+//   clearance from the walls; a side is only taken when every leg of its
+//   detour keeps the robot radius + clearance_margin from the walls (the
+//   distance field) and the human outside the way (robot radius +
+//   corridor_margin + human radius from every leg). The detour ends once the
+//   robot is past B; while on it, the rule "human ahead" applies along it.
+// - Backing away: otherwise (the human is walking, or neither side is clear)
+//   the robot backs straight away at yield_speed for yield_time seconds,
+//   while the way behind stays clear of walls, then waits again.
+// Without them a person coming head-on through a door and the robot stopped in
+// it stand facing each other until the time limit (the social force holds the
+// person as the stop holds the robot); backing away alone does not end that
+// at a blind corner, where the person stops, pressed to the inner wall, in
+// the robot's way (l_corner): the robot backs off, comes back, and the two
+// hold each other again.
+//
+// Admissible speed (with admissible_speed, as the band planner's fallback and
+// DWA's admissible velocities): the forward speed is lowered (bisection, to
+// 1 % of it) until the command, reached from the robot's present twist within
+// the acceleration limits and held for one control period (0.1 s), then braked
+// to rest at max_linear_accel with the turn rate kept, keeps the robot's centre
+// at least min(robot radius + clearance_margin, its clearance now) from the
+// walls; the turn rate of the uncut command is kept. Pure pursuit on a base
+// that turns up slowly (0.4 rad/s^2) swings wide out of a tight turn: it
+// touched a door jamb of the office in 3 of 10 runs.
 
 #include <string>
+#include <vector>
 
 #include "lookout/planner/local_planner.hpp"
 #include "lookout/sim/field_list.hpp"
@@ -42,12 +80,48 @@ struct SimpleFollowerConfig {
   double yield_after = 2.0;      // s held at a stop by a human before backing away (0: never)
   double yield_speed = 0.2;      // m/s backwards (at most the robot's max_backward)
   double yield_time = 2.0;       // s of backing away each time
+  double pass_still_speed = 0.25;  // m/s: held by a human slower than this, go round them (0: never)
+  double pass_gap = 0.2;           // m, surface to surface, kept from the human going round
+  bool admissible_speed = true;    // lower the speed until braking to rest keeps off the walls
   double plan_horizon = 2.0;     // s, the reported trajectory
   double plan_dt = 0.1;          // s between its poses
 };
 
 // The `planner.simple` keys.
 const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields();
+
+// The human ahead that slows the robot the most (see the top of the file).
+struct HumanAhead {
+  double scale = 1.0;  // speed factor in [0, 1]
+  int index = -1;      // into the humans given; -1 when none slows the robot
+};
+
+// The way ahead for a robot at `robot` following `route`: the robot, the
+// carrot (carrot_arc along route), then the route on to arc end_arc.
+std::vector<Vec2> wayAhead(const Vec2& robot, const std::vector<Vec2>& route, double carrot_arc, double end_arc);
+
+// The speed factor for the visible humans ahead of a robot of this radius at
+// this pose on its route (see the top of the file): route_arc is the robot's
+// projection onto the route, carrot_arc the carrot's.
+HumanAhead humanAhead(const Pose2& pose, double robot_radius, const std::vector<Vec2>& route, double route_arc,
+                      double carrot_arc, const std::vector<PlannedHuman>& humans, const SimpleFollowerConfig& config);
+
+// The detour round a standing human (see "Going round" at the top of the
+// file): the robot's position, A, B and the point where it meets the path
+// again, then the path on for 3 m; empty when neither side is clear (or the
+// human is not ahead on the path, or the field is null). pass_end is set to
+// the detour's arc length at B.
+std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path, const PlannedHuman& human,
+                                double robot_radius, const SimpleFollowerConfig& config,
+                                const sim::DistanceField* field, double* pass_end);
+
+// True when `command`, reached from `twist` within the limits and held for
+// `period`, then braked to rest at max_linear_accel with its turn rate kept,
+// keeps the robot's centre at least min(clearance, its clearance now) from
+// the walls (integrated every 0.02 s).
+bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& command,
+                       const sim::DiffDriveLimits& limits, double period, const sim::DistanceField& field,
+                       double clearance);
 
 class SimpleFollower : public LocalPlanner {
  public:
@@ -73,11 +147,8 @@ class SimpleFollower : public LocalPlanner {
   sim::RobotDescription robot_;
   double held_since_ = -1.0;   // s: since when a human ahead holds the robot at a stop (-1: not held)
   double yield_until_ = -1.0;  // s: backing away until then
+  std::vector<Vec2> detour_;   // going round a standing human: the route instead of the path (empty: none)
+  double detour_end_ = 0.0;    // m along detour_: past this the detour is over
 };
-
-// The speed factor in [0, 1] for the visible humans ahead of a robot of this
-// radius at this pose (see the top of the file).
-double humanSpeedScale(const Pose2& pose, double robot_radius, const std::vector<PlannedHuman>& humans,
-                       const SimpleFollowerConfig& config);
 
 }  // namespace lookout::planner
