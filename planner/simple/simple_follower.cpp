@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "lookout/planner/polyline.hpp"
@@ -36,17 +38,6 @@ bool chordClear(const sim::DistanceField& field, const Vec2& a, const Vec2& b, d
     if (field.clearance(a + (b - a) * (static_cast<double>(i) / samples)) < clearance) return false;
   }
   return true;
-}
-
-// The least clearance along the chord from a to b (the same samples).
-double chordClearance(const sim::DistanceField& field, const Vec2& a, const Vec2& b) {
-  const double length = (b - a).norm();
-  const int samples = std::max(1, static_cast<int>(std::ceil(length / 0.025)));
-  double least = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= samples; ++i) {
-    least = std::min(least, field.clearance(a + (b - a) * (static_cast<double>(i) / samples)));
-  }
-  return least;
 }
 
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -113,6 +104,9 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
         .means("added to the robot's radius on each side of the path: a human inside is ahead");
     l.number("yield_after", &C::yield_after, between(0.0, 3600.0)).unitIs("s")
         .means("held at a stop by a human ahead this long, the robot backs away (0: never, the robot waits)");
+    l.number("held_speed", &C::held_speed, between(0.0, 10.0)).unitIs("m/s")
+        .means("a human ahead who keeps the robot under this speed holds it (a stop, or a creep at the stop "
+               "distance): yield_after counts from then");
     l.number("yield_speed", &C::yield_speed, aboveUpTo(0.0, 10.0)).unitIs("m/s")
         .means("backing away, at most robot.limits.max_backward");
     l.number("yield_time", &C::yield_time, aboveUpTo(0.0, 60.0)).unitIs("s")
@@ -190,38 +184,54 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
       !std::isfinite(human.radius)) {
     return {};
   }
+  constexpr double kStep = 0.1;  // m between the detour's points
+  const double s_robot = projectOntoPath(path, robot).arc_length;
   const PathProjection at_human = projectOntoPath(path, human.position);
-  if (at_human.arc_length <= projectOntoPath(path, robot).arc_length) return {};
-  Vec2 t = path[at_human.segment + 1] - path[at_human.segment];
-  if (!(t.norm() > 1e-9)) return {};
-  t.normalize();
-  const Vec2 n(-t.y(), t.x());
+  const double s_human = at_human.arc_length;
+  // The path's left normal at arc length s (from its direction 5 cm either side).
+  auto normal = [&](double s) -> Vec2 {
+    const Vec2 t = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
+    if (!(t.norm() > 1e-9)) return Vec2(Vec2::Zero());
+    return Vec2(-t.y(), t.x()) / t.norm();
+  };
+  const Vec2 n_human = normal(s_human);
+  if (n_human.isZero()) return {};
   const double d = robot_radius + human.radius + config.pass_gap;  // pass_distance
+  const double lateral = (human.position - at_human.point).dot(n_human);
   const double clearance = robot_radius + config.clearance_margin;
   const double first_floor = std::min(clearance, field->clearance(robot)) - 1e-3;
   const double keep_out = robot_radius + config.corridor_margin + human.radius;
-  const Vec2 back_on = pointAtArcLength(path, at_human.arc_length + 2.0 * d);
   std::vector<Vec2> best;
-  double best_clearance = -1.0;
+  double best_clearance = -1.0, best_end = 0.0;
   for (const double side : {1.0, -1.0}) {
-    const Vec2 a = human.position - d * t + side * d * n;
-    const Vec2 b = human.position + d * t + side * d * n;
-    const std::vector<Vec2> legs{robot, a, b, back_on};
-    bool ok = chordClear(*field, robot, a, first_floor);
-    for (std::size_t i = 1; ok && i + 1 < legs.size(); ++i) ok = chordClear(*field, legs[i], legs[i + 1], clearance);
-    for (std::size_t i = 0; ok && i + 1 < legs.size(); ++i) {
-      ok = distanceToSegment(human.position, legs[i], legs[i + 1]) >= keep_out;
+    const double offset = lateral + side * d;
+    const double ramp = std::max(std::abs(offset), 0.3);
+    const double in_start = std::max(s_robot, s_human - d - ramp), in_end = s_human - d;
+    const double out_start = s_human + d, out_end = s_human + d + ramp;
+    if (!(in_end > in_start)) continue;  // no room left to move over before the human
+    auto weight = [&](double s) {
+      return std::clamp(std::min((s - in_start) / (in_end - in_start), (out_end - s) / ramp), 0.0, 1.0);
+    };
+    std::vector<Vec2> points{robot};
+    double arc = 0.0, end_arc = 0.0, least = std::numeric_limits<double>::infinity();
+    bool ok = true;
+    for (double s = s_robot + kStep; ok && s < out_end + 3.0 + 0.5 * kStep; s += kStep) {
+      const Vec2 q = pointAtArcLength(path, s) + offset * weight(s) * normal(s);
+      const Vec2& last = points.back();
+      ok = chordClear(*field, last, q, points.size() == 1 ? first_floor : clearance) &&
+           distanceToSegment(human.position, last, q) >= keep_out;
+      if (s > in_end && s < out_start) least = std::min(least, field->clearance(q));
+      arc += (q - last).norm();
+      if (s <= out_end + 0.5 * kStep) end_arc = arc;
+      points.push_back(q);
     }
-    if (!ok) continue;
-    const double side_clearance = chordClearance(*field, a, b);
-    if (side_clearance > best_clearance) {
-      best_clearance = side_clearance;
-      best = legs;
+    if (ok && least > best_clearance) {
+      best_clearance = least;
+      best = std::move(points);
+      best_end = end_arc;
     }
   }
-  if (best.empty()) return best;
-  if (pass_end != nullptr) *pass_end = (best[1] - best[0]).norm() + (best[2] - best[1]).norm();
-  appendBetween(path, at_human.arc_length + 2.0 * d, at_human.arc_length + 2.0 * d + 3.0, best);
+  if (pass_end != nullptr && !best.empty()) *pass_end = best_end;
   return best;
 }
 
@@ -324,31 +334,58 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
     const HumanAhead ahead = humanAhead(pose, robot_.radius, route, projection.arc_length,
                                         projection.arc_length + lookahead, input.humans, config_);
     const double scale = ahead.scale;
-    // Giving way (see the header): held at a stop long enough, go round a
-    // standing human, or back away for yield_time whatever the gap does
-    // meanwhile, then wait again.
+    const PlannedHuman* holder = ahead.index >= 0 ? &input.humans[static_cast<std::size_t>(ahead.index)] : nullptr;
+    // Held: a human ahead keeps the robot under held_speed (at a stop, or
+    // creeping at the stop distance, as a person it pushes back may let it).
+    const bool held = holder != nullptr && v * scale < config_.held_speed;
+    // Giving way (see the header): held long enough, go round a standing
+    // human, or back away for yield_time whatever the gap does meanwhile, then
+    // wait again.
     const bool yielding = yield_until_ >= 0.0 && input.time < yield_until_;
-    if (config_.yield_after <= 0.0 || (scale > 0.0 && !yielding)) {
+    if (config_.yield_after <= 0.0 || (!held && !yielding)) {
       held_since_ = -1.0;
       yield_until_ = -1.0;
+      holder_id_ = -1;
     } else if (!yielding) {
       if (yield_until_ >= 0.0 && input.time >= yield_until_) {
         held_since_ = yield_until_;  // a backing away has ended: wait again
         yield_until_ = -1.0;
+        holder_id_ = -1;
       }
       if (held_since_ < 0.0) held_since_ = input.time;
+      // Where the holder was when it began to hold the robot: how fast it
+      // moves is measured over the hold (the tracker's velocity, from
+      // successive noisy positions, is too noisy to tell a standing person).
+      if (holder != nullptr && (holder->id != holder_id_ || holder_id_ < 0)) {
+        holder_id_ = holder->id;
+        holder_from_ = holder->position;
+        holder_since_ = input.time;
+      }
       if (yield_until_ < 0.0 && input.time - held_since_ >= config_.yield_after) {
-        const PlannedHuman* holder = ahead.index >= 0 ? &input.humans[static_cast<std::size_t>(ahead.index)] : nullptr;
-        if (holder != nullptr && config_.pass_still_speed > 0.0 && holder->velocity.allFinite() &&
-            holder->velocity.norm() < config_.pass_still_speed) {
+        const double watched = input.time - holder_since_;
+        const double speed = holder == nullptr ? std::numeric_limits<double>::infinity()
+                             : watched >= 0.5  ? (holder->position - holder_from_).norm() / watched
+                             : holder->velocity.allFinite() ? holder->velocity.norm()
+                                                            : std::numeric_limits<double>::infinity();
+        if (std::getenv("SIMPLE_DEBUG")) std::fprintf(stderr, "trigger t=%.1f holder %d v=%.3f\n", input.time, ahead.index, speed);
+        if (holder != nullptr && config_.pass_still_speed > 0.0 && speed < config_.pass_still_speed) {
           double pass_end = 0.0;
           std::vector<Vec2> detour =
               passingDetour(robot, path, *holder, robot_.radius, config_, input.field, &pass_end);
+          if (std::getenv("SIMPLE_DEBUG")) {
+            std::fprintf(stderr, "t=%.1f robot %.2f %.2f human %.2f %.2f detour %zu\n", input.time, robot.x(), robot.y(), holder->position.x(), holder->position.y(), detour.size());
+            const PathProjection ph = projectOntoPath(path, holder->position);
+            for (int k = std::max(0, ph.segment - 15); k < std::min<int>(path.size(), ph.segment + 15); ++k) std::fprintf(stderr, " (%.2f,%.2f)", path[k].x(), path[k].y());
+            std::fprintf(stderr, "\n");
+            for (auto& q : detour) std::fprintf(stderr, " [%.2f,%.2f]", q.x(), q.y());
+            std::fprintf(stderr, "\n");
+          }
           if (!detour.empty()) {
             // Take the detour from here: the hold starts over on it.
             detour_ = std::move(detour);
             detour_end_ = pass_end;
             held_since_ = -1.0;
+            holder_id_ = -1;
             return plan(input);
           }
         }

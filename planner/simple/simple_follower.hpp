@@ -78,6 +78,7 @@ struct SimpleFollowerConfig {
   double stop_distance = 0.8;    // m, surface to surface: nearer, the robot stops
   double corridor_margin = 0.1;  // m added to the robot radius on each side
   double yield_after = 2.0;      // s held at a stop by a human before backing away (0: never)
+  double held_speed = 0.05;      // m/s: a human ahead keeping the robot slower than this holds it
   double yield_speed = 0.2;      // m/s backwards (at most the robot's max_backward)
   double yield_time = 2.0;       // s of backing away each time
   double pass_still_speed = 0.25;  // m/s: held by a human slower than this, go round them (0: never)
@@ -147,6 +148,9 @@ class SimpleFollower : public LocalPlanner {
   sim::RobotDescription robot_;
   double held_since_ = -1.0;   // s: since when a human ahead holds the robot at a stop (-1: not held)
   double yield_until_ = -1.0;  // s: backing away until then
+  int holder_id_ = -1;         // the human holding the robot (-1: none yet)
+  Vec2 holder_from_ = Vec2::Zero();  // where it was, and when, as it began to
+  double holder_since_ = 0.0;        // hold the robot: its speed over the hold
   std::vector<Vec2> detour_;   // going round a standing human: the route instead of the path (empty: none)
   double detour_end_ = 0.0;    // m along detour_: past this the detour is over
 };
