@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "lookout/planner/polyline.hpp"
@@ -101,9 +99,11 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
     l.number("stop_distance", &C::stop_distance, between(0.0, 100.0)).unitIs("m")
         .means("a human nearer ahead, surface to surface, stops the robot");
     l.number("corridor_margin", &C::corridor_margin, between(0.0, 10.0)).unitIs("m")
-        .means("added to the robot's radius on each side of the path: a human inside is ahead");
+        .means("added to the robot's radius on each side of the way ahead (the chord to the carrot, then the "
+               "path): a human inside, in front of the robot, is ahead");
     l.number("yield_after", &C::yield_after, between(0.0, 3600.0)).unitIs("s")
-        .means("held at a stop by a human ahead this long, the robot backs away (0: never, the robot waits)");
+        .means("held by a human ahead this long, the robot goes round them or backs away (0: never, the robot "
+               "waits)");
     l.number("held_speed", &C::held_speed, between(0.0, 10.0)).unitIs("m/s")
         .means("a human ahead who keeps the robot under this speed holds it (a stop, or a creep at the stop "
                "distance): yield_after counts from then");
@@ -112,8 +112,9 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
     l.number("yield_time", &C::yield_time, aboveUpTo(0.0, 60.0)).unitIs("s")
         .means("how long each backing away lasts; then the robot waits yield_after again");
     l.number("pass_still_speed", &C::pass_still_speed, between(0.0, 10.0)).unitIs("m/s")
-        .means("held at a stop (yield_after) by a human slower than this, the robot goes round them on a "
-               "detour clear of the walls, if either side has room, instead of backing away (0: never)");
+        .means("held (yield_after) by a human who moved slower than this over the hold, the robot goes round "
+               "them on a detour (the path shifted sideways) clear of the walls, if either side has room, "
+               "instead of backing away (0: never)");
     l.number("pass_gap", &C::pass_gap, between(0.0, 10.0)).unitIs("m")
         .means("surface to surface, the gap the detour keeps from the standing human");
     l.boolean("admissible_speed", &C::admissible_speed)
@@ -212,17 +213,23 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
     auto weight = [&](double s) {
       return std::clamp(std::min((s - in_start) / (in_end - in_start), (out_end - s) / ramp), 0.0, 1.0);
     };
+    // Every kStep of the path from the robot on, and the ends of the ramps.
+    std::vector<double> arcs{in_end, out_start, out_end, out_end + 3.0};
+    for (double s = s_robot + kStep; s < out_end + 3.0; s += kStep) arcs.push_back(s);
+    std::sort(arcs.begin(), arcs.end());
     std::vector<Vec2> points{robot};
     double arc = 0.0, end_arc = 0.0, least = std::numeric_limits<double>::infinity();
     bool ok = true;
-    for (double s = s_robot + kStep; ok && s < out_end + 3.0 + 0.5 * kStep; s += kStep) {
+    for (std::size_t i = 0; ok && i < arcs.size(); ++i) {
+      const double s = arcs[i];
       const Vec2 q = pointAtArcLength(path, s) + offset * weight(s) * normal(s);
       const Vec2& last = points.back();
+      if ((q - last).norm() < 1e-9) continue;
       ok = chordClear(*field, last, q, points.size() == 1 ? first_floor : clearance) &&
            distanceToSegment(human.position, last, q) >= keep_out;
-      if (s > in_end && s < out_start) least = std::min(least, field->clearance(q));
+      if (s >= in_end && s <= out_start) least = std::min(least, field->clearance(q));
       arc += (q - last).norm();
-      if (s <= out_end + 0.5 * kStep) end_arc = arc;
+      if (s <= out_end) end_arc = arc;
       points.push_back(q);
     }
     if (ok && least > best_clearance) {
@@ -367,19 +374,10 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
                              : watched >= 0.5  ? (holder->position - holder_from_).norm() / watched
                              : holder->velocity.allFinite() ? holder->velocity.norm()
                                                             : std::numeric_limits<double>::infinity();
-        if (std::getenv("SIMPLE_DEBUG")) std::fprintf(stderr, "trigger t=%.1f holder %d v=%.3f\n", input.time, ahead.index, speed);
         if (holder != nullptr && config_.pass_still_speed > 0.0 && speed < config_.pass_still_speed) {
           double pass_end = 0.0;
           std::vector<Vec2> detour =
               passingDetour(robot, path, *holder, robot_.radius, config_, input.field, &pass_end);
-          if (std::getenv("SIMPLE_DEBUG")) {
-            std::fprintf(stderr, "t=%.1f robot %.2f %.2f human %.2f %.2f detour %zu\n", input.time, robot.x(), robot.y(), holder->position.x(), holder->position.y(), detour.size());
-            const PathProjection ph = projectOntoPath(path, holder->position);
-            for (int k = std::max(0, ph.segment - 15); k < std::min<int>(path.size(), ph.segment + 15); ++k) std::fprintf(stderr, " (%.2f,%.2f)", path[k].x(), path[k].y());
-            std::fprintf(stderr, "\n");
-            for (auto& q : detour) std::fprintf(stderr, " [%.2f,%.2f]", q.x(), q.y());
-            std::fprintf(stderr, "\n");
-          }
           if (!detour.empty()) {
             // Take the detour from here: the hold starts over on it.
             detour_ = std::move(detour);

@@ -18,30 +18,37 @@
 // where the path turns away, as at the end of the ward's corridor, held the
 // robot for good.)
 //
-// Giving way: a robot held at a stop by a human ahead for yield_after seconds
-// either goes round them or backs away.
-// - Going round: when that human is standing (speed under pass_still_speed,
-//   as the tracker measures it), the robot follows a detour instead of the
-//   path: from where it is to A, level with a point pass_distance before the
-//   human, then to B, level with a point pass_distance past them, then back to
-//   the path pass_distance further on, where pass_distance = robot radius +
-//   human radius + pass_gap and "level" means moved sideways by pass_distance
-//   from the human along the normal of the path at the human's projection onto
-//   it. A and B lie on the side of the human where the detour keeps the most
-//   clearance from the walls; a side is only taken when every leg of its
-//   detour keeps the robot radius + clearance_margin from the walls (the
-//   distance field) and the human outside the way (robot radius +
-//   corridor_margin + human radius from every leg). The detour ends once the
-//   robot is past B; while on it, the rule "human ahead" applies along it.
+// Giving way: a robot held by a human ahead for yield_after seconds (held:
+// the human keeps it under held_speed, at a stop or creeping at the stop
+// distance) either goes round them or backs away.
+// - Going round: when that human is standing (moved less than
+//   pass_still_speed times the time it has held the robot; the tracker's
+//   velocity, from successive noisy positions, cannot tell), the robot follows
+//   a detour instead of the path: the path itself, each point moved sideways
+//   (along the path's normal there) by a share of the offset that puts the
+//   robot pass_distance = robot radius + human radius + pass_gap beside the
+//   human, on one side or the other. The share is 1 from pass_distance before
+//   the human's projection onto the path to pass_distance past it, and ramps
+//   linearly from 0 over max(|offset|, 0.3 m) on either side (from the robot,
+//   when it is nearer than that); the detour runs on unshifted for 3 m. A side
+//   is taken only when every leg of its detour keeps the robot radius +
+//   clearance_margin from the walls (the distance field) and the human outside
+//   the way (robot radius + corridor_margin + human radius from every leg);
+//   of two, the one with the more wall clearance beside the human. The detour
+//   ends once the robot is past its ramp back (or more than 1 m off it);
+//   while on it, "human ahead" applies along it, so anyone else on it stops
+//   the robot as on the path.
 // - Backing away: otherwise (the human is walking, or neither side is clear)
 //   the robot backs straight away at yield_speed for yield_time seconds,
 //   while the way behind stays clear of walls, then waits again.
 // Without them a person coming head-on through a door and the robot stopped in
 // it stand facing each other until the time limit (the social force holds the
-// person as the stop holds the robot); backing away alone does not end that
-// at a blind corner, where the person stops, pressed to the inner wall, in
-// the robot's way (l_corner): the robot backs off, comes back, and the two
-// hold each other again.
+// person as the stop holds the robot). Backing away alone did not end that at
+// the blind L-corner (l_corner): the person, pressed to the inner wall by the
+// robot's social force against the pull of her route, stands in the robot's
+// way; the robot backed off, crept back to the stop distance, and the two held
+// each other until the time limit (the creep reset the hold, so it never gave
+// way again).
 //
 // Admissible speed (with admissible_speed, as the band planner's fallback and
 // DWA's admissible velocities): the forward speed is lowered (bisection, to
@@ -108,10 +115,11 @@ HumanAhead humanAhead(const Pose2& pose, double robot_radius, const std::vector<
                       double carrot_arc, const std::vector<PlannedHuman>& humans, const SimpleFollowerConfig& config);
 
 // The detour round a standing human (see "Going round" at the top of the
-// file): the robot's position, A, B and the point where it meets the path
-// again, then the path on for 3 m; empty when neither side is clear (or the
-// human is not ahead on the path, or the field is null). pass_end is set to
-// the detour's arc length at B.
+// file): the robot's position, then the shifted path every 0.1 m of the path
+// from the robot's projection onto it on to 3 m past the ramp back; empty when
+// neither side is clear (or there is no room to move over before the human,
+// or the field is null). pass_end is set to the detour's length up to the end
+// of the ramp back.
 std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path, const PlannedHuman& human,
                                 double robot_radius, const SimpleFollowerConfig& config,
                                 const sim::DistanceField* field, double* pass_end);
