@@ -70,9 +70,9 @@ TEST(Episode, OfficeFromARosMapFileIsCrossedWithoutCollision) {
   // The map comes from scenarios/maps/office.yaml (a PGM), so the world's
   // walls are the merged grid cells. Start (3.5, 2) to goal (13.3, 8): at least
   // the straight 11.5 m less the 0.3 m tolerance, and through two doors and
-  // the corridor about 16 m. Run as written: with the file's variation the
-  // simple planner touches a door jamb at some seeds (3 of seeds 1-8 when
-  // this was written; `lookout sweep` counts it as the collision rate).
+  // the corridor about 16 m. Run as written. (With the file's variation the
+  // simple planner touched a door jamb at some seeds, 3 of seeds 1-8, until
+  // its admissible speed: library_test.cpp holds seeds 3, 6 and 7 clear.)
   EpisodeOptions canonical;
   canonical.canonical = true;
   const Summary s = runScenario(loadScenario(library("office")), "", canonical);

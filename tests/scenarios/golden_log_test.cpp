@@ -68,7 +68,7 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
                          ::testing::Values(Golden{"door", 0x991a4192a351a495ull},
                                            Golden{"corridor", 0x7d5fb5d6a906cd02ull},
-                                           Golden{"office", 0x75b28f01ab5eef19ull}),
+                                           Golden{"office", 0xca77c28838678e47ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <set>
+#include <string>
 
 #include "lookout/scenarios/episode.hpp"
 #include "lookout/scenarios/scenario_loader.hpp"
@@ -130,6 +131,67 @@ TEST(Library, TheSimpleProfileGivesWayInTheHeadOnDoorway) {
       EXPECT_EQ(s.reached_goal, gives_way) << "seed " << seed << " gives way " << gives_way;
       if (gives_way) {
         EXPECT_LT(s.time_to_goal_s, 60.0) << "seed " << seed;
+      }
+    }
+  }
+}
+
+// `simple` where a person stands in its way (issue 11: no time-out, no wall).
+// At the blind L-corner the person comes round the corner into the robot
+// and stops, pressed to the inner wall by the robot's social force against
+// the pull of her route; in the ward the visitor stands at the end of their
+// route, by the door the robot turns into. Held 2 s by a standing person,
+// the robot goes round them on the side with room (the detour, clear of the
+// walls); without that (pass_still_speed 0: back away and wait again) the
+// runs below stood in each other's way until the time limit.
+TEST(Library, TheSimpleProfileGoesRoundAStandingPersonAtTheLCornerAndInTheWard) {
+  struct Case {
+    const char* scene;
+    double time_limit;  // what the runs took, with room to spare
+  };
+  for (const Case& c : {Case{"l_corner", 40.0}, Case{"ward", 90.0}}) {
+    for (const std::uint64_t seed : {0ull, 1ull, 6ull, 7ull}) {
+      for (const bool goes_round : {true, false}) {
+        if (!goes_round && seed == 0) continue;  // canonically, backing away gets through the L-corner, late
+        Scenario scenario = loadScenario((kLibrary / (std::string(c.scene) + ".yaml")).string());
+        if (!goes_round) scenario.planner.params.simple.pass_still_speed = 0.0;
+        EpisodeOptions options;
+        options.planner = "simple";
+        options.canonical = seed == 0;
+        options.seed = seed == 0 ? 1 : seed;
+        SCOPED_TRACE(std::string(c.scene) + " seed " + std::to_string(seed) + (goes_round ? "" : " no going round"));
+        const Summary s = Episode(scenario, options).run();
+        EXPECT_EQ(s.reached_goal, goes_round);
+        EXPECT_EQ(s.contacts.robot_wall, 0);
+        if (goes_round) {
+          EXPECT_LT(s.time_to_goal_s, c.time_limit);
+          EXPECT_EQ(s.contacts.robot_human, 0);
+        }
+      }
+    }
+  }
+}
+
+// `simple` in the office: pure pursuit on the PR2's slowly turning base
+// swings wide out of the first room's door and touched its jamb at seeds 3,
+// 6 and 7 of 1-10; the admissible speed (braking from the command must keep
+// the robot off the walls) keeps it clear. Without it (admissible_speed
+// false) those seeds touch the wall again.
+TEST(Library, TheSimpleProfileKeepsOffTheOfficeWalls) {
+  for (const std::uint64_t seed : {3ull, 6ull, 7ull}) {
+    for (const bool admissible : {true, false}) {
+      Scenario scenario = loadScenario((kLibrary / "office.yaml").string());
+      scenario.planner.params.simple.admissible_speed = admissible;
+      EpisodeOptions options;
+      options.planner = "simple";
+      options.seed = seed;
+      SCOPED_TRACE("seed " + std::to_string(seed) + (admissible ? "" : " without the admissible speed"));
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_TRUE(s.reached_goal);
+      if (admissible) {
+        EXPECT_EQ(s.contacts.robot_wall, 0);
+      } else {
+        EXPECT_GT(s.contacts.robot_wall, 0);
       }
     }
   }
