@@ -207,11 +207,12 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
   for (const double side : {1.0, -1.0}) {
     const double offset = lateral + side * d;
     const double ramp = std::max(std::abs(offset), 0.3);
+    const double ramp_out = 2.0 * ramp;  // back more gently: a slow-turning base weaves out of 45 degrees
     const double in_start = std::max(s_robot, s_human - d - ramp), in_end = s_human - d;
-    const double out_start = s_human + d, out_end = s_human + d + ramp;
+    const double out_start = s_human + d, out_end = s_human + d + ramp_out;
     if (!(in_end > in_start)) continue;  // no room left to move over before the human
     auto weight = [&](double s) {
-      return std::clamp(std::min((s - in_start) / (in_end - in_start), (out_end - s) / ramp), 0.0, 1.0);
+      return std::clamp(std::min((s - in_start) / (in_end - in_start), (out_end - s) / ramp_out), 0.0, 1.0);
     };
     // Every kStep of the path from the robot on, and the ends of the ramps.
     std::vector<double> arcs{in_end, out_start, out_end, out_end + 3.0};

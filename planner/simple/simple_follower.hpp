@@ -29,8 +29,11 @@
 //   robot pass_distance = robot radius + human radius + pass_gap beside the
 //   human, on one side or the other. The share is 1 from pass_distance before
 //   the human's projection onto the path to pass_distance past it, and ramps
-//   linearly from 0 over max(|offset|, 0.3 m) on either side (from the robot,
-//   when it is nearer than that); the detour runs on unshifted for 3 m. A side
+//   linearly from 0 over ramp = max(|offset|, 0.3 m) before it (from the
+//   robot, when it is nearer than that) and over 2 ramp after it (back onto
+//   the path at 27 degrees, not 45: from 45 the PR2's slowly turning base
+//   weaved about the path for 5 m);
+//   the detour runs on unshifted for 3 m. A side
 //   is taken only when every leg of its detour keeps the robot radius +
 //   clearance_margin from the walls (the distance field) and the human outside
 //   the way (robot radius + corridor_margin + human radius from every leg);

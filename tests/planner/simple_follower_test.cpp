@@ -238,9 +238,9 @@ TEST(SimpleFollowerTest, APersonWhereThePathTurnsAwayIsNotAhead) {
 // y = 2 + 0.3 + 0.84 = 3.14 (offset +1.14), right of them at 2 + 0.3 - 0.84
 // = 1.46 (offset -0.54). The right detour: full offset for x in
 // [3.3 - 0.84, 3.3 + 0.84] = [2.46, 4.14], ramping in from the robot's x = 2
-// (no room for the 0.54 m ramp before 2.46 - 0.54 = 1.92) and out to 4.14 +
-// 0.54 = 4.68. Clearance beside the person: 1.46 - 0.2 = 1.26 m on the right,
-// 3.8 - 3.14 = 0.66 m on the left: the right is taken.
+// (no room for the 0.54 m ramp before 2.46 - 0.54 = 1.92) and out over twice
+// that, to 4.14 + 1.08 = 5.22. Clearance beside the person: 1.46 - 0.2 =
+// 1.26 m on the right, 3.8 - 3.14 = 0.66 m on the left: the right is taken.
 sim::OccupancyGrid corridorGrid(int top_row) {
   sim::OccupancyGrid grid = testing::freeGrid(240, 80, 0.05);
   testing::occupy(grid, 0, 0, 239, 3);          // y < 0.2
@@ -267,7 +267,10 @@ TEST(SimpleFollowerTest, TheDetourRoundAStandingPersonTakesTheSideWithMoreRoom) 
     if (p.x() >= 2.46 - 1e-9 && p.x() <= 4.14 + 1e-9) {
       EXPECT_NEAR(p.y(), 1.46, 1e-9) << p.x();
     }
-    if (p.x() >= 4.68 - 1e-9) {
+    if (p.x() > 4.14 && p.x() < 5.22) {  // the ramp out: 0.54 m over 1.08 m
+      EXPECT_NEAR(p.y(), 1.46 + 0.54 * (p.x() - 4.14) / 1.08, 1e-9) << p.x();
+    }
+    if (p.x() >= 5.22 - 1e-9) {
       EXPECT_NEAR(p.y(), 2.0, 1e-9) << p.x();
     }
     if (p.x() > 2.0 && p.x() < 2.46) {  // the ramp in: 0.54 m over the 0.46 m from x = 2
@@ -275,12 +278,12 @@ TEST(SimpleFollowerTest, TheDetourRoundAStandingPersonTakesTheSideWithMoreRoom) 
     }
   }
   EXPECT_NEAR(nearest, 0.84, 1e-9);  // level with the person, beside them
-  // On 3 m past the ramp back (x = 7.68), and pass_end is the length up to 4.68.
-  EXPECT_NEAR(detour.back().x(), 7.68, 1e-9);
+  // On 3 m past the ramp back (x = 8.22), and pass_end is the length up to 5.22.
+  EXPECT_NEAR(detour.back().x(), 8.22, 1e-9);
   const auto ramp_end =
-      std::find_if(detour.begin(), detour.end(), [](const Vec2& p) { return p.x() > 4.68 - 1e-9; });
+      std::find_if(detour.begin(), detour.end(), [](const Vec2& p) { return p.x() > 5.22 - 1e-9; });
   ASSERT_NE(ramp_end, detour.end());
-  EXPECT_NEAR(ramp_end->x(), 4.68, 1e-9);
+  EXPECT_NEAR(ramp_end->x(), 5.22, 1e-9);
   const std::vector<Vec2> to_end(detour.begin(), ramp_end + 1);
   EXPECT_NEAR(pass_end, polylineLength(to_end), 1e-9);
 
