@@ -9,6 +9,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/sim/programmer_error.hpp"
 
 namespace lookout::planner {
@@ -82,6 +83,7 @@ struct Objective {
   const TebOptimizer* optimizer;
   const PlanningScene* scene;
   Band band;  // the working copy NLopt's points are unpacked into
+  BandCache cache;
   BandGradient grad;
   std::vector<double> best_x;
   double best_f = std::numeric_limits<double>::infinity();
@@ -93,7 +95,7 @@ double objective(unsigned n, const double* x, double* gradient, void* data) {
   Objective& o = *static_cast<Objective*>(data);
   ++o.evaluations;
   unpack(x, o.band);
-  const double f = o.optimizer->evaluate(*o.scene, o.band, o.grad);
+  const double f = o.optimizer->evaluate(*o.scene, o.band, o.cache, o.grad);
   if (!std::isfinite(f)) {
     o.non_finite = true;
     throw nlopt::forced_stop();
@@ -142,11 +144,18 @@ TebOptimizer::TebOptimizer(const OptimizerConfig& config, CostTerms terms)
 
 double TebOptimizer::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad,
                               std::vector<TermCost>* costs) const {
+  BandCache cache;
+  return evaluate(scene, band, cache, grad, costs);
+}
+
+double TebOptimizer::evaluate(const PlanningScene& scene, const Band& band, BandCache& cache,
+                              BandGradient& grad, std::vector<TermCost>* costs) const {
   grad.reset(band.size());
+  cache.reset(scene, band);
   if (costs != nullptr) costs->clear();
   double total = 0.0;
   for (const auto& term : terms_) {
-    const double c = term->evaluate(scene, band, grad);
+    const double c = term->evaluate(scene, band, cache, grad);
     total += c;
     if (costs != nullptr) costs->push_back({term->name(), c});
   }
@@ -168,7 +177,7 @@ OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min
   }
   for (double& dt : band.dts) dt = std::clamp(dt, dt_min, dt_max);
   band.refreshTimes();
-  Objective o{this, &scene, band, {}, {}, std::numeric_limits<double>::infinity(), 0, false};
+  Objective o{this, &scene, band, {}, {}, {}, std::numeric_limits<double>::infinity(), 0, false};
   std::vector<double> x;
   pack(band, x);
   const unsigned n = static_cast<unsigned>(x.size());

@@ -45,6 +45,10 @@ class TebOptimizer {
   // (time dependencies folded into the intervals); per-term costs if asked.
   double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad,
                   std::vector<TermCost>* costs = nullptr) const;
+  // The same, with `cache` as the workspace (reset for this band here), so
+  // that repeated evaluations reuse its buffers.
+  double evaluate(const PlanningScene& scene, const Band& band, BandCache& cache, BandGradient& grad,
+                  std::vector<TermCost>* costs = nullptr) const;
 
   const CostTerms& terms() const { return terms_; }
 

@@ -25,11 +25,11 @@ class PoisonTerm : public CostTerm {
  public:
   explicit PoisonTerm(const bool* armed) : armed_(armed) {}
   const char* name() const override { return "poison"; }
-  double evaluate(const PlanningScene&, const Band&, BandGradient&) const override {
-    return *armed_ ? kNaN : 0.0;
-  }
 
  private:
+  double compute(const PlanningScene&, const Band&, const BandCache&, BandGradient&) const override {
+    return *armed_ ? kNaN : 0.0;
+  }
   const bool* armed_;
 };
 

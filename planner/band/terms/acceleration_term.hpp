@@ -23,9 +23,11 @@ class AccelerationTerm : public CostTerm {
  public:
   explicit AccelerationTerm(const AccelerationTermConfig& config) : config_(config) {}
   const char* name() const override { return "acceleration"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   AccelerationTermConfig config_;
 };
 

@@ -1,6 +1,8 @@
-// The gradient buffer.
+// The gradient buffer; a term's evaluation without a cache.
 
 #include "lookout/planner/band/terms/cost_term.hpp"
+
+#include "lookout/planner/band/band_cache.hpp"
 
 namespace lookout::planner {
 
@@ -11,6 +13,11 @@ void BandGradient::reset(int poses) {
   yaw.assign(n, 0.0);
   t.assign(n, 0.0);
   dt.assign(n > 0 ? n - 1 : 0, 0.0);
+}
+
+double CostTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
+  const BandCache cache(scene, band);
+  return compute(scene, band, cache, grad);
 }
 
 }  // namespace lookout::planner

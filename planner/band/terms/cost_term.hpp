@@ -9,7 +9,10 @@
 // pose's time (moving humans, the invisible-human cost) add d cost / d t_k;
 // the optimizer folds those into the intervals (t_k = dt_0 + ... + dt_{k-1}).
 // Gradients of fixed quantities (the first pose, the last position) may be
-// written; the optimizer ignores them.
+// written; the optimizer ignores them. What several terms compute from the
+// same band (headings' sines, interval twists, humans' predicted samples)
+// they read from a BandCache the optimizer fills once per evaluation
+// (band_cache.hpp).
 
 #include <memory>
 #include <vector>
@@ -42,12 +45,24 @@ struct BandGradient {
   void reset(int poses);
 };
 
+class BandCache;
+
 class CostTerm {
  public:
   virtual ~CostTerm() = default;
   virtual const char* name() const = 0;
   // The term's cost; its gradient is added into grad (sized for the band).
-  virtual double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const = 0;
+  // `cache` holds this band's shared quantities (BandCache::reset(scene, band));
+  // without it one is made for the call.
+  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const;
+  double evaluate(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                  BandGradient& grad) const {
+    return compute(scene, band, cache, grad);
+  }
+
+ private:
+  virtual double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                         BandGradient& grad) const = 0;
 };
 
 using CostTerms = std::vector<std::unique_ptr<CostTerm>>;

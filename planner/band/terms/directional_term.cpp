@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/robot_motion_ad.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
 #include "lookout/planner/band/term_fields.hpp"
@@ -37,26 +38,36 @@ double directionalValue(const Vec2& d, const Vec2& v_robot, const Vec2& v_human,
 
 }  // namespace
 
-double DirectionalTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                 BandGradient& grad) const {
+double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                                BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
   // The closing speed is at most |v_r| + |v_h|, so the cost is zero beyond
   // (2 |v_r| + |v_h| + 1) / threshold: humans that stay beyond it are skipped.
-  const BandReach reach = bandReach(band);
-  std::vector<const HumanMotion*> near;
-  for (const HumanMotion& human : scene.humans) {
-    const HumanMotion::Extent e = human.extent(reach.t_end);
+  const BandReach& reach = cache.reach();
+  // At most a few dozen people: a fixed buffer, no allocation per evaluation.
+  constexpr int kStack = 64;
+  int near_stack[kStack];
+  std::vector<int> near_heap;
+  int near_count = 0;
+  for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
+    const HumanMotion::Extent& e = cache.humanExtent(h);
     const double beyond = (2.0 * reach.max_speed + e.max_speed + 1.0) / config_.threshold;
-    if (!staysBeyond(reach, e, beyond)) near.push_back(&human);
+    if (staysBeyond(reach, e, beyond)) continue;
+    if (near_count < kStack) {
+      near_stack[near_count] = h;
+    } else {
+      if (near_heap.empty()) near_heap.assign(near_stack, near_stack + kStack);
+      near_heap.push_back(h);
+    }
+    ++near_count;
   }
+  const int* near = near_count <= kStack ? near_stack : near_heap.data();
   double cost = 0.0;
   for (int k = 1; k < band.size(); ++k) {
-    const int j = k + 1 < band.size() ? k : k - 1;  // the interval giving the velocity
-    const Vec2 v_robot = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j];
+    const Vec2& v_robot = cache.robotVelocity(k);
     const Vec2 p = band.poses[k].position();
-    const double t = band.times[k];
-    for (const HumanMotion* human : near) {
-      const HumanMotion::Sample s = human->sample(t);
+    for (int i = 0; i < near_count; ++i) {
+      const HumanMotion::Sample& s = cache.humanAt(near[i], k);
       const Vec2& vh = s.velocity;
       if (directionalValue(s.position - p, v_robot, vh, config_.min_distance) <= config_.threshold) {
         continue;

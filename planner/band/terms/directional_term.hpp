@@ -24,9 +24,11 @@ class DirectionalTerm : public CostTerm {
  public:
   explicit DirectionalTerm(const DirectionalTermConfig& config) : config_(config) {}
   const char* name() const override { return "directional"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   DirectionalTermConfig config_;
 };
 

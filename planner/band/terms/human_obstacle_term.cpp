@@ -15,8 +15,8 @@ const sim::FieldListOf<HumanObstacleTermConfig>& humanObstacleTermFields() {
   return list;
 }
 
-double HumanObstacleTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                   BandGradient& grad) const {
+double HumanObstacleTerm::compute(const PlanningScene& scene, const Band& band, const BandCache&,
+                                  BandGradient& grad) const {
   double cost = 0.0;
   for (const HumanMotion& human : scene.humans) {
     const Vec2 h = human.position(0.0);

@@ -24,9 +24,11 @@ class HumanObstacleTerm : public CostTerm {
  public:
   explicit HumanObstacleTerm(const HumanObstacleTermConfig& config) : config_(config) {}
   const char* name() const override { return "human_obstacle"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   HumanObstacleTermConfig config_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "lookout/planner/band/terms/human_safety_term.hpp"
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/term_fields.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
 
@@ -18,17 +19,17 @@ const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields() {
   return list;
 }
 
-double HumanSafetyTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                 BandGradient& grad) const {
-  const BandReach reach = bandReach(band);
+double HumanSafetyTerm::compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                                BandGradient& grad) const {
+  const BandReach& reach = cache.reach();
   double cost = 0.0;
-  for (const HumanMotion& human : scene.humans) {
+  for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
+    const HumanMotion& human = scene.humans[h];
     // Penalised only within robot radius + human radius + min_distance, centre to centre.
     const double beyond = scene.robot_radius + human.radius() + config_.min_distance;
-    if (staysBeyond(reach, human.extent(reach.t_end), beyond)) continue;
+    if (staysBeyond(reach, cache.humanExtent(h), beyond)) continue;
     for (int k = 1; k < band.size(); ++k) {
-      const double t = band.times[k];
-      const HumanMotion::Sample s = human.sample(t);
+      const HumanMotion::Sample& s = cache.humanAt(h, k);
       const Vec2 offset = band.poses[k].position() - s.position;
       const double centre = offset.norm();
       const double d = centre - scene.robot_radius - human.radius();

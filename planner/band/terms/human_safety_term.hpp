@@ -22,9 +22,11 @@ class HumanSafetyTerm : public CostTerm {
  public:
   explicit HumanSafetyTerm(const HumanSafetyTermConfig& config) : config_(config) {}
   const char* name() const override { return "human_safety"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   HumanSafetyTermConfig config_;
 };
 

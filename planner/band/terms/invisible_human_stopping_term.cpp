@@ -6,8 +6,8 @@
 
 namespace lookout::planner {
 
-double InvisibleHumanStoppingTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                            BandGradient& grad) const {
+double InvisibleHumanStoppingTerm::compute(const PlanningScene& scene, const Band& band, const BandCache&,
+                                           BandGradient& grad) const {
   if (!scene.invisible_humans_active) return 0.0;
   const InvisibleHumanTermConfig& c = config_;
   double cost = 0.0;

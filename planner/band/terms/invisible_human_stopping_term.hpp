@@ -27,9 +27,11 @@ class InvisibleHumanStoppingTerm : public CostTerm {
   explicit InvisibleHumanStoppingTerm(const InvisibleHumanTermConfig& config) : config_(config) {}
   // The same share in the reports as the paper's form: it stands in its place.
   const char* name() const override { return "invisible_human"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   InvisibleHumanTermConfig config_;
 };
 

@@ -53,8 +53,8 @@ std::unique_ptr<CostTerm> makeInvisibleHumanTerm(const InvisibleHumanTermConfig&
   return std::make_unique<InvisibleHumanTerm>(config);
 }
 
-double InvisibleHumanTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                    BandGradient& grad) const {
+double InvisibleHumanTerm::compute(const PlanningScene& scene, const Band& band, const BandCache&,
+                                   BandGradient& grad) const {
   if (!scene.invisible_humans_active) return 0.0;
   const InvisibleHumanTermConfig& c = config_;
   double cost = 0.0;

@@ -50,9 +50,11 @@ class InvisibleHumanTerm : public CostTerm {
  public:
   explicit InvisibleHumanTerm(const InvisibleHumanTermConfig& config) : config_(config) {}
   const char* name() const override { return "invisible_human"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   InvisibleHumanTermConfig config_;
 };
 

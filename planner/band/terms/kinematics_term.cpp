@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -19,7 +20,8 @@ const sim::FieldListOf<KinematicsTermConfig>& kinematicsTermFields() {
   return list;
 }
 
-double KinematicsTerm::evaluate(const PlanningScene&, const Band& band, BandGradient& grad) const {
+double KinematicsTerm::compute(const PlanningScene&, const Band& band, const BandCache& cache,
+                               BandGradient& grad) const {
   const double w = config_.weight;
   const double w_forward = config_.forward_drive_weight;
   double cost = 0.0;
@@ -28,8 +30,8 @@ double KinematicsTerm::evaluate(const PlanningScene&, const Band& band, BandGrad
     const Pose2& b = band.poses[k + 1];
     const double dx = b.x - a.x;
     const double dy = b.y - a.y;
-    const double ca = std::cos(a.yaw), sa = std::sin(a.yaw);
-    const double cb = std::cos(b.yaw), sb = std::sin(b.yaw);
+    const double ca = cache.cosYaw(k), sa = cache.sinYaw(k);
+    const double cb = cache.cosYaw(k + 1), sb = cache.sinYaw(k + 1);
 
     // The arc residual e = (ca + cb) dy - (sa + sb) dx.
     const double e = (ca + cb) * dy - (sa + sb) * dx;

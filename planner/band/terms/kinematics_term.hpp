@@ -22,9 +22,11 @@ class KinematicsTerm : public CostTerm {
  public:
   explicit KinematicsTerm(const KinematicsTermConfig& config) : config_(config) {}
   const char* name() const override { return "kinematics"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   KinematicsTermConfig config_;
 };
 

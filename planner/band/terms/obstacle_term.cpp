@@ -17,7 +17,8 @@ const sim::FieldListOf<ObstacleTermConfig>& obstacleTermFields() {
   return list;
 }
 
-double ObstacleTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
+double ObstacleTerm::compute(const PlanningScene& scene, const Band& band, const BandCache&,
+                             BandGradient& grad) const {
   if (scene.field == nullptr) return 0.0;
   const sim::OccupancyGrid& grid = scene.field->grid();
   // The clearance is at least the cell-centre distance less a cell diagonal:

@@ -25,9 +25,11 @@ class ObstacleTerm : public CostTerm {
  public:
   explicit ObstacleTerm(const ObstacleTermConfig& config) : config_(config) {}
   const char* name() const override { return "obstacle"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   ObstacleTermConfig config_;
 };
 

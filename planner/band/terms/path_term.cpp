@@ -16,7 +16,8 @@ const sim::FieldListOf<PathTermConfig>& pathTermFields() {
   return list;
 }
 
-double PathTerm::evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const {
+double PathTerm::compute(const PlanningScene& scene, const Band& band, const BandCache&,
+                         BandGradient& grad) const {
   if (scene.local_path.empty()) return 0.0;
   double cost = 0.0;
   for (int k = 1; k + 1 < band.size(); ++k) {

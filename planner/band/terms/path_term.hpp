@@ -19,9 +19,11 @@ class PathTerm : public CostTerm {
  public:
   explicit PathTerm(const PathTermConfig& config) : config_(config) {}
   const char* name() const override { return "path"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   PathTermConfig config_;
 };
 

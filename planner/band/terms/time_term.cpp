@@ -15,7 +15,8 @@ const sim::FieldListOf<TimeTermConfig>& timeTermFields() {
   return list;
 }
 
-double TimeTerm::evaluate(const PlanningScene&, const Band& band, BandGradient& grad) const {
+double TimeTerm::compute(const PlanningScene&, const Band& band, const BandCache&,
+                         BandGradient& grad) const {
   double total = 0.0;
   for (std::size_t k = 0; k < band.dts.size(); ++k) {
     total += band.dts[k];

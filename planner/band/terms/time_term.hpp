@@ -18,9 +18,11 @@ class TimeTerm : public CostTerm {
  public:
   explicit TimeTerm(const TimeTermConfig& config) : config_(config) {}
   const char* name() const override { return "time"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   TimeTermConfig config_;
 };
 

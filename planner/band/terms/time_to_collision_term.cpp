@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/robot_motion_ad.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
 #include "lookout/planner/band/term_fields.hpp"
@@ -27,10 +28,12 @@ namespace {
 
 // Plain doubles first: touching now, or closing in on a course that hits
 // within the threshold? (The AutoDiff pass below only runs then.)
-bool onCollisionCourse(const Band& band, int k, const HumanMotion::Sample& human, double R, double threshold) {
-  const int j = k + 1 < band.size() ? k : k - 1;
-  const Vec2 C = human.position - band.poses[k].position();
-  const Vec2 V = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j] - human.velocity;
+// p and v_robot are the pose's position and the robot's velocity there
+// (BandCache::robotVelocity).
+bool onCollisionCourse(const Vec2& p, const Vec2& v_robot, const HumanMotion::Sample& human, double R,
+                       double threshold) {
+  const Vec2 C = human.position - p;
+  const Vec2 V = v_robot - human.velocity;
   const double cc = C.squaredNorm(), cv = C.dot(V), vv = V.squaredNorm();
   if (cc <= R * R) return true;
   if (vv < 1e-9 || cv <= 0.0) return false;
@@ -40,20 +43,21 @@ bool onCollisionCourse(const Band& band, int k, const HumanMotion::Sample& human
 
 }  // namespace
 
-double TimeToCollisionTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                     BandGradient& grad) const {
+double TimeToCollisionTerm::compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                                    BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
-  const BandReach reach = bandReach(band);
+  const BandReach& reach = cache.reach();
   double cost = 0.0;
-  for (const HumanMotion& human : scene.humans) {
+  for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
+    const HumanMotion& human = scene.humans[h];
     const double R = scene.robot_radius + human.radius() + config_.margin;
     // A collision within the threshold needs |C| < R + |V| threshold, and
     // |V| <= |v_r| + |v_h|: humans that stay beyond that are skipped.
-    const HumanMotion::Extent e = human.extent(reach.t_end);
+    const HumanMotion::Extent& e = cache.humanExtent(h);
     if (staysBeyond(reach, e, R + (reach.max_speed + e.max_speed) * config_.threshold)) continue;
     for (int k = 1; k < band.size(); ++k) {
-      const HumanMotion::Sample s = human.sample(band.times[k]);
-      if (!onCollisionCourse(band, k, s, R, config_.threshold)) continue;
+      const HumanMotion::Sample& s = cache.humanAt(h, k);
+      if (!onCollisionCourse(band.poses[k].position(), cache.robotVelocity(k), s, R, config_.threshold)) continue;
       const RobotMotionAd m = robotMotionAt(band, k);
       const Vec2& vh = s.velocity;
       // C from the robot to the human, V the robot's velocity relative to the human.

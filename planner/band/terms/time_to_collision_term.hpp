@@ -26,9 +26,11 @@ class TimeToCollisionTerm : public CostTerm {
  public:
   explicit TimeToCollisionTerm(const TimeToCollisionTermConfig& config) : config_(config) {}
   const char* name() const override { return "time_to_collision"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   TimeToCollisionTermConfig config_;
 };
 

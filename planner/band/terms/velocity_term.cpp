@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lookout/planner/band/segment_velocity.hpp"
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -20,15 +20,15 @@ const sim::FieldListOf<VelocityTermConfig>& velocityTermFields() {
   return list;
 }
 
-double VelocityTerm::evaluate(const PlanningScene& scene, const Band& band,
-                              BandGradient& grad) const {
+double VelocityTerm::compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                             BandGradient& grad) const {
   const double w = config_.weight;
   const double forward = scene.limits.max_forward - config_.margin;
   const double backward = scene.limits.max_backward - config_.margin;
   const double turn = scene.limits.max_turn - config_.margin;
   double cost = 0.0;
   for (int k = 0; k + 1 < band.size(); ++k) {
-    const SegmentVelocity s = segmentVelocity(band, k);
+    const SegmentVelocity& s = cache.segment(k);
     const double over_forward = excessAbove(s.v, forward);
     const double over_backward = excessAbove(-s.v, backward);
     const double over_turn = excessAbove(std::abs(s.w), turn);

@@ -20,9 +20,11 @@ class VelocityTerm : public CostTerm {
  public:
   explicit VelocityTerm(const VelocityTermConfig& config) : config_(config) {}
   const char* name() const override { return "velocity"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   VelocityTermConfig config_;
 };
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/robot_motion_ad.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
 #include "lookout/planner/band/term_fields.hpp"
@@ -25,19 +26,20 @@ const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields() {
   return list;
 }
 
-double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                BandGradient& grad) const {
+double VisibilityTerm::compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                               BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
   const double cos_half_fov = std::cos(0.5 * config_.fov);
-  const BandReach reach = bandReach(band);
+  const BandReach& reach = cache.reach();
   double cost = 0.0;
-  for (const HumanMotion& human : scene.humans) {
+  for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
+    const HumanMotion& human = scene.humans[h];
     const std::optional<Vec2> facing = human.facing(config_.min_speed);
     if (!facing) continue;
-    if (staysBeyond(reach, human.extent(reach.t_end), config_.range)) continue;  // never within range
+    if (staysBeyond(reach, cache.humanExtent(h), config_.range)) continue;  // never within range
     for (int k = 1; k < band.size(); ++k) {
       // Plain doubles first: near enough, and out of view?
-      const HumanMotion::Sample s = human.sample(band.times[k]);
+      const HumanMotion::Sample& s = cache.humanAt(h, k);
       const Vec2 offset = band.poses[k].position() - s.position;
       const double n_value = offset.norm();
       if (n_value >= config_.range || n_value < 1e-9) continue;

@@ -26,9 +26,11 @@ class VisibilityTerm : public CostTerm {
  public:
   explicit VisibilityTerm(const VisibilityTermConfig& config) : config_(config) {}
   const char* name() const override { return "visibility"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   VisibilityTermConfig config_;
 };
 
