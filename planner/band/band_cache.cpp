@@ -14,16 +14,19 @@ void BandCache::reset(const PlanningScene& scene, const Band& band) {
   cos_yaw_.resize(poses_);
   sin_yaw_.resize(poses_);
   for (int k = 0; k < n; ++k) {
-    cos_yaw_[k] = std::cos(band.poses[k].yaw);
-    sin_yaw_[k] = std::sin(band.poses[k].yaw);
+    const double yaw = band.poses[k].yaw;  // one load, so that both become one sincos
+    cos_yaw_[k] = std::cos(yaw);
+    sin_yaw_[k] = std::sin(yaw);
   }
   segments_.resize(n > 0 ? poses_ - 1 : 0);
   for (int k = 0; k + 1 < n; ++k) segments_[k] = segmentVelocity(band, k);
   robot_velocity_.assign(poses_, Vec2::Zero());
+  robot_speed_.assign(poses_, 0.0);
   if (n >= 2) {
     for (int k = 1; k < n; ++k) {
       const int j = k + 1 < n ? k : k - 1;  // the interval giving the velocity
       robot_velocity_[k] = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j];
+      robot_speed_[k] = robot_velocity_[k].norm();
     }
   }
   reach_ = n > 0 ? bandReach(band) : BandReach{};
@@ -37,7 +40,7 @@ void BandCache::reset(const PlanningScene& scene, const Band& band) {
 void BandCache::sampleHuman(int h) const {
   const HumanMotion& human = (*humans_)[h];
   HumanMotion::Sample* out = &samples_[static_cast<std::size_t>(h) * poses_];
-  for (std::size_t k = 0; k < poses_; ++k) out[k] = human.sample(band_->times[k]);
+  human.sampleAll(band_->times.data(), static_cast<int>(poses_), out);
   sampled_[h] = 1;
 }
 

@@ -37,6 +37,7 @@ class BandCache {
   // The robot's velocity at pose k >= 1: the chord of its own interval over
   // its dt, the last pose that of the interval before.
   const Vec2& robotVelocity(int k) const { return robot_velocity_[k]; }
+  double robotSpeed(int k) const { return robot_speed_[k]; }  // robotVelocity(k).norm()
   const BandReach& reach() const { return reach_; }
 
   // Visible human h (scene.humans[h]) at pose k's time: sample(times[k]).
@@ -62,6 +63,7 @@ class BandCache {
   std::vector<double> cos_yaw_, sin_yaw_;
   std::vector<SegmentVelocity> segments_;
   std::vector<Vec2> robot_velocity_;
+  std::vector<double> robot_speed_;
   BandReach reach_;
   mutable std::vector<HumanMotion::Sample> samples_;  // human-major, poses_ per human
   mutable std::vector<char> sampled_;

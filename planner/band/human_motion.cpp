@@ -55,6 +55,14 @@ HumanMotion::Sample HumanMotion::sampleOn(int i, double t) const {
 
 HumanMotion::Sample HumanMotion::sample(double t) const { return sampleOn(segmentAt(t), t); }
 
+void HumanMotion::sampleAll(const double* times, int n, Sample* out) const {
+  if (prediction_.empty()) {  // constant velocity: sampleOn(-1, t)
+    for (int k = 0; k < n; ++k) out[k] = {position_ + velocity_ * times[k], velocity_};
+    return;
+  }
+  for (int k = 0; k < n; ++k) out[k] = sampleOn(segmentAt(times[k]), times[k]);
+}
+
 Vec2 HumanMotion::velocity(double t) const { return sampleOn(segmentAt(t), t).velocity; }
 
 Vec2 HumanMotion::position(double t) const { return sampleOn(segmentAt(t), t).position; }

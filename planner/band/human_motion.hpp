@@ -23,6 +23,9 @@ class HumanMotion {
     Vec2 velocity;
   };
   Sample sample(double t) const;
+  // sample(times[k]) for k in [0, n), into out: the same values, bit for bit,
+  // without a call per sample (BandCache samples every human at every pose).
+  void sampleAll(const double* times, int n, Sample* out) const;
   // A box holding every position over [0, t_end], and the largest speed over
   // it: what a cost term needs to know that the human stays out of its reach.
   struct Extent {

@@ -52,7 +52,7 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
   for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
     const HumanMotion::Extent& e = cache.humanExtent(h);
     const double beyond = (2.0 * reach.max_speed + e.max_speed + 1.0) / config_.threshold;
-    if (staysBeyond(reach, e, beyond)) continue;
+    if (skip_out_of_reach_ && staysBeyond(reach, e, beyond)) continue;
     if (near_count < kStack) {
       near_stack[near_count] = h;
     } else {
@@ -62,6 +62,8 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
     ++near_count;
   }
   const int* near = near_count <= kStack ? near_stack : near_heap.data();
+  const double threshold_squared = config_.threshold * config_.threshold * (1.0 - 1e-9);
+  const double min_squared = config_.min_distance * config_.min_distance;
   double cost = 0.0;
   for (int k = 1; k < band.size(); ++k) {
     const Vec2& v_robot = cache.robotVelocity(k);
@@ -69,6 +71,15 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
     for (int i = 0; i < near_count; ++i) {
       const HumanMotion::Sample& s = cache.humanAt(near[i], k);
       const Vec2& vh = s.velocity;
+      if (skip_out_of_reach_) {
+        // The same bound per pose, without a square root or a division: the
+        // cost's value is at most (2 |v_r| + |v_h| + 1) / |d|, so below the
+        // threshold (with a relative slack far above the rounding) the exact
+        // test below skips the pair too.
+        const double bound = 2.0 * cache.robotSpeed(k) + cache.humanExtent(near[i]).max_speed + 1.0;
+        const double distance_squared = std::max((s.position - p).squaredNorm(), min_squared);
+        if (bound * bound < threshold_squared * distance_squared) continue;
+      }
       if (directionalValue(s.position - p, v_robot, vh, config_.min_distance) <= config_.threshold) {
         continue;
       }

@@ -22,7 +22,10 @@ const sim::FieldListOf<DirectionalTermConfig>& directionalTermFields();
 
 class DirectionalTerm : public CostTerm {
  public:
-  explicit DirectionalTerm(const DirectionalTermConfig& config) : config_(config) {}
+  // skip_out_of_reach false: every person and pose is evaluated, none
+  // skipped by the reach bounds (for the test that the bounds change nothing).
+  explicit DirectionalTerm(const DirectionalTermConfig& config, bool skip_out_of_reach = true)
+      : config_(config), skip_out_of_reach_(skip_out_of_reach) {}
   const char* name() const override { return "directional"; }
 
  private:
@@ -30,6 +33,7 @@ class DirectionalTerm : public CostTerm {
                  BandGradient& grad) const override;
 
   DirectionalTermConfig config_;
+  bool skip_out_of_reach_;
 };
 
 }  // namespace lookout::planner

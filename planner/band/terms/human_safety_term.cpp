@@ -27,10 +27,14 @@ double HumanSafetyTerm::compute(const PlanningScene& scene, const Band& band, co
     const HumanMotion& human = scene.humans[h];
     // Penalised only within robot radius + human radius + min_distance, centre to centre.
     const double beyond = scene.robot_radius + human.radius() + config_.min_distance;
-    if (staysBeyond(reach, cache.humanExtent(h), beyond)) continue;
+    if (skip_out_of_reach_ && staysBeyond(reach, cache.humanExtent(h), beyond)) continue;
+    // Per pose, without the square root: farther than `beyond` (with a
+    // relative slack far above the rounding) the shortfall is exactly zero.
+    const double beyond_squared = beyond * beyond * (1.0 + 1e-9);
     for (int k = 1; k < band.size(); ++k) {
       const HumanMotion::Sample& s = cache.humanAt(h, k);
       const Vec2 offset = band.poses[k].position() - s.position;
+      if (skip_out_of_reach_ && offset.squaredNorm() > beyond_squared) continue;
       const double centre = offset.norm();
       const double d = centre - scene.robot_radius - human.radius();
       const double short_by = excessAbove(config_.min_distance - d, 0.0);

@@ -20,7 +20,10 @@ const sim::FieldListOf<HumanSafetyTermConfig>& humanSafetyTermFields();
 
 class HumanSafetyTerm : public CostTerm {
  public:
-  explicit HumanSafetyTerm(const HumanSafetyTermConfig& config) : config_(config) {}
+  // skip_out_of_reach false: every person and pose is evaluated, none
+  // skipped by the reach bounds (for the test that the bounds change nothing).
+  explicit HumanSafetyTerm(const HumanSafetyTermConfig& config, bool skip_out_of_reach = true)
+      : config_(config), skip_out_of_reach_(skip_out_of_reach) {}
   const char* name() const override { return "human_safety"; }
 
  private:
@@ -28,6 +31,7 @@ class HumanSafetyTerm : public CostTerm {
                  BandGradient& grad) const override;
 
   HumanSafetyTermConfig config_;
+  bool skip_out_of_reach_;
 };
 
 }  // namespace lookout::planner

@@ -36,11 +36,15 @@ double VisibilityTerm::compute(const PlanningScene& scene, const Band& band, con
     const HumanMotion& human = scene.humans[h];
     const std::optional<Vec2> facing = human.facing(config_.min_speed);
     if (!facing) continue;
-    if (staysBeyond(reach, cache.humanExtent(h), config_.range)) continue;  // never within range
+    if (skip_out_of_reach_ && staysBeyond(reach, cache.humanExtent(h), config_.range)) continue;  // never within range
+    // Per pose, without the square root: beyond the range (with a relative
+    // slack far above the rounding) the test below skips the pose too.
+    const double range_squared = config_.range * config_.range * (1.0 + 1e-9);
     for (int k = 1; k < band.size(); ++k) {
       // Plain doubles first: near enough, and out of view?
       const HumanMotion::Sample& s = cache.humanAt(h, k);
       const Vec2 offset = band.poses[k].position() - s.position;
+      if (skip_out_of_reach_ && offset.squaredNorm() > range_squared) continue;
       const double n_value = offset.norm();
       if (n_value >= config_.range || n_value < 1e-9) continue;
       if (facing->dot(offset) / n_value >= cos_half_fov) continue;  // in view

@@ -24,7 +24,10 @@ const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields();
 
 class VisibilityTerm : public CostTerm {
  public:
-  explicit VisibilityTerm(const VisibilityTermConfig& config) : config_(config) {}
+  // skip_out_of_reach false: every person and pose is evaluated, none
+  // skipped by the reach bounds (for the test that the bounds change nothing).
+  explicit VisibilityTerm(const VisibilityTermConfig& config, bool skip_out_of_reach = true)
+      : config_(config), skip_out_of_reach_(skip_out_of_reach) {}
   const char* name() const override { return "visibility"; }
 
  private:
@@ -32,6 +35,7 @@ class VisibilityTerm : public CostTerm {
                  BandGradient& grad) const override;
 
   VisibilityTermConfig config_;
+  bool skip_out_of_reach_;
 };
 
 }  // namespace lookout::planner
