@@ -41,9 +41,11 @@ class BandCache {
   const BandReach& reach() const { return reach_; }
 
   // Visible human h (scene.humans[h]) at pose k's time: sample(times[k]).
-  const HumanMotion::Sample& humanAt(int h, int k) const {
+  const HumanMotion::Sample& humanAt(int h, int k) const { return humanSamples(h)[k]; }
+  // All of them, indexed by pose.
+  const HumanMotion::Sample* humanSamples(int h) const {
     if (!sampled_[h]) sampleHuman(h);
-    return samples_[static_cast<std::size_t>(h) * poses_ + k];
+    return &samples_[static_cast<std::size_t>(h) * poses_];
   }
   // Visible human h's extent over the band's time: extent(reach().t_end).
   const HumanMotion::Extent& humanExtent(int h) const {

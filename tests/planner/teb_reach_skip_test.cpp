@@ -11,6 +11,7 @@
 #include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/terms/directional_term.hpp"
 #include "lookout/planner/band/terms/human_safety_term.hpp"
+#include "lookout/planner/band/terms/invisible_human_term.hpp"
 #include "lookout/planner/band/terms/visibility_term.hpp"
 
 namespace lookout::planner {
@@ -86,8 +87,8 @@ TEST(ReachSkipTest, TheSafetyCostByHandWithAPoseJustBeyondItsReach) {
   expectIdentical(skipping, evaluate(HumanSafetyTerm(config, false), scene, band));
 }
 
-// Random bands and walking people, many of them at the edge of a term's
-// reach: skipping changes nothing.
+// Random bands, walking people and hidden ones, many of them at the edge of
+// a term's reach: skipping changes nothing.
 TEST(ReachSkipTest, SkippingGivesTheCostAndGradientOfEveryPair) {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -95,6 +96,7 @@ TEST(ReachSkipTest, SkippingGivesTheCostAndGradientOfEveryPair) {
   const DirectionalTermConfig directional;
   const HumanSafetyTermConfig safety;
   const VisibilityTermConfig visibility;
+  const InvisibleHumanTermConfig invisible;  // the paper's formulation
   int active = 0;  // pairs with a cost, so that the case is not empty
   for (int trial = 0; trial < 200; ++trial) {
     Band band;
@@ -121,16 +123,23 @@ TEST(ReachSkipTest, SkippingGivesTheCostAndGradientOfEveryPair) {
       }
       scene.humans.emplace_back(h);
     }
+    for (int i = 0; i < 3; ++i) {
+      InvisibleHuman hidden;
+      hidden.position = {between(-2.0, 6.0), between(-3.0, 3.0)};
+      scene.invisible_humans.push_back(hidden);
+    }
     const Evaluated d = evaluate(DirectionalTerm(directional), scene, band);
     expectIdentical(d, evaluate(DirectionalTerm(directional, false), scene, band));
     const Evaluated s = evaluate(HumanSafetyTerm(safety), scene, band);
     expectIdentical(s, evaluate(HumanSafetyTerm(safety, false), scene, band));
     const Evaluated v = evaluate(VisibilityTerm(visibility), scene, band);
     expectIdentical(v, evaluate(VisibilityTerm(visibility, false), scene, band));
-    active += (d.cost > 0.0) + (s.cost > 0.0) + (v.cost > 0.0);
+    const Evaluated i = evaluate(InvisibleHumanTerm(invisible), scene, band);
+    expectIdentical(i, evaluate(InvisibleHumanTerm(invisible, false), scene, band));
+    active += (d.cost > 0.0) + (s.cost > 0.0) + (v.cost > 0.0) + (i.cost > 0.0);
     if (testing::Test::HasFailure()) FAIL() << "trial " << trial;
   }
-  EXPECT_GT(active, 200);  // most trials have costs to compare
+  EXPECT_GT(active, 300);  // most trials have costs to compare
 }
 
 }  // namespace

@@ -45,23 +45,29 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
   // (2 |v_r| + |v_h| + 1) / threshold: humans that stay beyond it are skipped.
   const BandReach& reach = cache.reach();
   // At most a few dozen people: a fixed buffer, no allocation per evaluation.
+  // Each near human's samples and largest speed.
+  struct Near {
+    const HumanMotion::Sample* samples;
+    double max_speed;
+  };
   constexpr int kStack = 64;
-  int near_stack[kStack];
-  std::vector<int> near_heap;
+  Near near_stack[kStack];
+  std::vector<Near> near_heap;
   int near_count = 0;
   for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
     const HumanMotion::Extent& e = cache.humanExtent(h);
     const double beyond = (2.0 * reach.max_speed + e.max_speed + 1.0) / config_.threshold;
     if (skip_out_of_reach_ && staysBeyond(reach, e, beyond)) continue;
+    const Near entry{cache.humanSamples(h), e.max_speed};
     if (near_count < kStack) {
-      near_stack[near_count] = h;
+      near_stack[near_count] = entry;
     } else {
       if (near_heap.empty()) near_heap.assign(near_stack, near_stack + kStack);
-      near_heap.push_back(h);
+      near_heap.push_back(entry);
     }
     ++near_count;
   }
-  const int* near = near_count <= kStack ? near_stack : near_heap.data();
+  const Near* near = near_count <= kStack ? near_stack : near_heap.data();
   const double threshold_squared = config_.threshold * config_.threshold * (1.0 - 1e-9);
   const double min_squared = config_.min_distance * config_.min_distance;
   double cost = 0.0;
@@ -69,14 +75,14 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
     const Vec2& v_robot = cache.robotVelocity(k);
     const Vec2 p = band.poses[k].position();
     for (int i = 0; i < near_count; ++i) {
-      const HumanMotion::Sample& s = cache.humanAt(near[i], k);
+      const HumanMotion::Sample& s = near[i].samples[k];
       const Vec2& vh = s.velocity;
       if (skip_out_of_reach_) {
         // The same bound per pose, without a square root or a division: the
         // cost's value is at most (2 |v_r| + |v_h| + 1) / |d|, so below the
         // threshold (with a relative slack far above the rounding) the exact
         // test below skips the pair too.
-        const double bound = 2.0 * cache.robotSpeed(k) + cache.humanExtent(near[i]).max_speed + 1.0;
+        const double bound = 2.0 * cache.robotSpeed(k) + near[i].max_speed + 1.0;
         const double distance_squared = std::max((s.position - p).squaredNorm(), min_squared);
         if (bound * bound < threshold_squared * distance_squared) continue;
       }

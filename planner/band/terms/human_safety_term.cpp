@@ -31,8 +31,9 @@ double HumanSafetyTerm::compute(const PlanningScene& scene, const Band& band, co
     // Per pose, without the square root: farther than `beyond` (with a
     // relative slack far above the rounding) the shortfall is exactly zero.
     const double beyond_squared = beyond * beyond * (1.0 + 1e-9);
+    const HumanMotion::Sample* samples = cache.humanSamples(h);
     for (int k = 1; k < band.size(); ++k) {
-      const HumanMotion::Sample& s = cache.humanAt(h, k);
+      const HumanMotion::Sample& s = samples[k];
       const Vec2 offset = band.poses[k].position() - s.position;
       if (skip_out_of_reach_ && offset.squaredNorm() > beyond_squared) continue;
       const double centre = offset.norm();

@@ -3,6 +3,7 @@
 #include "lookout/planner/band/terms/invisible_human_term.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "lookout/planner/band/terms/footprint_gap.hpp"
 #include "lookout/planner/band/terms/invisible_human_stopping_term.hpp"
@@ -58,8 +59,17 @@ double InvisibleHumanTerm::compute(const PlanningScene& scene, const Band& band,
   if (!scene.invisible_humans_active) return 0.0;
   const InvisibleHumanTermConfig& c = config_;
   double cost = 0.0;
+  // The human's speed is at most V, so a pose whose gap is at least
+  // V / threshold costs nothing: beyond that centre to centre (with a
+  // relative slack far above the rounding) the square root is skipped.
+  const double gap_free = c.threshold > 0.0 ? c.human_speed / c.threshold : HUGE_VAL;
   for (const InvisibleHuman& human : scene.invisible_humans) {
+    const double reach = scene.robot_radius + human.radius + std::max(gap_free, c.min_distance);
+    const double reach_squared = reach * reach * (1.0 + 1e-9);
     for (int k = 1; k < band.size(); ++k) {
+      if (skip_out_of_reach_ && (band.poses[k].position() - human.position).squaredNorm() > reach_squared) {
+        continue;
+      }
       const FootprintGap gap =
           footprintGap(band.poses[k].position(), scene.robot_radius, human.position, human.radius, c.min_distance);
       const double d = gap.d;

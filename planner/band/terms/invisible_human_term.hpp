@@ -48,7 +48,10 @@ std::unique_ptr<CostTerm> makeInvisibleHumanTerm(const InvisibleHumanTermConfig&
 
 class InvisibleHumanTerm : public CostTerm {
  public:
-  explicit InvisibleHumanTerm(const InvisibleHumanTermConfig& config) : config_(config) {}
+  // skip_out_of_reach false: every pose is evaluated, none skipped by the
+  // reach bound (for the test that the bound changes nothing).
+  explicit InvisibleHumanTerm(const InvisibleHumanTermConfig& config, bool skip_out_of_reach = true)
+      : config_(config), skip_out_of_reach_(skip_out_of_reach) {}
   const char* name() const override { return "invisible_human"; }
 
  private:
@@ -56,6 +59,7 @@ class InvisibleHumanTerm : public CostTerm {
                  BandGradient& grad) const override;
 
   InvisibleHumanTermConfig config_;
+  bool skip_out_of_reach_;
 };
 
 }  // namespace lookout::planner

@@ -8,6 +8,27 @@
 
 namespace lookout::planner {
 
+namespace {
+
+// field.cellDistance(cell) > reach (cell in the grid), the same answer, but
+// from the whole-cell offset to the nearest obstacle, squared: hypot only
+// when the squared test is within a relative 1e-9 of the reach, where
+// rounding could decide.
+bool beyondReach(const sim::DistanceField& field, const sim::CellIndex& cell, double reach) {
+  const sim::CellIndex o = field.nearestObstacle(cell.x(), cell.y());
+  if (o.x() < 0) return true;  // no obstacle: cellDistance is infinite
+  const double dx = o.x() - cell.x();
+  const double dy = o.y() - cell.y();
+  const double resolution = field.grid().resolution();
+  const double squared = resolution * resolution * (dx * dx + dy * dy);
+  const double reach_squared = reach * reach;
+  if (squared > reach_squared * (1.0 + 1e-9)) return true;
+  if (squared < reach_squared * (1.0 - 1e-9)) return false;
+  return field.cellDistance(cell.x(), cell.y()) > reach;
+}
+
+}  // namespace
+
 const sim::FieldListOf<ObstacleTermConfig>& obstacleTermFields() {
   static const sim::FieldListOf<ObstacleTermConfig> list = [] {
     FieldListOf<ObstacleTermConfig> l("Clearance from the static map (the distance field).");
@@ -29,7 +50,7 @@ double ObstacleTerm::compute(const PlanningScene& scene, const Band& band, const
   for (int k = 1; k < band.size(); ++k) {
     const Vec2 p = band.poses[k].position();
     const sim::CellIndex cell = grid.cellOf(p);
-    if (grid.inBounds(cell.x(), cell.y()) && scene.field->cellDistance(cell.x(), cell.y()) > reach) continue;
+    if (grid.inBounds(cell.x(), cell.y()) && beyondReach(*scene.field, cell, reach)) continue;
     const sim::DistanceField::SquareHit hit = scene.field->nearestSquare(p);
     if (!hit.found) continue;  // outside the grid, or no obstacle at all
     const double d = hit.distance - scene.robot_radius;

@@ -55,8 +55,9 @@ double TimeToCollisionTerm::compute(const PlanningScene& scene, const Band& band
     // |V| <= |v_r| + |v_h|: humans that stay beyond that are skipped.
     const HumanMotion::Extent& e = cache.humanExtent(h);
     if (staysBeyond(reach, e, R + (reach.max_speed + e.max_speed) * config_.threshold)) continue;
+    const HumanMotion::Sample* samples = cache.humanSamples(h);
     for (int k = 1; k < band.size(); ++k) {
-      const HumanMotion::Sample& s = cache.humanAt(h, k);
+      const HumanMotion::Sample& s = samples[k];
       if (!onCollisionCourse(band.poses[k].position(), cache.robotVelocity(k), s, R, config_.threshold)) continue;
       const RobotMotionAd m = robotMotionAt(band, k);
       const Vec2& vh = s.velocity;

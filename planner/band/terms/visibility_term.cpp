@@ -40,9 +40,10 @@ double VisibilityTerm::compute(const PlanningScene& scene, const Band& band, con
     // Per pose, without the square root: beyond the range (with a relative
     // slack far above the rounding) the test below skips the pose too.
     const double range_squared = config_.range * config_.range * (1.0 + 1e-9);
+    const HumanMotion::Sample* samples = cache.humanSamples(h);
     for (int k = 1; k < band.size(); ++k) {
       // Plain doubles first: near enough, and out of view?
-      const HumanMotion::Sample& s = cache.humanAt(h, k);
+      const HumanMotion::Sample& s = samples[k];
       const Vec2 offset = band.poses[k].position() - s.position;
       if (skip_out_of_reach_ && offset.squaredNorm() > range_squared) continue;
       const double n_value = offset.norm();
