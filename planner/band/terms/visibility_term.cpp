@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/robot_motion_ad.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
 #include "lookout/planner/band/term_fields.hpp"
@@ -25,20 +26,26 @@ const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields() {
   return list;
 }
 
-double VisibilityTerm::evaluate(const PlanningScene& scene, const Band& band,
-                                BandGradient& grad) const {
+double VisibilityTerm::compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                               BandGradient& grad) const {
   if (band.size() < 2) return 0.0;
   const double cos_half_fov = std::cos(0.5 * config_.fov);
-  const BandReach reach = bandReach(band);
+  const BandReach& reach = cache.reach();
   double cost = 0.0;
-  for (const HumanMotion& human : scene.humans) {
+  for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
+    const HumanMotion& human = scene.humans[h];
     const std::optional<Vec2> facing = human.facing(config_.min_speed);
     if (!facing) continue;
-    if (staysBeyond(reach, human.extent(reach.t_end), config_.range)) continue;  // never within range
+    if (skip_out_of_reach_ && staysBeyond(reach, cache.humanExtent(h), config_.range)) continue;  // never within range
+    // Per pose, without the square root: beyond the range (with a relative
+    // slack far above the rounding) the test below skips the pose too.
+    const double range_squared = config_.range * config_.range * (1.0 + 1e-9);
+    const HumanMotion::Sample* samples = cache.humanSamples(h);
     for (int k = 1; k < band.size(); ++k) {
       // Plain doubles first: near enough, and out of view?
-      const HumanMotion::Sample s = human.sample(band.times[k]);
+      const HumanMotion::Sample& s = samples[k];
       const Vec2 offset = band.poses[k].position() - s.position;
+      if (skip_out_of_reach_ && offset.squaredNorm() > range_squared) continue;
       const double n_value = offset.norm();
       if (n_value >= config_.range || n_value < 1e-9) continue;
       if (facing->dot(offset) / n_value >= cos_half_fov) continue;  // in view

@@ -24,12 +24,18 @@ const sim::FieldListOf<VisibilityTermConfig>& visibilityTermFields();
 
 class VisibilityTerm : public CostTerm {
  public:
-  explicit VisibilityTerm(const VisibilityTermConfig& config) : config_(config) {}
+  // skip_out_of_reach false: every person and pose is evaluated, none
+  // skipped by the reach bounds (for the test that the bounds change nothing).
+  explicit VisibilityTerm(const VisibilityTermConfig& config, bool skip_out_of_reach = true)
+      : config_(config), skip_out_of_reach_(skip_out_of_reach) {}
   const char* name() const override { return "visibility"; }
-  double evaluate(const PlanningScene& scene, const Band& band, BandGradient& grad) const override;
 
  private:
+  double compute(const PlanningScene& scene, const Band& band, const BandCache& cache,
+                 BandGradient& grad) const override;
+
   VisibilityTermConfig config_;
+  bool skip_out_of_reach_;
 };
 
 }  // namespace lookout::planner
