@@ -94,7 +94,11 @@ std::vector<Vec2> ahead(const std::vector<Vec2>& path, const Vec2& robot) {
   return std::vector<Vec2>(path.begin() + static_cast<long>(nearest), path.end());
 }
 
-void runCycles(benchmark::State& state, const TebConfig& config, int crowd = 0) {
+void runCycles(benchmark::State& state, const TebConfig& given, int crowd = 0) {
+  // Patience off: a robot held in the crowd would back away without a solve,
+  // which costs next to nothing and would flatter the cycle's figures.
+  TebConfig config = given;
+  config.patience.enabled = false;
   const Scene scene(crowd);
   std::unique_ptr<TebPlanner> planner;
   sim::DiffDrive drive;

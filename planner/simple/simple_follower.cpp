@@ -252,6 +252,15 @@ bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& comma
   double v = std::isfinite(twist.v) ? twist.v : 0.0;
   double w = std::isfinite(twist.w) ? twist.w : 0.0;
   Pose2 p = pose;
+  // The clearance is a distance to a set, so it changes by no more than the
+  // robot moves: within `slack` of a point whose clearance exceeds the floor
+  // by slack, every point is clear too and is not looked up (the same answer
+  // as looking up every point, for a fraction of the look-ups). Off the grid
+  // the clearance drops to 0, so the slack also stays within the grid.
+  const sim::OccupancyGrid& grid = field.grid();
+  const double x0 = grid.origin().x(), y0 = grid.origin().y();
+  const double x1 = x0 + grid.widthMeters(), y1 = y0 + grid.heightMeters();
+  double slack = 0.0;  // m the robot may still move without a look-up
   const int held = std::max(1, static_cast<int>(std::lround(period / kDt)));
   for (int i = 0; i < held + 1000; ++i) {
     const double target_v = i < held ? command.v : 0.0;
@@ -261,7 +270,12 @@ bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& comma
     p.x += v * kDt * std::cos(p.yaw);
     p.y += v * kDt * std::sin(p.yaw);
     p.yaw += w * kDt;
-    if (field.clearance(p.position()) < floor) return false;
+    slack -= std::abs(v) * kDt;
+    if (slack > 0.0) continue;
+    const double c = field.clearance(p.position());
+    if (c < floor) return false;
+    const double edge = std::min(std::min(p.x - x0, x1 - p.x), std::min(p.y - y0, y1 - p.y));
+    slack = std::min(c - floor, edge) - 1e-9;
   }
   return true;
 }
