@@ -226,5 +226,46 @@ TEST(Library, TheSimpleProfileKeepsOffTheOfficeWalls) {
   }
 }
 
+// The orderings the library's table shows with room to spare, over seeds
+// 1-5 (issue 11's goals where they hold): cohan-invisible keeps people at
+// least 0.15 m farther than cohan where Pass Through fires (T-junction: 3.58
+// against 1.79 m, pillars 1.08 against 0.80 m in the 20-seed sweep's seeds
+// 1-5), cohan at least 0.05 m farther than smb (doorway 0.85 against 0.66 m,
+// crowd 1.08 against 0.74 m), and the band profiles reach the goal there
+// without touching anyone or anything.
+TEST(Library, TheProfilesOrderAsTheTableSaysWhereItHoldsWithRoomToSpare) {
+  struct Order {
+    const char* scene;
+    const char* farther;
+    const char* nearer;
+    double by;  // m, between the two profiles' means
+  };
+  for (const Order& order : {Order{"t_junction", "cohan-invisible", "cohan", 0.15},
+                             Order{"pillars", "cohan-invisible", "cohan", 0.15},
+                             Order{"doorway", "cohan", "smb", 0.05}, Order{"crowd", "cohan", "smb", 0.05}}) {
+    const Scenario scenario = loadScenario((kLibrary / (std::string(order.scene) + ".yaml")).string());
+    auto mean = [&](const char* planner) {
+      double sum = 0.0;
+      for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        EpisodeOptions options;
+        options.planner = planner;
+        options.seed = seed;
+        const Summary s = Episode(scenario, options).run();
+        SCOPED_TRACE(std::string(order.scene) + " " + planner + " seed " + std::to_string(seed));
+        if (std::string(planner) != "smb") {
+          EXPECT_TRUE(s.reached_goal);
+          EXPECT_EQ(s.contacts.robot_human + s.contacts.robot_wall, 0);
+        }
+        sum += s.min_human_distance_m;
+      }
+      return sum / 5.0;
+    };
+    const double farther = mean(order.farther);
+    const double nearer = mean(order.nearer);
+    EXPECT_GE(farther, nearer + order.by) << order.scene << ": " << order.farther << " " << farther << " m, "
+                                          << order.nearer << " " << nearer << " m";
+  }
+}
+
 }  // namespace
 }  // namespace lookout::scenarios
