@@ -177,10 +177,20 @@ std::optional<LocalPlannerOutput> TebPlanner::retreat(const LocalPlannerInput& i
     held = held || distance <= config_.patience.retreat_near;
   }
   if (!held) return std::nullopt;
-  Twist command{-std::min(config_.patience.retreat_speed, robot_.limits.max_backward), 0.0};
+  const Twist command{-std::min(config_.patience.retreat_speed, robot_.limits.max_backward), 0.0};
   if (input.field != nullptr) {
-    command.v = admissibleSpeed(pose, command, robot_.limits, config_.control_period, *input.field,
-                                robot_.radius + config_.fallback.wall_margin);
+    // The whole way back (the backing away and braking from it) must keep
+    // the radius and the wall margin: slowing down near a wall instead would
+    // creep the robot into it (the soak found one, room_exit seed 1001).
+    const double speed = -command.v;
+    const double reach = speed * config_.patience.retreat_time +
+                         speed * speed / (2.0 * robot_.limits.max_linear_accel);
+    const double clearance = robot_.radius + config_.fallback.wall_margin;
+    const int samples = std::max(1, static_cast<int>(std::ceil(reach / 0.025)));
+    for (int i = 0; i <= samples; ++i) {
+      const Vec2 p = pose.position() - heading * (reach * i / samples);
+      if (input.field->clearance(p) < clearance) return std::nullopt;
+    }
   }
   LocalPlannerOutput out;
   out.command = command;

@@ -48,9 +48,9 @@ class TebPlanner : public LocalPlanner {
 
  private:
   LocalPlannerOutput fallback(const LocalPlannerInput& input, const Twist& twist, PlannerMode mode);
-  // Patience's backing away: straight back at retreat_speed, slowed so
-  // that braking keeps off the walls; nothing when no visible person is
-  // near or one is behind the robot.
+  // Patience's backing away: straight back at retreat_speed; nothing when no
+  // visible person is near, one is behind the robot, or the way back (and
+  // braking from it) comes within the wall margin of a wall.
   std::optional<LocalPlannerOutput> retreat(const LocalPlannerInput& input) const;
   bool solve(const PlanningScene& scene, Band& band, OptimizerResult& result, int outer);
   bool feasible(const sim::DistanceField* field) const;
