@@ -7,6 +7,7 @@
 
 #include "lookout/planner/band/cost_term_registry.hpp"
 #include "lookout/planner/band/local_goal.hpp"
+#include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
 #include "lookout/planner/band/segment_velocity.hpp"
 
@@ -185,11 +186,9 @@ std::optional<LocalPlannerOutput> TebPlanner::retreat(const LocalPlannerInput& i
     const double speed = -command.v;
     const double reach = speed * config_.patience.retreat_time +
                          speed * speed / (2.0 * robot_.limits.max_linear_accel);
-    const double clearance = robot_.radius + config_.fallback.wall_margin;
-    const int samples = std::max(1, static_cast<int>(std::ceil(reach / 0.025)));
-    for (int i = 0; i <= samples; ++i) {
-      const Vec2 p = pose.position() - heading * (reach * i / samples);
-      if (input.field->clearance(p) < clearance) return std::nullopt;
+    if (!chordKeepsClearance(*input.field, pose.position(), pose.position() - heading * reach,
+                             robot_.radius + config_.fallback.wall_margin)) {
+      return std::nullopt;
     }
   }
   LocalPlannerOutput out;

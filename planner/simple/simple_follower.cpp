@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
 #include "lookout/planner/simple/rollout.hpp"
 #include "lookout/sim/field_checks.hpp"
@@ -25,17 +26,6 @@ bool finitePose(const Pose2& pose) {
 
 bool finitePath(const std::vector<Vec2>& path) {
   return std::all_of(path.begin(), path.end(), [](const Vec2& p) { return p.allFinite(); });
-}
-
-// True when the straight chord from a to b keeps at least `clearance` from the
-// walls (sampled every 2.5 cm, the field giving the exact distance at each).
-bool chordClear(const sim::DistanceField& field, const Vec2& a, const Vec2& b, double clearance) {
-  const double length = (b - a).norm();
-  const int samples = std::max(1, static_cast<int>(std::ceil(length / 0.025)));
-  for (int i = 0; i <= samples; ++i) {
-    if (field.clearance(a + (b - a) * (static_cast<double>(i) / samples)) < clearance) return false;
-  }
-  return true;
 }
 
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -226,7 +216,7 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
       const Vec2 q = pointAtArcLength(path, s) + offset * weight(s) * normal(s);
       const Vec2& last = points.back();
       if ((q - last).norm() < 1e-9) continue;
-      ok = chordClear(*field, last, q, points.size() == 1 ? first_floor : clearance) &&
+      ok = chordKeepsClearance(*field, last, q, points.size() == 1 ? first_floor : clearance) &&
            distanceToSegment(human.position, last, q) >= keep_out;
       if (s >= in_end && s <= out_start) least = std::min(least, field->clearance(q));
       arc += (q - last).norm();
@@ -286,7 +276,7 @@ Twist SimpleFollower::yieldCommand(const LocalPlannerInput& input) const {
   // The way behind: the chord to where a plan_horizon of backing would end.
   const Vec2 behind = pose.position() - speed * config_.plan_horizon * Vec2(std::cos(pose.yaw), std::sin(pose.yaw));
   if (input.field != nullptr &&
-      !chordClear(*input.field, pose.position(), behind, robot_.radius + config_.clearance_margin)) {
+      !chordKeepsClearance(*input.field, pose.position(), behind, robot_.radius + config_.clearance_margin)) {
     return Twist{};
   }
   return Twist{-speed, 0.0};
@@ -330,7 +320,7 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   Vec2 carrot = pointAtArcLength(route, projection.arc_length + lookahead);
   if (input.field != nullptr) {
     const double clearance = robot_.radius + config_.clearance_margin;
-    while (lookahead > config_.min_lookahead && !chordClear(*input.field, robot, carrot, clearance)) {
+    while (lookahead > config_.min_lookahead && !chordKeepsClearance(*input.field, robot, carrot, clearance)) {
       lookahead = std::max(config_.min_lookahead, 0.5 * lookahead);
       carrot = pointAtArcLength(route, projection.arc_length + lookahead);
     }
