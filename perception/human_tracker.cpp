@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lookout/perception/wall_prediction.hpp"
 #include "lookout/sim/field_checks.hpp"
 
 namespace lookout::perception {
@@ -50,7 +51,7 @@ const sim::FieldListOf<TrackerConfig>& trackerFields() {
     l.number("velocity_smoothing", &C::velocity_smoothing, sim::aboveUpTo(0.0, 1.0))
         .means("weight of the newest finite difference in the velocity estimate (1: no smoothing)");
     l.number("prediction_horizon", &C::prediction_horizon, sim::between(0.0, 60.0)).unitIs("s")
-        .means("length of each track's constant-velocity prediction for the planner; 0: the current pose only");
+        .means("length of each track's prediction for the planner (at its estimated velocity, turning along walls: predict_along_walls); 0: the current pose only");
     l.number("prediction_dt", &C::prediction_dt, sim::between(0.001, 10.0)).unitIs("s")
         .means("time between the predicted poses");
     // Each track's prediction is this many poses, every control cycle.
@@ -62,12 +63,19 @@ const sim::FieldListOf<TrackerConfig>& trackerFields() {
         .from(FieldSource::Lookout, "an engineering value, not tuned: a walker who turns or changes pace "
                                     "drifts from a constant-velocity prediction at a fraction of a metre per "
                                     "second");
+    l.boolean("predict_along_walls", &C::predict_along_walls)
+        .means("the prediction turns along a wall it runs into, at the person's speed, and stops when it meets "
+               "one nearly head-on; false: a straight line at the estimated velocity, through walls");
+    l.number("wall_margin", &C::wall_margin, sim::between(0.0, 10.0)).unitIs("m")
+        .means("the prediction turns when the person's centre comes within their radius plus this of a wall")
+        .from(FieldSource::Lookout, "set once, not tuned: people walk about a hand's breadth off walls");
     return l;
   }();
   return list;
 }
 
-HumanTracker::HumanTracker(const TrackerConfig& config) : config_(config) {
+HumanTracker::HumanTracker(const TrackerConfig& config, const sim::DistanceField* field)
+    : config_(config), field_(field) {
   sim::checkFields(trackerFields(), config, "tracker.");
 }
 
@@ -139,6 +147,11 @@ TrackedHuman HumanTracker::report(int id, const Track& track, double time, bool 
   // observation at the estimated velocity.
   const int steps = static_cast<int>(std::floor(config_.prediction_horizon / config_.prediction_dt + 1e-9));
   h.prediction.reserve(steps + 1);
+  if (field_ != nullptr && config_.predict_along_walls) {
+    const WallPredictionInput walk{track.position, track.velocity, track.yaw, track.radius, config_.wall_margin};
+    h.prediction = predictAlongWalls(walk, *field_, h.time_since_seen, config_.prediction_dt, steps);
+    return h;
+  }
   for (int k = 0; k <= steps; ++k) {
     const Vec2 p = track.position + track.velocity * (h.time_since_seen + k * config_.prediction_dt);
     h.prediction.push_back(Pose2{p.x(), p.y(), track.yaw});

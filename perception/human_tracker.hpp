@@ -10,6 +10,7 @@
 
 #include "lookout/perception/lidar.hpp"
 #include "lookout/perception/perception_result.hpp"
+#include "lookout/sim/distance_field.hpp"
 #include "lookout/sim/field_list.hpp"
 #include "lookout/sim/rng.hpp"
 
@@ -24,6 +25,8 @@ struct TrackerConfig {
   double prediction_horizon = 3.0;     // s
   double prediction_dt = 0.1;          // s
   double unseen_uncertainty_rate = 0.3;  // m/s, growth of an unseen track's uncertainty
+  bool predict_along_walls = true;     // the prediction turns along walls (wall_prediction.hpp)
+  double wall_margin = 0.1;            // m beyond the person's radius where it turns
 };
 
 // The keys of `perception.tracker`.
@@ -36,8 +39,10 @@ bool humanVisible(const Scan& full_scan, const HumanCircle& human, int index, in
 class HumanTracker {
  public:
   // Throws sim::ConfigError (field "tracker.<key>") for a config its field
-  // list refuses.
-  explicit HumanTracker(const TrackerConfig& config = {});
+  // list refuses. With a field (which must outlive the tracker) and
+  // predict_along_walls, predictions turn along its walls; without, they are
+  // straight.
+  explicit HumanTracker(const TrackerConfig& config = {}, const sim::DistanceField* field = nullptr);
 
   // One control step at `time`: `full_scan` was taken among `humans`
   // (its hit_human indexes that list). Position noise, when configured, is
@@ -61,6 +66,7 @@ class HumanTracker {
   TrackedHuman report(int id, const Track& track, double time, bool visible) const;
 
   TrackerConfig config_;
+  const sim::DistanceField* field_ = nullptr;
   std::map<int, Track> tracks_;  // by human id
 };
 

@@ -38,7 +38,7 @@ Perception::Perception(const PerceptionConfig& config, const sim::DistanceField&
       caster_(field.grid()),
       sensors_(makeSensors(config, registry)),
       map_scan_(named(sensors_, "map_scan")),
-      tracker_(config.tracker),
+      tracker_(config.tracker, &field),
       invisible_(config.invisible),
       passages_(config.passage) {}
 

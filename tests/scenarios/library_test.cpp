@@ -154,6 +154,10 @@ TEST(Library, PatienceEndsTheBandPlannersFreezes) {
     for (const bool patient : {true, false}) {
       Scenario scenario = loadScenario((kLibrary / (std::string(freeze.scene) + ".yaml")).string());
       scenario.planner.params.teb.patience.enabled = patient;
+      // Both freezes were found with straight predictions of people; with
+      // predictions that turn along walls the ward's visitor is predicted
+      // where she stops and cohan no longer waits there (the runs differ).
+      scenario.robot.perception.tracker.predict_along_walls = false;
       EpisodeOptions options;
       options.planner = freeze.planner;
       options.seed = freeze.seed;

@@ -220,10 +220,19 @@ TEST(TebScenariosTest, TheStoppingFormulationKeepsTheHumanFartherWithoutPassThro
   // full speed: the robot keeps to the far side of the corridor and slows
   // before the door (1.54 m, in 24 s against cohan's 26 s). Asked: 0.3 m more
   // than cohan, never Pass Through, slower than cohan as the human steps out.
+  // Both with straight predictions of people, as when it was written: she is
+  // seen in the door before she steps out, and a prediction that turns her
+  // along the corridor's far wall lets both robots brake less (stopping 0.65
+  // m/s as she steps out against 0.47 with straight ones), which is the
+  // tracker's doing, not the formulation's.
+  Scenario stopping_scene = stoppingWithoutPassages("corridor");
+  stopping_scene.robot.perception.tracker.predict_along_walls = false;
+  Scenario cohan_scene = loadScenario(library("corridor"));
+  cohan_scene.robot.perception.tracker.predict_along_walls = false;
   EmergenceWatch stopping_watch;
-  const Summary stopping = run(stoppingWithoutPassages("corridor"), "cohan-invisible", &stopping_watch);
+  const Summary stopping = run(stopping_scene, "cohan-invisible", &stopping_watch);
   EmergenceWatch cohan_watch;
-  const Summary cohan = run("corridor", "cohan", &cohan_watch);
+  const Summary cohan = run(cohan_scene, "cohan", &cohan_watch);
   std::printf("no passages: cohan-invisible (stopping) %.3f m in %.1f s, cohan %.3f m in %.1f s\n",
               stopping.min_human_distance_m, stopping.time_to_goal_s, cohan.min_human_distance_m,
               cohan.time_to_goal_s);
@@ -271,6 +280,9 @@ TEST(TebScenariosTest, ASwerveRoundAPersonDoesNotEndOnAWall) {
     for (const bool admissible : {false, true}) {
       Scenario scenario = loadScenario(library(c.scenario));
       scenario.planner.params.teb.fallback.admissible_speed = admissible;
+      // The cases were found with straight predictions of people (the
+      // trajectories they hang on change with predictions along walls).
+      scenario.robot.perception.tracker.predict_along_walls = false;
       EpisodeOptions options;
       options.planner = c.profile;
       options.seed = c.seed;
