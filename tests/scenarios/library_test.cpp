@@ -271,5 +271,35 @@ TEST(Library, TheProfilesOrderAsTheTableSaysWhereItHoldsWithRoomToSpare) {
   }
 }
 
+// Predictions that turn along walls (perception/wall_prediction.hpp) in the
+// side-door corridor: the oncoming person steps out of the last lower door,
+// heading up across the corridor, and turns along it towards the robot. A
+// straight prediction puts her in the upper wall; the robot stops beside the
+// line she then walks and she brushes it (cohan-invisible, seeds 1-5: 2 runs
+// touching her, mean 0.672 m). Turned along the wall, the prediction shows
+// where she goes: no contact, mean 0.915 m, every run above 0.86 m (the
+// library sweep, seeds 1-20: 6 of 20 runs touching against 0 of 20).
+TEST(Library, PredictionsAlongWallsKeepTheSideDoorsOncomingPersonOff) {
+  auto run = [](bool along_walls, std::uint64_t seed) {
+    Scenario scenario = loadScenario((kLibrary / "side_doors.yaml").string());
+    scenario.robot.perception.tracker.predict_along_walls = along_walls;
+    EpisodeOptions options;
+    options.planner = "cohan-invisible";
+    options.seed = seed;
+    return Episode(scenario, options).run();
+  };
+  double along = 0.0;
+  double straight = 0.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Summary turned = run(true, seed);
+    EXPECT_TRUE(turned.reached_goal) << "seed " << seed;
+    EXPECT_EQ(turned.contacts.robot_human + turned.contacts.robot_wall, 0) << "seed " << seed;
+    EXPECT_GT(turned.min_human_distance_m, 0.75) << "seed " << seed;
+    along += turned.min_human_distance_m / 5.0;
+    straight += run(false, seed).min_human_distance_m / 5.0;
+  }
+  EXPECT_GE(along, straight + 0.15) << "along walls " << along << " m, straight " << straight << " m";
+}
+
 }  // namespace
 }  // namespace lookout::scenarios
