@@ -107,13 +107,17 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     }
   }
 
-  // The neighbour grid, when someone has a cut-off (cells of the largest).
+  // The neighbour grid, when someone has a cut-off. Cells of a quarter of
+  // the largest: a query then reads 1.3 times the points in its disc (2.5
+  // times with cells of the cut-off; uniform points, worked out in a
+  // script). Measured on CrowdStep n:500, one run each: 10 % faster than
+  // cells of the cut-off, 4 % faster than half of it, a sixth no better.
   double cutoff = 0.0;
   for (const HumanConfig& human : configs_) cutoff = std::max(cutoff, human.social.human_cutoff);
   if (cutoff > 0.0) {
     positions_.clear();
     for (const HumanState& state : states_) positions_.push_back(state.position);
-    neighbours_.build(positions_, cutoff);
+    neighbours_.build(positions_, cutoff / 4.0);
   }
 
   // Social force, then the velocity for this step.

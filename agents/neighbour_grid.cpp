@@ -1,7 +1,10 @@
 // The neighbour grid: a counting sort of the points by cell over their
 // bounding box (cells grown when the box would need more than 4 per point,
 // so that far-apart points cost no memory), then queries over the cells that
-// a query's square touches.
+// the query's disc touches. The points are copied in cell order, so that a
+// run of cells along a row is one contiguous run of points (a query reads
+// them in order instead of jumping through the caller's array), and each
+// row is cut to the x-range the disc spans at that row.
 
 #include "lookout/agents/neighbour_grid.hpp"
 
@@ -11,7 +14,6 @@
 namespace lookout::agents {
 
 void NeighbourGrid::build(const std::vector<Vec2>& points, double cell_size) {
-  points_ = &points;
   cell_start_.clear();
   order_.clear();
   width_ = height_ = 0;
@@ -42,32 +44,45 @@ void NeighbourGrid::build(const std::vector<Vec2>& points, double cell_size) {
   for (const Vec2& p : points) ++cell_start_[static_cast<std::size_t>(cellOf(p)) + 1];
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   order_.resize(points.size());
-  std::vector<int> next(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    order_[static_cast<std::size_t>(next[static_cast<std::size_t>(cellOf(points[static_cast<std::size_t>(i)]))]++)] = i;
+  sorted_.resize(points.size());
+  next_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::size_t slot = static_cast<std::size_t>(next_[static_cast<std::size_t>(cellOf(points[i]))]++);
+    order_[slot] = static_cast<int>(i);
+    sorted_[slot] = points[i];
   }
 }
 
 void NeighbourGrid::within(const Vec2& p, double radius, std::vector<int>& out) const {
   out.clear();
   if (width_ == 0 || !(radius >= 0.0)) return;
-  const std::vector<Vec2>& points = *points_;
   auto clampCell = [](double u, int size) {
     return static_cast<int>(std::clamp(std::floor(u), 0.0, static_cast<double>(size - 1)));
   };
-  const int x0 = clampCell((p.x() - radius - origin_.x()) / cell_size_, width_);
-  const int x1 = clampCell((p.x() + radius - origin_.x()) / cell_size_, width_);
-  const int y0 = clampCell((p.y() - radius - origin_.y()) / cell_size_, height_);
-  const int y1 = clampCell((p.y() + radius - origin_.y()) / cell_size_, height_);
+  // In cell units. The row's gap and the x half-width are widened by
+  // kMargin cells: a point's cell comes from its own rounded division, and
+  // a point on the circle must not be lost to that rounding.
+  constexpr double kMargin = 1e-6;
+  const Vec2 u = (p - origin_) / cell_size_;
+  const double r = radius / cell_size_;
+  const int y0 = clampCell(u.y() - r, height_);
+  const int y1 = clampCell(u.y() + r, height_);
   const double r2 = radius * radius;
   for (int cy = y0; cy <= y1; ++cy) {
-    for (int cx = x0; cx <= x1; ++cx) {
-      const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx);
-      for (int s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
-        const int i = order_[static_cast<std::size_t>(s)];
-        if ((points[static_cast<std::size_t>(i)] - p).squaredNorm() <= r2) out.push_back(i);
-      }
+    const double gap = std::max({0.0, cy - u.y(), u.y() - (cy + 1)}) - kMargin;
+    const double half = std::sqrt(std::max(0.0, r * r - (gap > 0.0 ? gap * gap : 0.0))) + kMargin;
+    const std::size_t row = static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_);
+    const int first = cell_start_[row + static_cast<std::size_t>(clampCell(u.x() - half, width_))];
+    const int last = cell_start_[row + static_cast<std::size_t>(clampCell(u.x() + half, width_)) + 1];
+    // Branch-free: about half the candidates are kept, in no pattern that a
+    // branch predictor could learn, so each one is written and kept or not.
+    std::size_t kept = out.size();
+    out.resize(kept + static_cast<std::size_t>(last - first));
+    for (int s = first; s < last; ++s) {
+      out[kept] = order_[static_cast<std::size_t>(s)];
+      kept += (sorted_[static_cast<std::size_t>(s)] - p).squaredNorm() <= r2 ? 1 : 0;
     }
+    out.resize(kept);
   }
   std::sort(out.begin(), out.end());
 }

@@ -15,20 +15,22 @@ using sim::Vec2;
 
 class NeighbourGrid {
  public:
-  // cell_size > 0, in m: the radius of the queries to come is best near it.
+  // cell_size > 0, in m: a quarter of the queries' radius reads the fewest
+  // points for the cells it visits (see Crowd::beforePhysics).
   void build(const std::vector<Vec2>& points, double cell_size);
 
   // Indices of the points within radius of p (distance <= radius), sorted.
   void within(const Vec2& p, double radius, std::vector<int>& out) const;
 
  private:
-  const std::vector<Vec2>* points_ = nullptr;
   double cell_size_ = 1.0;
   Vec2 origin_ = Vec2::Zero();
   int width_ = 0;
   int height_ = 0;
   std::vector<int> cell_start_;  // per cell: first slot in order_ (size cells + 1)
   std::vector<int> order_;       // point indices grouped by cell, increasing within a cell
+  std::vector<Vec2> sorted_;     // the points in the same order as order_
+  std::vector<int> next_;        // build's fill position per cell, kept to reuse its memory
 };
 
 }  // namespace lookout::agents

@@ -61,5 +61,26 @@ TEST(NeighbourGrid, AgreesWithTheLoopOverAllPoints) {
   }
 }
 
+// A query reads, in each row of cells, only the x-range its disc spans at
+// that row. The twelve lattice points exactly 5 m from (0, 0), (+-3, +-4),
+// (+-4, +-3), (+-5, 0), (0, +-5), lie on the rows' edges for cells of 1 m
+// and 1.25 m (the box starts at -5): each is kept, and (4, 4), 5.66 m away,
+// and (1, 5), 5.10 m, are not. From (0.001, 0) only the five right of x = 0
+// stay within 5 m ((3, +-4) at 4.9994 m, (4, +-3), (5, 0) at 4.999 m); those
+// left of it and (0, +-5), at 5.0000001 m, are just outside.
+TEST(NeighbourGrid, KeepsThePointsOnTheCircleInEveryRow) {
+  const std::vector<Vec2> points{{3, 4},  {-3, 4}, {3, -4},  {-3, -4}, {4, 3},  {-4, 3}, {4, -3},
+                                 {-4, -3}, {5, 0},  {-5, 0}, {0, 5},   {0, -5}, {4, 4},  {1, 5}};
+  for (const double cell : {1.0, 1.25, 2.5}) {
+    NeighbourGrid grid;
+    grid.build(points, cell);
+    std::vector<int> out;
+    grid.within({0.0, 0.0}, 5.0, out);
+    EXPECT_EQ(out, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11})) << "cell " << cell;
+    grid.within({0.001, 0.0}, 5.0, out);
+    EXPECT_EQ(out, (std::vector<int>{0, 2, 4, 6, 8})) << "cell " << cell;
+  }
+}
+
 }  // namespace
 }  // namespace lookout::agents
