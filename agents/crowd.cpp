@@ -107,6 +107,11 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     }
   }
 
+  // The snapshot's discs in one compact array for the pair loop: reading a
+  // radius from each neighbour's config (a large struct) costs a cache line.
+  discs_.clear();
+  for (int i = 0; i < size(); ++i) discs_.push_back({states_[i].position, configs_[i].radius, states_[i].velocity});
+
   // The neighbour grid, when someone has a cut-off. Cells of a quarter of
   // the largest: a query then reads 1.3 times the points in its disc (2.5
   // times with cells of the cut-off; uniform points, worked out in a
@@ -140,10 +145,9 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     const Disc self{state.position, human.radius, state.velocity};
     const Vec2 heading = headingOf(state);
     f.driving = drivingForce(desiredVelocity(human, state), state.velocity, p.relaxation_time);
+    const DiscPush push(self, heading, p.human_strength, p.human_range, p);
     auto pushedBy = [&](int j) {
-      if (j == i) return;
-      const Disc other{states_[j].position, configs_[j].radius, states_[j].velocity};
-      f.humans += discRepulsion(self, heading, other, p.human_strength, p.human_range, p);
+      if (j != i) f.humans += push.from(discs_[static_cast<std::size_t>(j)]);
     };
     if (p.human_cutoff > 0.0) {
       neighbours_.within(state.position, p.human_cutoff, nearby_);

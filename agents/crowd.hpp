@@ -51,6 +51,7 @@ class Crowd {
   std::vector<HumanState> states_;
   std::vector<sim::BodyId> bodies_;
   std::vector<ForceTerms> forces_;
+  std::vector<Disc> discs_;        // the snapshot's discs, in config order
   std::vector<Vec2> positions_;    // the snapshot's positions, for the grid
   NeighbourGrid neighbours_;       // of positions_, when a human has a cut-off
   std::vector<int> nearby_;        // one query's answer, reused

@@ -16,45 +16,21 @@
 
 namespace lookout::agents {
 
-namespace {
-
-// exp, bounded: a range of a few millimetres must not overflow to infinity.
-double boundedExp(double x) { return std::exp(std::min(x, 50.0)); }
-
-}  // namespace
-
 Vec2 drivingForce(const Vec2& desired_velocity, const Vec2& velocity, double relaxation_time) {
   return (desired_velocity - velocity) / relaxation_time;
 }
 
 double anisotropicWeight(double lambda, const Vec2& heading, const Vec2& towards_other) {
-  const double norms = heading.norm() * towards_other.norm();
-  if (norms == 0.0) return 1.0;
-  const double cos_phi = heading.dot(towards_other) / norms;
-  return lambda + (1.0 - lambda) * 0.5 * (1.0 + cos_phi);
+  return disc_push::weight(lambda, heading, heading.norm(), towards_other);
 }
 
 double ellipseSemiMinor(const Vec2& offset, const Vec2& relative_step) {
-  const double sum = offset.norm() + (offset - relative_step).norm();
-  const double squared = sum * sum - relative_step.squaredNorm();
-  return squared > 0.0 ? 0.5 * std::sqrt(squared) : 0.0;
+  return disc_push::semiMinor(offset, offset.norm(), relative_step);
 }
 
 Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, double strength,
                    double range, const SocialForceParams& params) {
-  const Vec2 offset = self.position - other.position;
-  const double distance = offset.norm();
-  // Two centres on one point: back off against the heading, deterministically.
-  const Vec2 away = distance > 0.0 ? Vec2(offset / distance)
-                                   : (heading.norm() > 0.0 ? Vec2(-heading.normalized())
-                                                           : Vec2(-1.0, 0.0));
-  const Vec2 step = (other.velocity - self.velocity) * params.step_time;
-  const double b = ellipseSemiMinor(offset, step);
-  const double magnitude = strength * boundedExp((self.radius + other.radius - b) / range) *
-                           anisotropicWeight(params.anisotropy, heading, -away);
-  // -away points at the other; its right-hand normal passes it on the right.
-  const Vec2 to_the_right(-away.y(), away.x());
-  return magnitude * (away + params.evasion * to_the_right);
+  return DiscPush(self, heading, strength, range, params).from(other);
 }
 
 Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double radius,
@@ -79,7 +55,7 @@ Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double
   const Vec2 offset = position - hit.closest;
   const double norm = offset.norm();
   if (!(norm > 0.0)) return Vec2::Zero();
-  return strength * boundedExp((radius - hit.distance) / range) * Vec2(offset / norm);
+  return strength * disc_push::boundedExp((radius - hit.distance) / range) * Vec2(offset / norm);
 }
 
 }  // namespace lookout::agents

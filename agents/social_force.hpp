@@ -3,6 +3,7 @@
 // driving term towards the desired velocity, the repulsion of a disc (another
 // human, or the robot once seen) and the repulsion of the walls.
 
+#include "lookout/agents/disc_push.hpp"
 #include "lookout/agents/human.hpp"
 #include "lookout/sim/distance_field.hpp"
 
@@ -17,13 +18,6 @@ struct ForceTerms {
   Vec2 walls = Vec2::Zero();
 
   Vec2 total() const { return driving + humans + robot + walls; }
-};
-
-// A disc the human keeps away from: its centre, radius and velocity.
-struct Disc {
-  Vec2 position = Vec2::Zero();
-  double radius = 0.3;
-  Vec2 velocity = Vec2::Zero();
 };
 
 // (v0 e - v) / tau: relaxes the velocity towards the desired one in about tau.
@@ -44,6 +38,7 @@ double ellipseSemiMinor(const Vec2& self_to_other_offset, const Vec2& relative_s
 // Repulsion of `other` on the human `self` with heading `heading`:
 // A exp((r_self + r_other - b) / B) w(phi) (n + evasion t), where n points from
 // the other to the human and t is n turned to pass the other on the right.
+// For many others against one human, DiscPush gives the same bits faster.
 Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, double strength,
                    double range, const SocialForceParams& params);
 
