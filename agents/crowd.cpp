@@ -5,7 +5,7 @@
 //
 // The pair force is summed over every other human, or, for a human with a
 // cut-off (human_cutoff > 0), over those within it, found through a uniform
-// grid and summed in index order as well. The cut-off radius: the push is
+// grid and neighbour lists and summed in index order as well. The cut-off radius: the push is
 // A exp((r_i + r_j - b) / B), and b, the ellipse's semi-minor axis, is
 // smallest when the two close head-on: b = sqrt(|d| (|d| - |y|)) with
 // |y| = closing speed * step_time, at most 2 * 1.3 * 1.3 m/s * 1 s = 3.4 m
@@ -123,6 +123,14 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     positions_.clear();
     for (const HumanState& state : states_) positions_.push_back(state.position);
     neighbours_.build(positions_, cutoff / 4.0);
+    pairs_.build(positions_, cutoff, neighbours_);
+    closeness_.resize(static_cast<std::size_t>(pairs_.slots()));
+    sides_.clear();
+    for (int i = 0; i < size(); ++i) {
+      const SocialForceParams& p = configs_[i].social;
+      const bool pushes = states_[i].started && !states_[i].replaying && p.human_cutoff > 0.0;
+      sides_.push_back({p.human_cutoff * p.human_cutoff, p.human_range, p.step_time, pushes});
+    }
   }
 
   // Social force, then the velocity for this step.
@@ -150,8 +158,7 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
       if (j != i) f.humans += push.from(discs_[static_cast<std::size_t>(j)]);
     };
     if (p.human_cutoff > 0.0) {
-      neighbours_.within(state.position, p.human_cutoff, nearby_);
-      for (const int j : nearby_) pushedBy(j);
+      addNeighbourPushes(i, push, f.humans);
     } else {
       for (int j = 0; j < size(); ++j) pushedBy(j);
     }
@@ -167,6 +174,34 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
 
   last_robot_position_ = robot_position;
   has_last_robot_ = true;
+}
+
+// The pushes of i's neighbours within its cut-off, in increasing index
+// order: the neighbours that NeighbourGrid::within(position, cut-off) gives,
+// by the same test. A pair's closeness (its exp) is worked out by the first
+// of the two to come, when both push through the lists, see each other
+// within their cut-offs and share B and step_time (DiscPush::closeness), and
+// left in the mirror slot for the second.
+void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
+  const PairSide& self = sides_[static_cast<std::size_t>(i)];
+  const Vec2& position = positions_[static_cast<std::size_t>(i)];
+  for (int s = pairs_.begin(i); s < pairs_.end(i); ++s) {
+    const int j = pairs_.neighbour(s);
+    const std::size_t k = static_cast<std::size_t>(j);
+    const double d2 = (positions_[k] - position).squaredNorm();
+    if (!(d2 <= self.cutoff_squared)) continue;
+    const PairSide& other = sides_[k];
+    const bool shared = other.pushes && d2 <= other.cutoff_squared && other.range == self.range &&
+                        other.step_time == self.step_time;
+    double closeness = 0.0;
+    if (shared && j < i) {
+      closeness = closeness_[static_cast<std::size_t>(s)];  // left by j
+    } else {
+      closeness = push.closeness(discs_[k]);
+      if (shared) closeness_[static_cast<std::size_t>(pairs_.mirror(s))] = closeness;
+    }
+    sum += push.from(discs_[k], closeness);
+  }
 }
 
 void Crowd::afterPhysics() {

@@ -7,6 +7,7 @@
 
 #include "lookout/agents/human.hpp"
 #include "lookout/agents/neighbour_grid.hpp"
+#include "lookout/agents/neighbour_pairs.hpp"
 #include "lookout/agents/social_force.hpp"
 #include "lookout/sim/distance_field.hpp"
 #include "lookout/sim/robot_description.hpp"
@@ -54,7 +55,17 @@ class Crowd {
   std::vector<Disc> discs_;        // the snapshot's discs, in config order
   std::vector<Vec2> positions_;    // the snapshot's positions, for the grid
   NeighbourGrid neighbours_;       // of positions_, when a human has a cut-off
-  std::vector<int> nearby_;        // one query's answer, reused
+  // What the pair loop needs of each human, compact (the configs are large).
+  struct PairSide {
+    double cutoff_squared = 0.0;  // human_cutoff^2
+    double range = 0.0;           // human_range
+    double step_time = 0.0;
+    bool pushes = false;          // walks its neighbour list this step
+  };
+  void addNeighbourPushes(int i, const DiscPush& push, Vec2& sum);
+  NeighbourPairs pairs_;           // of positions_, within the largest cut-off
+  std::vector<PairSide> sides_;
+  std::vector<double> closeness_;  // per slot of pairs_, left by a pair's first human
   sim::World& world_;
   const sim::DistanceField& field_;
   Vec2 last_robot_position_ = Vec2::Zero();

@@ -54,6 +54,11 @@ void NeighbourGrid::build(const std::vector<Vec2>& points, double cell_size) {
 }
 
 void NeighbourGrid::within(const Vec2& p, double radius, std::vector<int>& out) const {
+  withinAnyOrder(p, radius, out);
+  std::sort(out.begin(), out.end());
+}
+
+void NeighbourGrid::withinAnyOrder(const Vec2& p, double radius, std::vector<int>& out) const {
   out.clear();
   if (width_ == 0 || !(radius >= 0.0)) return;
   auto clampCell = [](double u, int size) {
@@ -84,7 +89,6 @@ void NeighbourGrid::within(const Vec2& p, double radius, std::vector<int>& out) 
     }
     out.resize(kept);
   }
-  std::sort(out.begin(), out.end());
 }
 
 }  // namespace lookout::agents

@@ -21,6 +21,8 @@ class NeighbourGrid {
 
   // Indices of the points within radius of p (distance <= radius), sorted.
   void within(const Vec2& p, double radius, std::vector<int>& out) const;
+  // The same indices in no set order (grouped by cell): within without the sort.
+  void withinAnyOrder(const Vec2& p, double radius, std::vector<int>& out) const;
 
  private:
   double cell_size_ = 1.0;

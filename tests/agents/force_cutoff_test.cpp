@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lookout/agents/social_force.hpp"
+#include "lookout/agents/triggers/at_time.hpp"
 #include "agents_fixture.hpp"
 
 namespace lookout::agents {
@@ -43,9 +44,9 @@ SmallWorld hall() {
 }
 
 // The positions of everyone after each of 2000 steps (20 s).
-std::vector<std::vector<Vec2>> walk(double human_cutoff, double wall_cutoff) {
+std::vector<std::vector<Vec2>> walk(const std::vector<HumanConfig>& humans) {
   SmallWorld w = hall();
-  Crowd crowd(crossingCrowd(human_cutoff, wall_cutoff), w.world, w.field);
+  Crowd crowd(humans, w.world, w.field);
   std::vector<std::vector<Vec2>> positions;
   for (int k = 0; k < 2000; ++k) {
     testing::step(w, crowd, testing::robotAt({-50.0, -50.0}));
@@ -54,6 +55,10 @@ std::vector<std::vector<Vec2>> walk(double human_cutoff, double wall_cutoff) {
     positions.push_back(now);
   }
   return positions;
+}
+
+std::vector<std::vector<Vec2>> walk(double human_cutoff, double wall_cutoff) {
+  return walk(crossingCrowd(human_cutoff, wall_cutoff));
 }
 
 double largestGap(const std::vector<std::vector<Vec2>>& a, const std::vector<std::vector<Vec2>>& b) {
@@ -68,6 +73,26 @@ TEST(ForceCutoff, ACutoffWiderThanTheHallChangesNothing) {
   // The hall's diagonal is 23.3 m, so at 30 m everyone is a neighbour, and the
   // largest clearance in the hall is under 6 m.
   EXPECT_EQ(largestGap(walk(0.0, 0.0), walk(30.0, 30.0)), 0.0);
+}
+
+// The crowd works a pair's exp out once for both ends only when both walk
+// the neighbour lists, see each other within their cut-offs and share B and
+// step_time. A crowd that mixes all of it (other B, other step_time, people
+// starting 2 s late, some with no cut-off among those with one) walks as it
+// does with every pair summed: a cut-off wider than the hall keeps the bits.
+TEST(ForceCutoff, ACutoffWiderThanTheHallChangesNothingWithMixedParameters) {
+  auto mixed = [](double cutoff) {
+    std::vector<HumanConfig> humans = crossingCrowd(cutoff, 0.0);
+    for (std::size_t i = 0; i < humans.size(); ++i) {
+      SocialForceParams& p = humans[i].social;
+      if (i % 3 == 1) p.human_range = 0.35;
+      if (i % 4 == 2) p.step_time = 0.8;
+      if (i % 5 == 3) humans[i].trigger = atTime(2.0);
+      if (cutoff > 0.0 && i % 7 == 4) p.human_cutoff = 0.0;
+    }
+    return humans;
+  };
+  EXPECT_EQ(largestGap(walk(mixed(0.0)), walk(mixed(30.0))), 0.0);
 }
 
 TEST(ForceCutoff, FiveAndOneAndAHalfMetresMovePeopleByMillimetres) {
