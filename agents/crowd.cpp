@@ -124,7 +124,7 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     for (const HumanState& state : states_) positions_.push_back(state.position);
     neighbours_.build(positions_, cutoff / 4.0);
     pairs_.build(positions_, cutoff, neighbours_);
-    closeness_.resize(static_cast<std::size_t>(pairs_.slots()));
+    looks_.resize(static_cast<std::size_t>(pairs_.slots()));
     sides_.clear();
     for (int i = 0; i < size(); ++i) {
       const SocialForceParams& p = configs_[i].social;
@@ -178,10 +178,10 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
 
 // The pushes of i's neighbours within its cut-off, in increasing index
 // order: the neighbours that NeighbourGrid::within(position, cut-off) gives,
-// by the same test. A pair's closeness (its exp) is worked out by the first
-// of the two to come, when both push through the lists, see each other
-// within their cut-offs and share B and step_time (DiscPush::closeness), and
-// left in the mirror slot for the second.
+// by the same test. A pair's look (direction and exp, DiscPush::Look) is
+// worked out by the first of the two to come and left, mirrored, in the
+// other's slot, when both push through the lists, see each other within
+// their cut-offs, stand apart and share B and step_time.
 void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
   const PairSide& self = sides_[static_cast<std::size_t>(i)];
   const Vec2& position = positions_[static_cast<std::size_t>(i)];
@@ -191,16 +191,15 @@ void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
     const double d2 = (positions_[k] - position).squaredNorm();
     if (!(d2 <= self.cutoff_squared)) continue;
     const PairSide& other = sides_[k];
-    const bool shared = other.pushes && d2 <= other.cutoff_squared && other.range == self.range &&
+    const bool shared = other.pushes && d2 <= other.cutoff_squared && d2 > 0.0 && other.range == self.range &&
                         other.step_time == self.step_time;
-    double closeness = 0.0;
     if (shared && j < i) {
-      closeness = closeness_[static_cast<std::size_t>(s)];  // left by j
-    } else {
-      closeness = push.closeness(discs_[k]);
-      if (shared) closeness_[static_cast<std::size_t>(pairs_.mirror(s))] = closeness;
+      sum += push.from(looks_[static_cast<std::size_t>(s)]);  // left by j
+      continue;
     }
-    sum += push.from(discs_[k], closeness);
+    const DiscPush::Look look = push.look(discs_[k]);
+    if (shared) looks_[static_cast<std::size_t>(pairs_.mirror(s))] = look.mirrored();
+    sum += push.from(look);
   }
 }
 

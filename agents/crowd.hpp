@@ -65,7 +65,7 @@ class Crowd {
   void addNeighbourPushes(int i, const DiscPush& push, Vec2& sum);
   NeighbourPairs pairs_;           // of positions_, within the largest cut-off
   std::vector<PairSide> sides_;
-  std::vector<double> closeness_;  // per slot of pairs_, left by a pair's first human
+  std::vector<DiscPush::Look> looks_;  // per slot of pairs_, left by a pair's first human
   sim::World& world_;
   const sim::DistanceField& field_;
   Vec2 last_robot_position_ = Vec2::Zero();

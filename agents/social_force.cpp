@@ -21,7 +21,7 @@ Vec2 drivingForce(const Vec2& desired_velocity, const Vec2& velocity, double rel
 }
 
 double anisotropicWeight(double lambda, const Vec2& heading, const Vec2& towards_other) {
-  return disc_push::weight(lambda, heading, heading.norm(), towards_other);
+  return disc_push::weight(lambda, heading, heading.norm(), towards_other, towards_other.norm());
 }
 
 double ellipseSemiMinor(const Vec2& offset, const Vec2& relative_step) {
