@@ -3,9 +3,10 @@
 // in a 4.5 m square, 500 in a 31.6 m one), walking loops between the room's
 // left and right sides along their rows. Counter us_per_person: CPU time of
 // one step (beforePhysics, world.step, afterPhysics) per person; linear cost
-// means a flat us_per_person. <cutoff 0>: every pair (the default); 5: the
+// means a flat us_per_person. <cutoff 0>: every pair; 5 (the defaults): the
 // pair force cut off at 5 m (human_cutoff), neighbours through the grid, and
-// the walls' at 1.5 m (wall_cutoff).
+// the walls' at 1.5 m (wall_cutoff). Counter within_5m: others within 5 m of
+// a person, on average, at the end of the run.
 
 #include <benchmark/benchmark.h>
 
@@ -67,15 +68,25 @@ void CrowdStep(benchmark::State& state) {
     world.step();
     crowd.afterPhysics();
   }
-  double cpu = 0.0;
+  // The clock is read around the whole loop, not around each step: reading
+  // this thread's CPU time is a system call (1.6 us on the 2-core VM), and
+  // one of them fell inside each timed step, 15 % of a 10-person step.
+  const double start = bench::threadSeconds();
   for (auto _ : state) {
-    const double start = bench::threadSeconds();
     crowd.beforePhysics(world.time(), 0.01, robot);
     world.step();
     crowd.afterPhysics();
-    cpu += bench::threadSeconds() - start;
   }
+  const double cpu = bench::threadSeconds() - start;
   state.counters["us_per_person"] = 1e6 * cpu / (static_cast<double>(state.iterations()) * n);
+
+  // How many others each person has within 5 m at the end (the pair terms
+  // summed with the cut-off): a room smaller than the 5 m disc has fewer.
+  long long pairs = 0;
+  for (const agents::HumanState& a : crowd.states()) {
+    for (const agents::HumanState& b : crowd.states()) pairs += (a.position - b.position).norm() <= 5.0 ? 1 : 0;
+  }
+  state.counters["within_5m"] = static_cast<double>(pairs - n) / n;
 }
 BENCHMARK(CrowdStep)
     ->ArgsProduct({{10, 50, 100, 200, 500}, {0, 5}})
