@@ -72,23 +72,30 @@ void NeighbourGrid::withinAnyOrder(const Vec2& p, double radius, std::vector<int
   const double r = radius / cell_size_;
   const int y0 = clampCell(u.y() - r, height_);
   const int y1 = clampCell(u.y() + r, height_);
-  const double r2 = radius * radius;
+  // The runs of points, one per row, and their total: out is sized once.
+  rows_.clear();
+  std::size_t total = 0;
   for (int cy = y0; cy <= y1; ++cy) {
     const double gap = std::max({0.0, cy - u.y(), u.y() - (cy + 1)}) - kMargin;
     const double half = std::sqrt(std::max(0.0, r * r - (gap > 0.0 ? gap * gap : 0.0))) + kMargin;
     const std::size_t row = static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_);
     const int first = cell_start_[row + static_cast<std::size_t>(clampCell(u.x() - half, width_))];
     const int last = cell_start_[row + static_cast<std::size_t>(clampCell(u.x() + half, width_)) + 1];
-    // Branch-free: about half the candidates are kept, in no pattern that a
-    // branch predictor could learn, so each one is written and kept or not.
-    std::size_t kept = out.size();
-    out.resize(kept + static_cast<std::size_t>(last - first));
+    rows_.emplace_back(first, last);
+    total += static_cast<std::size_t>(last - first);
+  }
+  // Branch-free: about half the candidates are kept, in no pattern that a
+  // branch predictor could learn, so each one is written and kept or not.
+  out.resize(total);
+  const double r2 = radius * radius;
+  std::size_t kept = 0;
+  for (const auto& [first, last] : rows_) {
     for (int s = first; s < last; ++s) {
       out[kept] = order_[static_cast<std::size_t>(s)];
       kept += (sorted_[static_cast<std::size_t>(s)] - p).squaredNorm() <= r2 ? 1 : 0;
     }
-    out.resize(kept);
   }
+  out.resize(kept);
 }
 
 }  // namespace lookout::agents

@@ -5,6 +5,7 @@
 // the cell size). Rebuilt from scratch for each snapshot; O(N) to build and
 // O(neighbours) per query at a fixed density.
 
+#include <utility>
 #include <vector>
 
 #include "lookout/sim/geometry.hpp"
@@ -33,6 +34,7 @@ class NeighbourGrid {
   std::vector<int> order_;       // point indices grouped by cell, increasing within a cell
   std::vector<Vec2> sorted_;     // the points in the same order as order_
   std::vector<int> next_;        // build's fill position per cell, kept to reuse its memory
+  mutable std::vector<std::pair<int, int>> rows_;  // a query's runs of points, one per row
 };
 
 }  // namespace lookout::agents
