@@ -184,11 +184,12 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
 // their cut-offs, stand apart and share B and step_time.
 void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
   const PairSide& self = sides_[static_cast<std::size_t>(i)];
-  const Vec2& position = positions_[static_cast<std::size_t>(i)];
+  const Vec2& position = discs_[static_cast<std::size_t>(i)].position;
   for (int s = pairs_.begin(i); s < pairs_.end(i); ++s) {
     const int j = pairs_.neighbour(s);
     const std::size_t k = static_cast<std::size_t>(j);
-    const double d2 = (positions_[k] - position).squaredNorm();
+    const Disc& disc = discs_[k];
+    const double d2 = (disc.position - position).squaredNorm();
     if (!(d2 <= self.cutoff_squared)) continue;
     const PairSide& other = sides_[k];
     const bool shared = other.pushes && d2 <= other.cutoff_squared && d2 > 0.0 && other.range == self.range &&
@@ -197,7 +198,7 @@ void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
       sum += push.from(looks_[static_cast<std::size_t>(s)]);  // left by j
       continue;
     }
-    const DiscPush::Look look = push.look(discs_[k]);
+    const DiscPush::Look look = push.look(disc);
     if (shared) looks_[static_cast<std::size_t>(pairs_.mirror(s))] = look.mirrored();
     sum += push.from(look);
   }
