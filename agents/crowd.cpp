@@ -5,7 +5,7 @@
 //
 // The pair force is summed over every other human, or, for a human with a
 // cut-off (human_cutoff > 0), over those within it, found through a uniform
-// grid and summed in index order as well. The cut-off radius: the push is
+// grid and neighbour lists and summed in index order as well. The cut-off radius: the push is
 // A exp((r_i + r_j - b) / B), and b, the ellipse's semi-minor axis, is
 // smallest when the two close head-on: b = sqrt(|d| (|d| - |y|)) with
 // |y| = closing speed * step_time, at most 2 * 1.3 * 1.3 m/s * 1 s = 3.4 m
@@ -107,13 +107,30 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     }
   }
 
-  // The neighbour grid, when someone has a cut-off (cells of the largest).
+  // The snapshot's discs in one compact array for the pair loop: reading a
+  // radius from each neighbour's config (a large struct) costs a cache line.
+  discs_.clear();
+  for (int i = 0; i < size(); ++i) discs_.push_back({states_[i].position, configs_[i].radius, states_[i].velocity});
+
+  // The neighbour grid, when someone has a cut-off. Cells of a quarter of
+  // the largest: a query then reads 1.3 times the points in its disc (2.5
+  // times with cells of the cut-off; uniform points, worked out in a
+  // script). Measured on CrowdStep n:500, one run each: 10 % faster than
+  // cells of the cut-off, 4 % faster than half of it, a sixth no better.
   double cutoff = 0.0;
   for (const HumanConfig& human : configs_) cutoff = std::max(cutoff, human.social.human_cutoff);
   if (cutoff > 0.0) {
     positions_.clear();
     for (const HumanState& state : states_) positions_.push_back(state.position);
-    neighbours_.build(positions_, cutoff);
+    neighbours_.build(positions_, cutoff / 4.0);
+    pairs_.build(positions_, cutoff, neighbours_);
+    looks_.resize(static_cast<std::size_t>(pairs_.slots()));
+    sides_.clear();
+    for (int i = 0; i < size(); ++i) {
+      const SocialForceParams& p = configs_[i].social;
+      const bool pushes = states_[i].started && !states_[i].replaying && p.human_cutoff > 0.0;
+      sides_.push_back({p.human_cutoff * p.human_cutoff, p.human_range, p.step_time, pushes});
+    }
   }
 
   // Social force, then the velocity for this step.
@@ -136,14 +153,12 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     const Disc self{state.position, human.radius, state.velocity};
     const Vec2 heading = headingOf(state);
     f.driving = drivingForce(desiredVelocity(human, state), state.velocity, p.relaxation_time);
+    const DiscPush push(self, heading, p.human_strength, p.human_range, p);
     auto pushedBy = [&](int j) {
-      if (j == i) return;
-      const Disc other{states_[j].position, configs_[j].radius, states_[j].velocity};
-      f.humans += discRepulsion(self, heading, other, p.human_strength, p.human_range, p);
+      if (j != i) f.humans += push.from(discs_[static_cast<std::size_t>(j)]);
     };
     if (p.human_cutoff > 0.0) {
-      neighbours_.within(state.position, p.human_cutoff, nearby_);
-      for (const int j : nearby_) pushedBy(j);
+      addNeighbourPushes(i, push, f.humans);
     } else {
       for (int j = 0; j < size(); ++j) pushedBy(j);
     }
@@ -159,6 +174,34 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
 
   last_robot_position_ = robot_position;
   has_last_robot_ = true;
+}
+
+// The pushes of i's neighbours within its cut-off, in increasing index
+// order: the neighbours that NeighbourGrid::within(position, cut-off) gives,
+// by the same test. A pair's look (direction and exp, DiscPush::Look) is
+// worked out by the first of the two to come and left, mirrored, in the
+// other's slot, when both push through the lists, see each other within
+// their cut-offs, stand apart and share B and step_time.
+void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
+  const PairSide& self = sides_[static_cast<std::size_t>(i)];
+  const Vec2& position = discs_[static_cast<std::size_t>(i)].position;
+  for (int s = pairs_.begin(i); s < pairs_.end(i); ++s) {
+    const int j = pairs_.neighbour(s);
+    const std::size_t k = static_cast<std::size_t>(j);
+    const Disc& disc = discs_[k];
+    const double d2 = (disc.position - position).squaredNorm();
+    if (!(d2 <= self.cutoff_squared)) continue;
+    const PairSide& other = sides_[k];
+    const bool shared = other.pushes && d2 <= other.cutoff_squared && d2 > 0.0 && other.range == self.range &&
+                        other.step_time == self.step_time;
+    if (shared && j < i) {
+      sum += push.from(looks_[static_cast<std::size_t>(s)]);  // left by j
+      continue;
+    }
+    const DiscPush::Look look = push.look(disc);
+    if (shared) looks_[static_cast<std::size_t>(pairs_.mirror(s))] = look.mirrored();
+    sum += push.from(look);
+  }
 }
 
 void Crowd::afterPhysics() {
