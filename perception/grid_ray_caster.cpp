@@ -32,6 +32,7 @@ GridRayCaster::GridRayCaster(const sim::OccupancyGrid& grid)
     : width_(grid.width()),
       height_(grid.height()),
       resolution_(grid.resolution()),
+      inv_resolution_(1.0 / grid.resolution()),
       origin_(grid.origin()) {
   const int w = width_ + 2;
   const int h = height_ + 2;
@@ -84,7 +85,7 @@ double GridRayCaster::traverse(const Vec2& from, const Vec2& direction, double m
       (dx == 0.0 && dy == 0.0) || span_.empty()) {
     return 0.0;
   }
-  const double inv_res = 1.0 / resolution_;
+  const double inv_res = inv_resolution_;
   const double ux = (from.x() - origin_.x()) * inv_res;  // start, in cell units
   const double uy = (from.y() - origin_.y()) * inv_res;
   if (!std::isfinite(ux) || !std::isfinite(uy)) return 0.0;

@@ -61,6 +61,7 @@ class GridRayCaster {
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 1.0;
+  double inv_resolution_ = 1.0;  // 1 / resolution_, divided once rather than per ray
   Vec2 origin_ = Vec2::Zero();
   std::vector<std::uint8_t> span_;  // (width + 2) x (height + 2), border 0
 };
