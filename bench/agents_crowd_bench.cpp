@@ -7,6 +7,11 @@
 // pair force cut off at 5 m (human_cutoff), neighbours through the grid, and
 // the walls' at 1.5 m (wall_cutoff). Counter within_5m: others within 5 m of
 // a person, on average, at the end of the run.
+//
+// Every run times the same 1000 steps (10 simulated seconds after the 2 s
+// warm-up): the crowd bunches up as it walks (at 200 people, 34 others within
+// 5 m before 40 s, 84 at 120 s), so a benchmark that ran as many steps as fit
+// in its time would measure a denser crowd for faster code.
 
 #include <benchmark/benchmark.h>
 
@@ -91,6 +96,7 @@ void CrowdStep(benchmark::State& state) {
 BENCHMARK(CrowdStep)
     ->ArgsProduct({{10, 50, 100, 200, 500}, {0, 5}})
     ->ArgNames({"n", "cutoff"})
+    ->Iterations(1000)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
