@@ -144,18 +144,11 @@ TrackedHuman HumanTracker::report(int id, const Track& track, double time, bool 
   h.uncertainty = config_.unseen_uncertainty_rate * h.time_since_seen;
   h.prediction_dt = config_.prediction_dt;
   // Poses at now, now + dt, ... now + horizon, walked on from the last
-  // observation at the estimated velocity.
+  // observation at the estimated velocity (turning along walls with a field).
   const int steps = static_cast<int>(std::floor(config_.prediction_horizon / config_.prediction_dt + 1e-9));
-  h.prediction.reserve(steps + 1);
-  if (field_ != nullptr && config_.predict_along_walls) {
-    const WallPredictionInput walk{track.position, track.velocity, track.yaw, track.radius, config_.wall_margin};
-    h.prediction = predictAlongWalls(walk, *field_, h.time_since_seen, config_.prediction_dt, steps);
-    return h;
-  }
-  for (int k = 0; k <= steps; ++k) {
-    const Vec2 p = track.position + track.velocity * (h.time_since_seen + k * config_.prediction_dt);
-    h.prediction.push_back(Pose2{p.x(), p.y(), track.yaw});
-  }
+  const WallPredictionInput walk{track.position, track.velocity, track.yaw, track.radius, config_.wall_margin};
+  h.prediction = predictAlongWalls(walk, config_.predict_along_walls ? field_ : nullptr, h.time_since_seen,
+                                   config_.prediction_dt, steps);
   return h;
 }
 

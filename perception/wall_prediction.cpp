@@ -44,14 +44,14 @@ void walk(Vec2& position, Vec2& velocity, double h, const WallPredictionInput& i
 
 }  // namespace
 
-std::vector<Pose2> predictAlongWalls(const WallPredictionInput& input, const sim::DistanceField& field,
+std::vector<Pose2> predictAlongWalls(const WallPredictionInput& input, const sim::DistanceField* field,
                                      double start, double dt, int steps) {
   std::vector<Pose2> poses;
   poses.reserve(static_cast<std::size_t>(std::max(steps, 0)) + 1);
   // Until the first turn the poses are the straight line's, computed as a
   // straight prediction computes them (position + velocity * time), so that a
   // track that never nears a wall is predicted exactly as before.
-  const bool moving = input.velocity.norm() > 0.0;
+  const bool moving = field != nullptr && input.velocity.norm() > 0.0;
   bool straight = true;
   Vec2 position = input.position;
   Vec2 velocity = input.velocity;
@@ -59,18 +59,18 @@ std::vector<Pose2> predictAlongWalls(const WallPredictionInput& input, const sim
   double t = 0.0;
   for (int k = 0; k <= steps; ++k) {
     const double target = start + k * dt;
-    while (target - t > kTimeTolerance) {
+    while (moving && target - t > kTimeTolerance) {
       const double h = std::min(dt, target - t);
       if (straight) {
         const Vec2 next = input.position + input.velocity * (t + h);
-        if (!moving || field.clearance(next) >= input.radius + input.wall_margin) {
+        if (field->clearance(next) >= input.radius + input.wall_margin) {
           position = next;
           t += h;
           continue;
         }
         straight = false;
       }
-      walk(position, velocity, h, input, field);
+      walk(position, velocity, h, input, *field);
       t += h;
     }
     if (straight) {

@@ -33,9 +33,10 @@ struct WallPredictionInput {
 };
 
 // Poses at times start + k dt, k = 0..steps, after the last observation, each
-// step of the walk at most dt long. The yaw is the heading of the predicted
-// velocity (input.yaw while it is zero).
-std::vector<Pose2> predictAlongWalls(const WallPredictionInput& input, const sim::DistanceField& field,
+// step of the walk at most dt long. The yaw is input.yaw until the first turn,
+// then the heading of the predicted velocity. Without a field (null), the
+// straight line throughout.
+std::vector<Pose2> predictAlongWalls(const WallPredictionInput& input, const sim::DistanceField* field,
                                      double start, double dt, int steps);
 
 }  // namespace lookout::perception

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lookout/planner/admissible_speed.hpp"
+
 namespace lookout::planner {
 
 namespace {
@@ -64,17 +66,9 @@ bool commandKeepsClear(const Pose2& pose, const Twist& command, const sim::DiffD
 
 double admissibleSpeed(const Pose2& pose, const Twist& command, const sim::DiffDriveLimits& limits, double period,
                        const sim::DistanceField& field, double clearance) {
-  if (commandKeepsClear(pose, command, limits, period, field, clearance)) return command.v;
-  double good = 0.0, bad = 1.0;  // fractions of command.v
-  for (int i = 0; i < 7; ++i) {
-    const double mid = 0.5 * (good + bad);
-    if (commandKeepsClear(pose, {mid * command.v, command.w}, limits, period, field, clearance)) {
-      good = mid;
-    } else {
-      bad = mid;
-    }
-  }
-  return good * command.v;
+  return admissibleSpeedBy(command.v, [&](double speed) {
+    return commandKeepsClear(pose, {speed, command.w}, limits, period, field, clearance);
+  });
 }
 
 LocalPlannerOutput safeStop(const Pose2& pose, const Twist& twist, const sim::DiffDriveLimits& limits,

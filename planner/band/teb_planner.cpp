@@ -9,6 +9,7 @@
 #include "lookout/planner/band/local_goal.hpp"
 #include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
+#include "lookout/planner/rollout.hpp"
 #include "lookout/planner/band/segment_velocity.hpp"
 
 namespace lookout::planner {
@@ -95,13 +96,9 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   }
   for (const PlannedHuman& human : input.humans) {
     if (human.position.allFinite() && human.velocity.allFinite() && std::isfinite(human.radius)) {
-      if (relief_ > 0.0) {
-        PlannedHuman smaller = human;
-        smaller.radius -= relief_;
-        scene.humans.emplace_back(smaller);
-      } else {
-        scene.humans.emplace_back(human);
-      }
+      PlannedHuman planned = human;
+      planned.radius -= relief_;  // 0 without a wait: the radius unchanged
+      scene.humans.emplace_back(planned);
     }
   }
   for (const InvisibleHuman& human : input.invisible_humans) {
@@ -194,13 +191,8 @@ std::optional<LocalPlannerOutput> TebPlanner::retreat(const LocalPlannerInput& i
   LocalPlannerOutput out;
   out.command = command;
   out.ok = true;
-  // The backing away for the rest of the period and a second on, as the plan.
-  for (int i = 0; i <= 10; ++i) {
-    const double t = 0.1 * i;
-    out.trajectory.push_back({Pose2{pose.x + command.v * t * heading.x(), pose.y + command.v * t * heading.y(),
-                                    pose.yaw},
-                              t});
-  }
+  // A second of the backing away, as the plan.
+  out.trajectory = rolloutTwist(pose, command, 1.0, 0.1);
   return out;
 }
 

@@ -7,9 +7,10 @@
 #include <limits>
 #include <string>
 
+#include "lookout/planner/admissible_speed.hpp"
 #include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
-#include "lookout/planner/simple/rollout.hpp"
+#include "lookout/planner/rollout.hpp"
 #include "lookout/sim/field_checks.hpp"
 
 namespace lookout::planner {
@@ -28,18 +29,11 @@ bool finitePath(const std::vector<Vec2>& path) {
   return std::all_of(path.begin(), path.end(), [](const Vec2& p) { return p.allFinite(); });
 }
 
-double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 double distanceToPolyline(const Vec2& p, const std::vector<Vec2>& points) {
   if (points.empty()) return std::numeric_limits<double>::infinity();
   double least = (p - points.front()).norm();
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    least = std::min(least, distanceToSegment(p, points[i], points[i + 1]));
+    least = std::min(least, sim::distanceToSegment(p, {points[i], points[i + 1]}));
   }
   return least;
 }
@@ -217,7 +211,7 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
       const Vec2& last = points.back();
       if ((q - last).norm() < 1e-9) continue;
       ok = chordKeepsClearance(*field, last, q, points.size() == 1 ? first_floor : clearance) &&
-           distanceToSegment(human.position, last, q) >= keep_out;
+           sim::distanceToSegment(human.position, {last, q}) >= keep_out;
       if (s >= in_end && s <= out_start) least = std::min(least, field->clearance(q));
       arc += (q - last).norm();
       if (s <= out_end) end_arc = arc;
@@ -415,14 +409,7 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
         return brakingKeepsClear(pose, input.robot.twist, {speed, command.w}, limits, kControlPeriod,
                                  *input.field, clearance);
       };
-      if (!keeps_clear(command.v)) {
-        double good = 0.0, bad = 1.0;  // fractions of command.v
-        for (int i = 0; i < 7; ++i) {
-          const double mid = 0.5 * (good + bad);
-          (keeps_clear(mid * command.v) ? good : bad) = mid;
-        }
-        command.v *= good;
-      }
+      command.v = admissibleSpeedBy(command.v, keeps_clear);
     }
   }
 

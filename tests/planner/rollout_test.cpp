@@ -1,6 +1,6 @@
 // A constant twist rolled out: straight lines and a quarter circle.
 
-#include "lookout/planner/simple/rollout.hpp"
+#include "lookout/planner/rollout.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Exact unicycle integration of a constant twist.
 
-#include "lookout/planner/simple/rollout.hpp"
+#include "lookout/planner/rollout.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 // A constant twist simulated forward from a pose: the timed trajectory a
 // planner reports when it plans by command rather than by trajectory (the
-// simple follower, the safe-stop fallback).
+// simple follower, the band planner's backing away).
 
 #include "lookout/planner/local_planner.hpp"
 
