@@ -26,6 +26,21 @@ namespace {
 constexpr std::int64_t kNone = -1;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Squared distance (cells) from u (cell units) to obstacle square (ox, oy);
+// keeps it in best when strictly nearer. nearestSquare and nearestSquareAmong
+// share it, so that both compute the same values.
+inline void considerSquare(const OccupancyGrid& grid, const Vec2& u, int ox, int oy, double& best_d2,
+                           DistanceField::SquareHit& best) {
+  const double qx = std::clamp(u.x(), double(ox), double(ox) + 1.0);
+  const double qy = std::clamp(u.y(), double(oy), double(oy) + 1.0);
+  const double d2 = (u.x() - qx) * (u.x() - qx) + (u.y() - qy) * (u.y() - qy);
+  if (d2 < best_d2) {
+    best_d2 = d2;
+    best.closest = grid.origin() + grid.resolution() * Vec2(qx, qy);
+    best.found = true;
+  }
+}
+
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyGrid& grid) : grid_(grid) {
@@ -127,18 +142,8 @@ DistanceField::SquareHit DistanceField::nearestSquare(const Vec2& p) const {
   const Vec2 u = (p - grid_.origin()) / grid_.resolution();  // cell units
   const int w = grid_.width();
 
-  // Squared distance from u to obstacle square (ox, oy); keeps the best.
   double best_d2 = kInf;
-  auto consider = [&](int ox, int oy) {
-    const double qx = std::clamp(u.x(), double(ox), double(ox) + 1.0);
-    const double qy = std::clamp(u.y(), double(oy), double(oy) + 1.0);
-    const double d2 = (u.x() - qx) * (u.x() - qx) + (u.y() - qy) * (u.y() - qy);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best.closest = grid_.origin() + grid_.resolution() * Vec2(qx, qy);
-      best.found = true;
-    }
-  };
+  auto consider = [&](int ox, int oy) { considerSquare(grid_, u, ox, oy, best_d2, best); };
 
   // An upper bound first: the nearest centres stored at the cell and around it.
   for (int dy = -1; dy <= 1; ++dy) {
@@ -166,6 +171,17 @@ DistanceField::SquareHit DistanceField::nearestSquare(const Vec2& p) const {
     if (right < w && (right - u.x()) * (right - u.x()) < best_d2) scanColumn(right);
     if (left >= 0 && (u.x() - left - 1) * (u.x() - left - 1) < best_d2) scanColumn(left);
   }
+  best.distance = std::sqrt(best_d2) * grid_.resolution();
+  return best;
+}
+
+DistanceField::SquareHit DistanceField::nearestSquareAmong(const Vec2& p, const CellIndex* candidates,
+                                                          int count) const {
+  SquareHit best;
+  if (count == 0) return best;
+  const Vec2 u = (p - grid_.origin()) / grid_.resolution();
+  double best_d2 = kInf;
+  for (int i = 0; i < count; ++i) considerSquare(grid_, u, candidates[i].x(), candidates[i].y(), best_d2, best);
   best.distance = std::sqrt(best_d2) * grid_.resolution();
   return best;
 }

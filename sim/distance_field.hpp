@@ -41,6 +41,16 @@ class DistanceField {
   };
   SquareHit nearestSquare(const Vec2& p) const;
 
+  // The obstacle squares among which nearestSquare finds its answer for every
+  // point of cell c, in the order it considers them (sim/square_candidates.cpp):
+  // nearestSquareAmong(p, squareCandidates(cellOf(p))) equals nearestSquare(p)
+  // bit for bit, for the price of the few candidates. For callers that look
+  // up the same cell many times (the band's poses over one solve). Empty
+  // outside the grid or with no obstacle. sim/nearest_square_cache.hpp keeps
+  // them per cell.
+  void squareCandidates(const CellIndex& c, std::vector<CellIndex>& out) const;
+  SquareHit nearestSquareAmong(const Vec2& p, const CellIndex* candidates, int count) const;
+
   const OccupancyGrid& grid() const { return grid_; }
 
  private:

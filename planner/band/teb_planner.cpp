@@ -83,6 +83,8 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   scene.limits = limitsInMode(mode, robot_.limits, config_.modes, modes_.passageDistance(pose.position()));
   const sim::DiffDriveLimits& limits = scene.limits;
   scene.field = input.field;
+  walls_.rebind(input.field);
+  if (input.field != nullptr) scene.walls = &walls_;
   // Patience (patience.hpp): held without progress, back away from the
   // person who holds the robot, then (the human-aware profiles) plan people's
   // discs smaller.

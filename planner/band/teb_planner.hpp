@@ -19,6 +19,7 @@
 #include "lookout/planner/band/teb_fallback.hpp"
 #include "lookout/planner/band/teb_optimizer.hpp"
 #include "lookout/planner/band/teb_profile.hpp"
+#include "lookout/sim/nearest_square_cache.hpp"
 #include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
@@ -62,6 +63,7 @@ class TebPlanner : public LocalPlanner {
   ModeSwitcher modes_;
   Patience patience_;
   Band band_;
+  sim::NearestSquareCache walls_;  // the obstacle term's look-ups, kept across cycles
   OptimizerResult last_result_;
   int cycle_evaluations_ = 0;
   double relief_ = 0.0;

@@ -20,6 +20,7 @@
 #include "lookout/planner/band/band.hpp"
 #include "lookout/planner/band/human_motion.hpp"
 #include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/nearest_square_cache.hpp"
 #include "lookout/sim/robot_description.hpp"
 
 namespace lookout::planner {
@@ -31,6 +32,9 @@ struct PlanningScene {
   bool end_at_rest = false;  // the band ends at the goal itself: arrive standing
   sim::DiffDriveLimits limits;  // in force: the robot's, the mode may lower the speeds
   const sim::DistanceField* field = nullptr;  // none: no static obstacles
+  // field's look-ups with each cell's candidates kept (the planner's, across
+  // cycles); none: the field's own. Same answers either way.
+  sim::NearestSquareCache* walls = nullptr;
   std::vector<Vec2> local_path;               // the global path up to the local goal
   std::vector<HumanMotion> humans;            // visible
   std::vector<InvisibleHuman> invisible_humans;

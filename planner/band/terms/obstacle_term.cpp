@@ -51,7 +51,8 @@ double ObstacleTerm::compute(const PlanningScene& scene, const Band& band, const
     const Vec2 p = band.poses[k].position();
     const sim::CellIndex cell = grid.cellOf(p);
     if (grid.inBounds(cell.x(), cell.y()) && beyondReach(*scene.field, cell, reach)) continue;
-    const sim::DistanceField::SquareHit hit = scene.field->nearestSquare(p);
+    const sim::DistanceField::SquareHit hit =
+        scene.walls != nullptr ? scene.walls->nearestSquare(p) : scene.field->nearestSquare(p);
     if (!hit.found) continue;  // outside the grid, or no obstacle at all
     const double d = hit.distance - scene.robot_radius;
     const double near = excessAbove(config_.min_distance - d, 0.0);
