@@ -165,7 +165,8 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     if (state.sees_robot) {
       f.robot = discRepulsion(self, heading, robot_disc, p.robot_strength, p.robot_range, p);
     }
-    f.walls = wallRepulsion(field_, state.position, human.radius, p.wall_strength, p.wall_range, p.wall_cutoff);
+    f.walls = wallRepulsion(field_, state.position, human.radius, p.wall_strength, p.wall_range, p.wall_cutoff,
+                            &walls_);
     Vec2 velocity = state.velocity + f.total() * dt;
     if (!velocity.allFinite()) velocity = Vec2::Zero();  // never hand Box2D a NaN
     velocity = capSpeed(velocity, p.max_speed_factor * human.preferred_speed);

@@ -68,6 +68,7 @@ class Crowd {
   std::vector<DiscPush::Look> looks_;  // per slot of pairs_, left by a pair's first human
   sim::World& world_;
   const sim::DistanceField& field_;
+  sim::NearestSquareCache walls_{&field_};  // the wall force's look-ups
   Vec2 last_robot_position_ = Vec2::Zero();
   bool has_last_robot_ = false;
 };

@@ -34,7 +34,7 @@ Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, dou
 }
 
 Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double radius,
-                   double strength, double range, double cutoff) {
+                   double strength, double range, double cutoff, sim::NearestSquareCache* walls) {
   // One nearest-square look-up for both the clearance and the direction
   // (DistanceField::clearance and awayFromObstacle would each make it): the
   // same values as those two calls.
@@ -50,7 +50,8 @@ Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double
       field.cellDistance(cell.x(), cell.y()) - std::sqrt(2.0) * field.grid().resolution() > cutoff) {
     return Vec2::Zero();
   }
-  const sim::DistanceField::SquareHit hit = field.nearestSquare(position);
+  const sim::DistanceField::SquareHit hit =
+      walls != nullptr ? walls->nearestSquare(position) : field.nearestSquare(position);
   if (!hit.found || !(hit.distance > 0.0)) return Vec2::Zero();  // no walls, or away undefined
   const Vec2 offset = position - hit.closest;
   const double norm = offset.norm();

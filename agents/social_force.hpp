@@ -6,6 +6,7 @@
 #include "lookout/agents/disc_push.hpp"
 #include "lookout/agents/human.hpp"
 #include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/nearest_square_cache.hpp"
 
 namespace lookout::agents {
 
@@ -47,8 +48,10 @@ Vec2 discRepulsion(const Disc& self, const Vec2& heading, const Disc& other, dou
 // or outside its grid (no walls there). With cutoff > 0 also zero where the
 // walls are surely farther than cutoff, told by the field's stored nearest
 // obstacle cell in constant time before the exact (slower the farther the
-// walls) nearest-square search.
+// walls) nearest-square search. With walls (a cache bound to field) the
+// search reads the cell's kept candidate squares: the same bits.
 Vec2 wallRepulsion(const sim::DistanceField& field, const Vec2& position, double radius,
-                   double strength, double range, double cutoff = 0.0);
+                   double strength, double range, double cutoff = 0.0,
+                   sim::NearestSquareCache* walls = nullptr);
 
 }  // namespace lookout::agents
