@@ -1,14 +1,14 @@
 // A* on the inflated grid: 8-connected, no cut corners, octile heuristic. The
-// open set is a binary heap of cell indices keyed by the nodes' f and g, with
-// each cell's heap slot kept so that a cheaper path to an open cell moves it
-// up in place (decrease-key) instead of adding a duplicate.
+// open set is a binary heap of (f, g, cell) entries, with each cell's heap
+// slot kept so that a cheaper path to an open cell moves it up in place
+// (decrease-key) instead of adding a duplicate.
 
 #include "lookout/planner/global/grid_search.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
+#include <new>
 
 namespace lookout::planner {
 
@@ -24,17 +24,36 @@ struct Move {
 constexpr Move kMoves[8] = {{1, 0, 1.0},    {-1, 0, 1.0},    {0, 1, 1.0},     {0, -1, 1.0},
                             {1, 1, kSqrt2}, {1, -1, kSqrt2}, {-1, 1, kSqrt2}, {-1, -1, kSqrt2}};
 
+// n zeroed objects from the system; for a large n fresh pages, mapped only
+// when first written.
+template <typename T>
+T* zeroed(std::size_t n) {
+  void* p = std::calloc(n, sizeof(T));
+  if (p == nullptr) throw std::bad_alloc();
+  return static_cast<T*>(p);
+}
+
+// Smallest f first; equal f: the larger g (the deeper node).
+bool before(double fa, double ga, double fb, double gb) {
+  if (fa != fb) return fa < fb;
+  return ga > gb;
+}
+
 }  // namespace
 
 // A new generation makes every node unvisited; on wrap-around (after 4e9
 // searches) the stamps are cleared once.
-void GridSearch::beginSearch(std::size_t cells) {
-  if (nodes_.size() != cells) {
-    nodes_.assign(cells, Node{0.0, 0.0, -1, -1, 0, false});
+void GridSearch::beginSearch(const InflatedGrid& grid) {
+  const std::size_t cells = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+  width_ = grid.width();
+  if (cells_ != cells || !nodes_) {
+    nodes_.reset(zeroed<Node>(std::max<std::size_t>(cells, 1)));
+    parent_.reset(zeroed<std::uint8_t>(std::max<std::size_t>(cells, 1)));
+    cells_ = cells;
     generation_ = 0;
   }
   if (++generation_ == 0) {
-    for (Node& n : nodes_) n.generation = 0;
+    for (std::size_t i = 0; i < cells_; ++i) nodes_[i].generation = 0;
     generation_ = 1;
   }
   heap_.clear();
@@ -42,79 +61,64 @@ void GridSearch::beginSearch(std::size_t cells) {
 
 GridSearch::Node& GridSearch::node(int cell) {
   Node& n = nodes_[static_cast<std::size_t>(cell)];
-  if (n.generation != generation_) {
-    const double infinity = std::numeric_limits<double>::infinity();
-    n = Node{infinity, infinity, -1, -1, generation_, false};
-  }
+  if (n.generation != generation_) n = Node{std::numeric_limits<double>::infinity(), kNotOpen, generation_};
   return n;
 }
 
-// Smallest f first; equal f: the larger g (the deeper node). Both cells are
-// of this search (they are on the heap).
-bool GridSearch::before(int a, int b) const {
-  const Node& na = nodes_[static_cast<std::size_t>(a)];
-  const Node& nb = nodes_[static_cast<std::size_t>(b)];
-  if (na.f != nb.f) return na.f < nb.f;
-  return na.g > nb.g;
-}
-
-void GridSearch::place(int slot, int cell) {
-  heap_[static_cast<std::size_t>(slot)] = cell;
-  nodes_[static_cast<std::size_t>(cell)].slot = slot;
+void GridSearch::place(std::size_t slot, const Open& entry) {
+  heap_[slot] = entry;
+  nodes_[static_cast<std::size_t>(entry.cell)].slot = static_cast<std::int32_t>(slot);
 }
 
 // Adds the cell, or moves it up after its f dropped.
-void GridSearch::pushOrDecrease(int cell) {
-  Node& n = nodes_[static_cast<std::size_t>(cell)];
-  if (n.slot < 0) {
-    n.slot = static_cast<int>(heap_.size());
-    heap_.push_back(cell);
+void GridSearch::pushOrDecrease(const Open& entry) {
+  const std::int32_t slot = nodes_[static_cast<std::size_t>(entry.cell)].slot;
+  if (slot < 0) {
+    heap_.push_back(entry);
+    siftUp(heap_.size() - 1, entry);
+  } else {
+    siftUp(static_cast<std::size_t>(slot), entry);
   }
-  siftUp(n.slot);
 }
 
 int GridSearch::pop() {
-  const int top = heap_.front();
-  nodes_[static_cast<std::size_t>(top)].slot = -1;
-  const int last = heap_.back();
+  const int top = heap_.front().cell;
+  nodes_[static_cast<std::size_t>(top)].slot = kClosed;
+  const Open last = heap_.back();
   heap_.pop_back();
-  if (!heap_.empty()) {
-    place(0, last);
-    siftDown(0);
-  }
+  if (!heap_.empty()) siftDown(0, last);
   return top;
 }
 
-void GridSearch::siftUp(int slot) {
-  const int cell = heap_[static_cast<std::size_t>(slot)];
+void GridSearch::siftUp(std::size_t slot, const Open& entry) {
   while (slot > 0) {
-    const int parent = (slot - 1) / 2;
-    if (!before(cell, heap_[static_cast<std::size_t>(parent)])) break;
-    place(slot, heap_[static_cast<std::size_t>(parent)]);
+    const std::size_t parent = (slot - 1) / 2;
+    const Open& above = heap_[parent];
+    if (!before(entry.f, entry.g, above.f, above.g)) break;
+    place(slot, above);
     slot = parent;
   }
-  place(slot, cell);
+  place(slot, entry);
 }
 
-void GridSearch::siftDown(int slot) {
-  const int cell = heap_[static_cast<std::size_t>(slot)];
-  const int size = static_cast<int>(heap_.size());
+void GridSearch::siftDown(std::size_t slot, const Open& entry) {
+  const std::size_t size = heap_.size();
   for (;;) {
-    int child = 2 * slot + 1;
+    std::size_t child = 2 * slot + 1;
     if (child >= size) break;
-    if (child + 1 < size &&
-        before(heap_[static_cast<std::size_t>(child) + 1], heap_[static_cast<std::size_t>(child)])) {
+    if (child + 1 < size && before(heap_[child + 1].f, heap_[child + 1].g, heap_[child].f, heap_[child].g)) {
       ++child;
     }
-    if (!before(heap_[static_cast<std::size_t>(child)], cell)) break;
-    place(slot, heap_[static_cast<std::size_t>(child)]);
+    const Open& below = heap_[child];
+    if (!before(below.f, below.g, entry.f, entry.g)) break;
+    place(slot, below);
     slot = child;
   }
-  place(slot, cell);
+  place(slot, entry);
 }
 
 GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goal) {
-  beginSearch(static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height()));
+  beginSearch(grid);
   GridSearchResult result;
   const int width = grid.width();
   const double resolution = grid.resolution();
@@ -130,28 +134,26 @@ GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goa
     return resolution * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
   };
 
-  Node& first = node(start);
-  first.g = 0.0;
-  first.f = heuristic(start % width, start / width);
-  pushOrDecrease(start);
+  node(start).g = 0.0;
+  parent_[static_cast<std::size_t>(start)] = kNoParent;
+  pushOrDecrease(Open{heuristic(start % width, start / width), 0.0, start});
   while (!heap_.empty()) {
     const int cell = pop();
-    Node& here = nodes_[static_cast<std::size_t>(cell)];
-    here.closed = true;
     ++result.expanded;
     if (cell == goal) break;
 
     // Relax the eight neighbours; a diagonal needs both side cells free. A
     // traversable cell is never on the border, so no bounds checks are needed.
     const double factor_here = grid.costFactor(cell);
-    const double g_here = here.g;
+    const double g_here = nodes_[static_cast<std::size_t>(cell)].g;
     const int cx = cell % width;
     const int cy = cell / width;
-    for (const Move& move : kMoves) {
+    for (std::uint8_t k = 0; k < 8; ++k) {
+      const Move& move = kMoves[k];
       const int next = cell + move.dx + move.dy * width;
       if (!grid.traversable(next)) continue;
       Node& there = node(next);
-      if (there.closed) continue;
+      if (there.slot == kClosed) continue;
       if (move.dx != 0 && move.dy != 0 &&
           (!grid.traversable(cell + move.dx) || !grid.traversable(cell + move.dy * width))) {
         continue;
@@ -160,9 +162,8 @@ GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goa
       const double g_next = g_here + step;
       if (g_next < there.g) {
         there.g = g_next;
-        there.f = g_next + heuristic(cx + move.dx, cy + move.dy);
-        there.parent = cell;
-        pushOrDecrease(next);
+        parent_[static_cast<std::size_t>(next)] = k;
+        pushOrDecrease(Open{g_next + heuristic(cx + move.dx, cy + move.dy), g_next, next});
       }
     }
   }
@@ -181,11 +182,17 @@ int GridSearch::searchAll(const InflatedGrid& grid, int source) {
 
 GridSearchResult GridSearch::pathTo(int cell) const {
   GridSearchResult result;
+  if (!nodes_ || static_cast<std::size_t>(cell) >= cells_) return result;
   const Node& n = nodes_[static_cast<std::size_t>(cell)];
-  if (n.generation != generation_ || !n.closed) return result;
+  if (n.generation != generation_ || n.slot != kClosed) return result;
   result.found = true;
   result.cost = n.g;
-  for (int c = cell; c != -1; c = nodes_[static_cast<std::size_t>(c)].parent) result.cells.push_back(c);
+  for (int c = cell;;) {
+    result.cells.push_back(c);
+    const std::uint8_t k = parent_[static_cast<std::size_t>(c)];
+    if (k == kNoParent) break;
+    c -= kMoves[k].dx + kMoves[k].dy * width_;
+  }
   return result;
 }
 
