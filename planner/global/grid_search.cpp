@@ -33,8 +33,11 @@ T* zeroed(std::size_t n) {
   return static_cast<T*>(p);
 }
 
-// Smallest f first; equal f: the larger g (the deeper node).
+// Smallest f first; equal f: the larger g (the deeper node). Without the
+// heuristic f is g, and equal f means equal g.
+template <bool kToGoal>
 bool before(double fa, double ga, double fb, double gb) {
+  if (!kToGoal) return fa < fb;
   if (fa != fb) return fa < fb;
   return ga > gb;
 }
@@ -71,88 +74,100 @@ void GridSearch::place(std::size_t slot, const Open& entry) {
 }
 
 // Adds the cell, or moves it up after its f dropped.
+template <bool kToGoal>
 void GridSearch::pushOrDecrease(const Open& entry) {
   const std::int32_t slot = nodes_[static_cast<std::size_t>(entry.cell)].slot;
   if (slot < 0) {
     heap_.push_back(entry);
-    siftUp(heap_.size() - 1, entry);
+    siftUp<kToGoal>(heap_.size() - 1, entry);
   } else {
-    siftUp(static_cast<std::size_t>(slot), entry);
+    siftUp<kToGoal>(static_cast<std::size_t>(slot), entry);
   }
 }
 
+template <bool kToGoal>
 int GridSearch::pop() {
   const int top = heap_.front().cell;
   nodes_[static_cast<std::size_t>(top)].slot = kClosed;
   const Open last = heap_.back();
   heap_.pop_back();
-  if (!heap_.empty()) siftDown(0, last);
+  if (!heap_.empty()) siftDown<kToGoal>(0, last);
   return top;
 }
 
+template <bool kToGoal>
 void GridSearch::siftUp(std::size_t slot, const Open& entry) {
   while (slot > 0) {
     const std::size_t parent = (slot - 1) / 2;
     const Open& above = heap_[parent];
-    if (!before(entry.f, entry.g, above.f, above.g)) break;
+    if (!before<kToGoal>(entry.f, entry.g, above.f, above.g)) break;
     place(slot, above);
     slot = parent;
   }
   place(slot, entry);
 }
 
+template <bool kToGoal>
 void GridSearch::siftDown(std::size_t slot, const Open& entry) {
   const std::size_t size = heap_.size();
   for (;;) {
     std::size_t child = 2 * slot + 1;
     if (child >= size) break;
-    if (child + 1 < size && before(heap_[child + 1].f, heap_[child + 1].g, heap_[child].f, heap_[child].g)) {
+    if (child + 1 < size && before<kToGoal>(heap_[child + 1].f, heap_[child + 1].g, heap_[child].f, heap_[child].g)) {
       ++child;
     }
     const Open& below = heap_[child];
-    if (!before(below.f, below.g, entry.f, entry.g)) break;
+    if (!before<kToGoal>(below.f, below.g, entry.f, entry.g)) break;
     place(slot, below);
     slot = child;
   }
   place(slot, entry);
 }
 
-GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goal) {
+// Dijkstra (kToGoal false, goal -1) keys every cell by f = g + 0 = g, so
+// "f first, then the larger g" is "g first" there: the same order with one
+// comparison.
+template <bool kToGoal>
+int GridSearch::expand(const InflatedGrid& grid, int start, int goal) {
   beginSearch(grid);
-  GridSearchResult result;
   const int width = grid.width();
   const double resolution = grid.resolution();
-  const int goal_x = goal % width;
-  const int goal_y = goal / width;
+  const int goal_x = kToGoal ? goal % width : 0;
+  const int goal_y = kToGoal ? goal / width : 0;
+  const std::uint32_t generation = generation_;
+  Node* const nodes = nodes_.get();
+  std::uint8_t* const parents = parent_.get();
 
   // Octile distance to the goal, in metres: the cost of the best obstacle-free
   // path. Without a goal (searchAll) zero: Dijkstra.
   auto heuristic = [&](int cx, int cy) {
-    if (goal < 0) return 0.0;
+    if (!kToGoal) return 0.0;
     const int dx = std::abs(cx - goal_x);
     const int dy = std::abs(cy - goal_y);
     return resolution * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
   };
 
   node(start).g = 0.0;
-  parent_[static_cast<std::size_t>(start)] = kNoParent;
-  pushOrDecrease(Open{heuristic(start % width, start / width), 0.0, start});
+  parents[static_cast<std::size_t>(start)] = kNoParent;
+  pushOrDecrease<kToGoal>(Open{heuristic(start % width, start / width), 0.0, start});
+  int expanded = 0;
   while (!heap_.empty()) {
-    const int cell = pop();
-    ++result.expanded;
-    if (cell == goal) break;
+    const int cell = pop<kToGoal>();
+    ++expanded;
+    if (kToGoal && cell == goal) break;
 
     // Relax the eight neighbours; a diagonal needs both side cells free. A
     // traversable cell is never on the border, so no bounds checks are needed.
     const double factor_here = grid.costFactor(cell);
-    const double g_here = nodes_[static_cast<std::size_t>(cell)].g;
+    const double g_here = nodes[static_cast<std::size_t>(cell)].g;
     const int cx = cell % width;
     const int cy = cell / width;
     for (std::uint8_t k = 0; k < 8; ++k) {
       const Move& move = kMoves[k];
       const int next = cell + move.dx + move.dy * width;
       if (!grid.traversable(next)) continue;
-      Node& there = node(next);
+      Node& there = nodes[static_cast<std::size_t>(next)];
+      if (there.generation != generation) there = Node{std::numeric_limits<double>::infinity(), kNotOpen, generation};
       if (there.slot == kClosed) continue;
       if (move.dx != 0 && move.dy != 0 &&
           (!grid.traversable(cell + move.dx) || !grid.traversable(cell + move.dy * width))) {
@@ -162,23 +177,33 @@ GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goa
       const double g_next = g_here + step;
       if (g_next < there.g) {
         there.g = g_next;
-        parent_[static_cast<std::size_t>(next)] = k;
-        pushOrDecrease(Open{g_next + heuristic(cx + move.dx, cy + move.dy), g_next, next});
+        parents[static_cast<std::size_t>(next)] = k;
+        pushOrDecrease<kToGoal>(Open{g_next + heuristic(cx + move.dx, cy + move.dy), g_next, next});
       }
     }
   }
+  return expanded;
+}
 
-  if (goal < 0) return result;
+GridSearchResult GridSearch::search(const InflatedGrid& grid, int start, int goal) {
+  if (goal < 0) {
+    GridSearchResult result;
+    result.expanded = expand<false>(grid, start, goal);
+    return result;
+  }
+  const int expanded = expand<true>(grid, start, goal);
   GridSearchResult path = pathTo(goal);
-  if (!path.found) return result;
+  if (!path.found) {
+    GridSearchResult none;
+    none.expanded = expanded;
+    return none;
+  }
   std::reverse(path.cells.begin(), path.cells.end());
-  path.expanded = result.expanded;
+  path.expanded = expanded;
   return path;
 }
 
-int GridSearch::searchAll(const InflatedGrid& grid, int source) {
-  return search(grid, source, -1).expanded;
-}
+int GridSearch::searchAll(const InflatedGrid& grid, int source) { return expand<false>(grid, source, -1); }
 
 GridSearchResult GridSearch::pathTo(int cell) const {
   GridSearchResult result;

@@ -68,11 +68,19 @@ class GridSearch {
   static constexpr std::int32_t kClosed = -2;
   static constexpr std::uint8_t kNoParent = 8;  // parent_ of the start
 
+  // The search from start to goal (kToGoal) or over everything start
+  // reaches (goal -1); returns the cells expanded.
+  template <bool kToGoal>
+  int expand(const InflatedGrid& grid, int start, int goal);
   void beginSearch(const InflatedGrid& grid);
   Node& node(int cell);  // the cell's node, reset when it is from an older search
+  template <bool kToGoal>
   void pushOrDecrease(const Open& entry);
+  template <bool kToGoal>
   int pop();
+  template <bool kToGoal>
   void siftUp(std::size_t slot, const Open& entry);
+  template <bool kToGoal>
   void siftDown(std::size_t slot, const Open& entry);
   void place(std::size_t slot, const Open& entry);
 

@@ -1,7 +1,7 @@
 // A* memory kept between searches: a search after others (an enclosed goal
 // that fills the reachable cells, then a different start and goal) visits the
 // same cells and returns the same path as a fresh one, and a search on a grid
-// of another size reallocates its nodes.
+// of another size reallocates its nodes; the goal field's paths by hand.
 
 #include "lookout/planner/global/grid_search.hpp"
 
@@ -87,6 +87,35 @@ TEST(GridSearchTest, AGridOfAnotherSizeGetsItsOwnNodes) {
   EXPECT_NEAR(a.cost, 0.5, 1e-12);
   EXPECT_NEAR(b.cost, 1.2, 1e-12);
   EXPECT_EQ(b.cells.size(), 13u);
+}
+
+TEST(GridSearchTest, TheFieldGivesEachCellItsPathDownToTheSource) {
+  // 10 x 10 open cells, source (2, 2). From (7, 4): 2 diagonals and 3
+  // straights, (2 sqrt2 + 3) * 0.1 m, 6 cells; from (2, 7): 5 straights down
+  // column 2. A border cell (0, 5) is not traversable: not reached. A
+  // reached cell's path is A*'s cost from it (the step cost is symmetric).
+  const sim::DistanceField field(freeGrid(10, 10, 0.1));
+  const InflatedGrid cells = inflated(field);
+  GridSearch none;
+  EXPECT_FALSE(none.pathTo(cells.index(7, 4)).found);  // nothing searched yet
+
+  GridSearch search;
+  const int source = cells.index(2, 2);
+  EXPECT_EQ(search.searchAll(cells, source), 64);  // the 8 x 8 inner cells
+  const GridSearchResult far = search.pathTo(cells.index(7, 4));
+  ASSERT_TRUE(far.found);
+  EXPECT_NEAR(far.cost, (2 * kSqrt2 + 3) * 0.1, 1e-12);
+  ASSERT_EQ(far.cells.size(), 6u);
+  EXPECT_EQ(far.cells.front(), cells.index(7, 4));
+  EXPECT_EQ(far.cells.back(), source);
+  const GridSearchResult up = search.pathTo(cells.index(2, 7));
+  ASSERT_TRUE(up.found);
+  EXPECT_NEAR(up.cost, 0.5, 1e-12);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(up.cells[static_cast<std::size_t>(k)], cells.index(2, 7 - k));
+  EXPECT_FALSE(search.pathTo(cells.index(0, 5)).found);
+  EXPECT_EQ(search.pathTo(source).cells, std::vector<int>{source});
+  EXPECT_EQ(search.pathTo(source).cost, 0.0);
+  EXPECT_NEAR(far.cost, searchGrid(cells, cells.index(7, 4), source).cost, 1e-12);
 }
 
 }  // namespace
