@@ -19,6 +19,7 @@
 
 #include "lookout/planner/band/terms/acceleration_term.hpp"
 #include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/keep_right.hpp"
 #include "lookout/planner/band/patience.hpp"
 #include "lookout/planner/band/terms/directional_term.hpp"
 #include "lookout/planner/band/terms/human_obstacle_term.hpp"
@@ -99,6 +100,7 @@ struct TebConfig {
   ModeConfig modes;
   FallbackConfig fallback;
   PatienceConfig patience;
+  KeepRightConfig keep_right;
 
   // One block per cost term, named by its `planner.teb.<name>` key (the
   // registry's order).

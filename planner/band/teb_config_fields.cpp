@@ -141,6 +141,7 @@ const sim::FieldListOf<TebConfig>& tebConfigFields() {
     l.block("modes", &TebConfig::modes, modeFields());
     l.block("fallback", &TebConfig::fallback, fallbackFields());
     l.block("patience", &TebConfig::patience, patienceFields());
+    l.block("keep_right", &TebConfig::keep_right, keepRightFields());
     // One block per cost term, from the term's own list, in the registry's order.
     for (const CostTermEntry& term : costTermRegistry()) term.add_fields(l);
     return l;

@@ -111,7 +111,11 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
       (mode == PlannerMode::PassThrough && config_.modes.invisible_cost_in_pass_through);
 
   // The band: the local goal, the last solution moved to the new start (or a fresh one), resized.
-  const LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);
+  LocalGoal local = localGoal(*input.global_path, pose.position(), config_.band.lookahead);
+  if (profile_.knows(Knowledge::HumanAware) && input.field != nullptr && config_.keep_right.shift > 0.0) {
+    local.path = keptRight(local.path, *input.field, robot_.radius, local.is_path_end, config_.keep_right);
+    local.goal = local.path.back();
+  }
   scene.local_path = local.path;
   scene.end_at_rest = local.is_path_end;
   const BandMotion motion{limits.max_forward, limits.max_turn, limits.max_linear_accel, twist.v,
