@@ -18,7 +18,7 @@ void walk(Vec2& position, Vec2& velocity, double h, const WallPredictionInput& i
   const double speed = velocity.norm();
   if (!(speed > 0.0)) return;
   const Vec2 straight = position + velocity * h;
-  if (field.clearance(straight) >= input.radius + input.wall_margin) {
+  if (field.clearanceAtLeast(straight, input.radius + input.wall_margin)) {
     position = straight;
     return;
   }
@@ -35,7 +35,7 @@ void walk(Vec2& position, Vec2& velocity, double h, const WallPredictionInput& i
     velocity = along * (speed / along_speed);
   }
   const Vec2 turned = position + velocity * h;
-  if (field.clearance(turned) < input.radius) {
+  if (!field.clearanceAtLeast(turned, input.radius)) {
     velocity = Vec2::Zero();
     return;
   }
@@ -63,7 +63,7 @@ std::vector<Pose2> predictAlongWalls(const WallPredictionInput& input, const sim
       const double h = std::min(dt, target - t);
       if (straight) {
         const Vec2 next = input.position + input.velocity * (t + h);
-        if (field->clearance(next) >= input.radius + input.wall_margin) {
+        if (field->clearanceAtLeast(next, input.radius + input.wall_margin)) {
           position = next;
           t += h;
           continue;

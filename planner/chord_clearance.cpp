@@ -10,7 +10,7 @@ bool chordKeepsClearance(const sim::DistanceField& field, const sim::Vec2& a, co
   const double length = (b - a).norm();
   const int samples = std::max(1, static_cast<int>(std::ceil(length / kChordSampleStep)));
   for (int i = 0; i <= samples; ++i) {
-    if (field.clearance(a + (b - a) * (static_cast<double>(i) / samples)) < clearance) return false;
+    if (!field.clearanceAtLeast(a + (b - a) * (static_cast<double>(i) / samples), clearance)) return false;
   }
   return true;
 }

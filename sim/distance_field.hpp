@@ -26,6 +26,12 @@ class DistanceField {
   // clearance in cells, a few dozen column lookups at a metre.
   double clearance(const Vec2& p) const;
 
+  // clearance(p) >= c, the same answer, told in constant time where the
+  // stored nearest obstacle proves it (the clearance is at least the cell's
+  // centre distance less a cell diagonal); the exact search otherwise. For
+  // tests along a line against a fixed clearance.
+  bool clearanceAtLeast(const Vec2& p, double c) const;
+
   // The nearest obstacle cell to cell (cx, cy); (-1, -1) when there is none.
   CellIndex nearestObstacle(int cx, int cy) const;
 

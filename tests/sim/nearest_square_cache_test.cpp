@@ -104,6 +104,28 @@ TEST(NearestSquareCache, EqualsTheFieldBitForBitOnRandomGrids) {
   }
 }
 
+TEST(ClearanceAtLeast, AnswersAsTheExactClearanceOnRandomGrids) {
+  // Thresholds at the exact clearance, a hair either side of it, and a
+  // spread below and above: the constant-time bound must never say yes
+  // where the exact test says no. Claiming the bound without the diagonal
+  // (the centre distance alone) fails here.
+  Rng rng(77);
+  for (int g = 0; g < 150; ++g) {
+    const DistanceField field(randomGrid(rng));
+    const OccupancyGrid& grid = field.grid();
+    for (int i = 0; i < 300; ++i) {
+      const Vec2 u(rng.uniform(-1.0, grid.width() + 1.0), rng.uniform(-1.0, grid.height() + 1.0));
+      const Vec2 p = grid.origin() + grid.resolution() * u;
+      const double exact = field.clearance(p);
+      const double finite = std::isfinite(exact) ? exact : 10.0;
+      for (double c : {exact, std::nextafter(finite, 0.0), std::nextafter(finite, 100.0), 0.5 * finite,
+                       rng.uniform(0.0, 1.0), rng.uniform(-0.1, 0.3)}) {
+        ASSERT_EQ(field.clearanceAtLeast(p, c), exact >= c) << "grid " << g << " point " << i << " c " << c;
+      }
+    }
+  }
+}
+
 TEST(NearestSquareCache, RebindingForgetsTheCells) {
   const DistanceField a(floorGrid());
   OccupancyGrid wall_left(10, 10, 0.1, Vec2(0.0, 0.0));
