@@ -62,12 +62,30 @@ InflatedGrid::InflatedGrid(const sim::DistanceField& field, const InflationConfi
 }
 
 double InflatedGrid::clearance(const Vec2& p) const {
-  const sim::OccupancyGrid& grid = field_->grid();
-  const Vec2 from_low = p - grid.origin();
-  const double to_edge = std::min({from_low.x(), from_low.y(), grid.widthMeters() - from_low.x(),
-                                   grid.heightMeters() - from_low.y()});
+  const double to_edge = distanceToEdge(p);
   if (!(to_edge > 0.0)) return 0.0;  // outside the grid, or NaN
   return std::min(field_->clearance(p), to_edge);
+}
+
+double InflatedGrid::distanceToEdge(const Vec2& p) const {
+  const sim::OccupancyGrid& grid = field_->grid();
+  const Vec2 from_low = p - grid.origin();
+  return std::min({from_low.x(), from_low.y(), grid.widthMeters() - from_low.x(), grid.heightMeters() - from_low.y()});
+}
+
+bool InflatedGrid::clearanceAtLeast(const Vec2& p, double c) const {
+  // min(field, edge) >= c exactly when both are; 0 outside the grid.
+  const double to_edge = distanceToEdge(p);
+  if (!(to_edge > 0.0)) return 0.0 >= c;
+  return to_edge >= c && field_->clearanceAtLeast(p, c);
+}
+
+double InflatedGrid::costFactorAt(const Vec2& p) const {
+  // At cost_distance or more of clearance the factor is 1 exactly.
+  if (config_.cost_distance > 0.0 && config_.cost_weight > 0.0 && clearanceAtLeast(p, config_.cost_distance)) {
+    return 1.0;
+  }
+  return costFactorFor(clearance(p));
 }
 
 double InflatedGrid::costFactorFor(double clearance) const {
@@ -82,7 +100,7 @@ bool InflatedGrid::segmentIsSafe(const Vec2& a, const Vec2& b) const {
   const int pieces = std::max(1, static_cast<int>(std::ceil(length / resolution_)));
   for (int k = 1; k <= pieces; ++k) {
     const Vec2 p = a + (b - a) * (static_cast<double>(k) / pieces);
-    if (!(clearance(p) >= safe_clearance_)) return false;
+    if (!clearanceAtLeast(p, safe_clearance_)) return false;
   }
   return true;
 }
@@ -94,7 +112,7 @@ double InflatedGrid::segmentCost(const Vec2& a, const Vec2& b) const {
   double factor_sum = 0.0;
   for (int k = 0; k < pieces; ++k) {
     const Vec2 mid = a + (b - a) * ((k + 0.5) / pieces);
-    factor_sum += costFactorFor(clearance(mid));
+    factor_sum += costFactorAt(mid);
   }
   return length * factor_sum / pieces;
 }

@@ -63,6 +63,11 @@ class InflatedGrid {
   // Metres from p to the nearest wall or the grid's edge; 0 outside the grid.
   double clearance(const Vec2& p) const;
   double costFactorFor(double clearance) const;
+  // clearance(p) >= c and costFactorFor(clearance(p)), the same answers, the
+  // exact clearance searched only where the distance field's constant-time
+  // bound cannot tell.
+  bool clearanceAtLeast(const Vec2& p, double c) const;
+  double costFactorAt(const Vec2& p) const;
 
   // True when every sample of a->b (a excluded, b included, spacing at most one
   // cell) has at least safeClearance(); then the whole segment beyond its first
@@ -74,6 +79,8 @@ class InflatedGrid {
   double segmentCost(const Vec2& a, const Vec2& b) const;
 
  private:
+  double distanceToEdge(const Vec2& p) const;  // negative outside the grid
+
   const sim::DistanceField* field_;
   InflationConfig config_;
   int width_ = 0;

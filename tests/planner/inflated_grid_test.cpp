@@ -10,6 +10,7 @@
 
 #include "planner_test_maps.hpp"
 #include "lookout/sim/programmer_error.hpp"
+#include "lookout/sim/rng.hpp"
 
 namespace lookout::planner {
 namespace {
@@ -71,6 +72,29 @@ TEST(InflatedGridTest, AnUncheckedParameterIsAProgrammersError) {
   EXPECT_THROW(InflatedGrid(field, {-0.1, 1.0, 2.0}), sim::ProgrammerError);
   EXPECT_THROW(InflatedGrid(field, {0.1, std::nan(""), 2.0}), sim::ProgrammerError);
   EXPECT_THROW(InflatedGrid(field, {0.1, 1.0, -2.0}), sim::ProgrammerError);
+}
+
+TEST(InflatedGridTest, TheQuickTestsAnswerAsTheExactClearance) {
+  // A 4 x 3 m grid of 5 cm cells with a wall row and two boxes; points over
+  // it and just outside it. The constant-time paths (clearanceAtLeast and
+  // costFactorAt) must give what the exact clearance gives, bit for bit.
+  sim::OccupancyGrid map = testing::freeGrid(80, 60, 0.05);
+  for (int x = 0; x < 80; ++x) map.set(x, 20, sim::Cell::Occupied);
+  for (int y = 35; y < 40; ++y) {
+    for (int x = 10; x < 14; ++x) map.set(x, y, sim::Cell::Occupied);
+    map.set(60, y, sim::Cell::Occupied);
+  }
+  const sim::DistanceField field(map);
+  const InflatedGrid grid(field, {0.3, 1.0, 2.0});
+  sim::Rng rng(5);
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 p(rng.uniform(-0.2, 4.2), rng.uniform(-0.2, 3.2));
+    const double exact = grid.clearance(p);
+    EXPECT_EQ(grid.costFactorAt(p), grid.costFactorFor(exact)) << p.transpose();
+    for (double c : {grid.safeClearance(), 1.0, exact, rng.uniform(0.0, 1.5)}) {
+      EXPECT_EQ(grid.clearanceAtLeast(p, c), exact >= c) << p.transpose() << " " << c;
+    }
+  }
 }
 
 }  // namespace
