@@ -193,16 +193,18 @@ double DistanceField::clearance(const Vec2& p) const {
   return hit.found ? hit.distance : kInf;
 }
 
-bool DistanceField::clearanceAtLeast(const Vec2& p, double c) const {
+bool DistanceField::clearanceProvedAtLeast(const Vec2& p, double c) const {
   const CellIndex cell = grid_.cellOf(p);
-  if (grid_.inBounds(cell.x(), cell.y()) && grid_.at(cell.x(), cell.y()) == Cell::Free) {
-    // Every obstacle square is within half a diagonal of its centre, p within
-    // half a diagonal of its cell's: clearance >= centre distance - diagonal.
-    // The slack keeps rounding from deciding.
-    const double bound = cellDistance(cell.x(), cell.y()) - std::sqrt(2.0) * grid_.resolution();
-    if (bound > c + 1e-9 * (1.0 + std::abs(c))) return true;
-  }
-  return clearance(p) >= c;
+  if (!grid_.inBounds(cell.x(), cell.y()) || grid_.at(cell.x(), cell.y()) != Cell::Free) return false;
+  // Every obstacle square is within half a diagonal of its centre, p within
+  // half a diagonal of its cell's: clearance >= centre distance - diagonal.
+  // The slack keeps rounding from deciding.
+  const double bound = cellDistance(cell.x(), cell.y()) - std::sqrt(2.0) * grid_.resolution();
+  return bound > c + 1e-9 * (1.0 + std::abs(c));
+}
+
+bool DistanceField::clearanceAtLeast(const Vec2& p, double c) const {
+  return clearanceProvedAtLeast(p, c) || clearance(p) >= c;
 }
 
 Vec2 DistanceField::awayFromObstacle(const Vec2& p) const {

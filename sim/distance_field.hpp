@@ -31,6 +31,9 @@ class DistanceField {
   // centre distance less a cell diagonal); the exact search otherwise. For
   // tests along a line against a fixed clearance.
   bool clearanceAtLeast(const Vec2& p, double c) const;
+  // Its constant-time part alone: true only where the bound proves
+  // clearance(p) >= c; false says nothing.
+  bool clearanceProvedAtLeast(const Vec2& p, double c) const;
 
   // The nearest obstacle cell to cell (cx, cy); (-1, -1) when there is none.
   CellIndex nearestObstacle(int cx, int cy) const;

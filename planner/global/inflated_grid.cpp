@@ -82,7 +82,8 @@ bool InflatedGrid::clearanceAtLeast(const Vec2& p, double c) const {
 
 double InflatedGrid::costFactorAt(const Vec2& p) const {
   // At cost_distance or more of clearance the factor is 1 exactly.
-  if (config_.cost_distance > 0.0 && config_.cost_weight > 0.0 && clearanceAtLeast(p, config_.cost_distance)) {
+  if (config_.cost_distance > 0.0 && config_.cost_weight > 0.0 && distanceToEdge(p) >= config_.cost_distance &&
+      field_->clearanceProvedAtLeast(p, config_.cost_distance)) {
     return 1.0;
   }
   return costFactorFor(clearance(p));
