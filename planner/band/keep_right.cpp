@@ -42,18 +42,26 @@ std::vector<Vec2> keptRight(const std::vector<Vec2>& local_path, const sim::Dist
   if (n < 2) return local_path;
   const double clearance = robot_radius + config.wall_margin;
   const int most = static_cast<int>(std::floor(config.shift / kShiftStep + 1e-9));
+  // Each point's right: the perpendicular of the mean of its segments' directions.
+  // A point whose direction is not finite does not move.
+  std::vector<Vec2> rights(n, Vec2::Zero());
+  std::vector<char> movable(n, 0);
+  for (std::size_t i = 1; i < n; ++i) {
+    Vec2 t = (points[i] - points[i - 1]).normalized();
+    if (i + 1 < n) t = (t + (points[i + 1] - points[i]).normalized()).normalized();
+    if (!t.allFinite()) continue;
+    rights[i] = Vec2(t.y(), -t.x());
+    movable[i] = 1;
+  }
   std::vector<int> steps(n, 0);  // each point's move, in kShiftStep
   double arc = 0.0;
   for (std::size_t i = 1; i < n; ++i) {
     arc += (points[i] - points[i - 1]).norm();
+    if (!movable[i]) continue;
     const double share = std::min(1.0, arc / config.ramp + 1e-9);
     const int allowed = static_cast<int>(std::floor(most * share + 1e-6));
-    Vec2 t = (points[i] - points[i - 1]).normalized();
-    if (i + 1 < n) t = (t + (points[i + 1] - points[i]).normalized()).normalized();
-    if (!t.allFinite()) continue;
-    const Vec2 right(t.y(), -t.x());
     int k = 0;
-    while (k < allowed && field.clearance(points[i] + (k + 1) * kShiftStep * right) >= clearance) ++k;
+    while (k < allowed && field.clearanceAtLeast(points[i] + (k + 1) * kShiftStep * rights[i], clearance)) ++k;
     steps[i] = k;
   }
   if (keep_end) steps[n - 1] = 0;
@@ -61,13 +69,7 @@ std::vector<Vec2> keptRight(const std::vector<Vec2>& local_path, const sim::Dist
   for (std::size_t i = 1; i < n; ++i) steps[i] = std::min(steps[i], steps[i - 1] + 1);
   for (std::size_t i = n - 1; i-- > 0;) steps[i] = std::min(steps[i], steps[i + 1] + 1);
   std::vector<Vec2> out(n);
-  out[0] = points[0];
-  for (std::size_t i = 1; i < n; ++i) {
-    Vec2 t = (points[i] - points[i - 1]).normalized();
-    if (i + 1 < n) t = (t + (points[i + 1] - points[i]).normalized()).normalized();
-    const Vec2 right = t.allFinite() ? Vec2(t.y(), -t.x()) : Vec2::Zero();
-    out[i] = points[i] + steps[i] * kShiftStep * right;
-  }
+  for (std::size_t i = 0; i < n; ++i) out[i] = points[i] + steps[i] * kShiftStep * rights[i];
   return out;
 }
 
