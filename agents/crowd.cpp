@@ -4,8 +4,10 @@
 // keeps Box2D's replay deterministic.
 //
 // The pair force is summed over every other human, or, for a human with a
-// cut-off (human_cutoff > 0), over those within it, found through a uniform
-// grid and neighbour lists and summed in index order as well. The cut-off radius: the push is
+// cut-off (human_cutoff > 0), over those within it, summed in index order as
+// well: the pairs come from lists built through a uniform grid a skin wider
+// than the cut-off and kept for many steps, each pair worked out once for
+// both ends (addPairPushes). The cut-off radius: the push is
 // A exp((r_i + r_j - b) / B), and b, the ellipse's semi-minor axis, is
 // smallest when the two close head-on: b = sqrt(|d| (|d| - |y|)) with
 // |y| = closing speed * step_time, at most 2 * 1.3 * 1.3 m/s * 1 s = 3.4 m
@@ -122,15 +124,23 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
   if (cutoff > 0.0) {
     positions_.clear();
     for (const HumanState& state : states_) positions_.push_back(state.position);
-    neighbours_.build(positions_, cutoff / 4.0);
-    pairs_.build(positions_, cutoff, neighbours_);
-    looks_.resize(static_cast<std::size_t>(pairs_.slots()));
+    if (listsStale(cutoff)) {
+      const double listed = cutoff + kListSkin;
+      neighbours_.build(positions_, listed / 4.0);
+      pairs_.build(positions_, listed, neighbours_);
+      listed_positions_ = positions_;
+      listed_cutoff_ = cutoff;
+    }
     sides_.clear();
+    pushes_.clear();
     for (int i = 0; i < size(); ++i) {
       const SocialForceParams& p = configs_[i].social;
-      const bool pushes = states_[i].started && !states_[i].replaying && p.human_cutoff > 0.0;
+      const HumanState& state = states_[i];
+      const bool pushes = state.started && !state.replaying && p.human_cutoff > 0.0;
       sides_.push_back({p.human_cutoff * p.human_cutoff, p.human_range, p.step_time, pushes});
+      pushes_.emplace_back(discs_[static_cast<std::size_t>(i)], headingOf(state), p.human_strength, p.human_range, p);
     }
+    addPairPushes();
   }
 
   // Social force, then the velocity for this step.
@@ -158,7 +168,7 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
       if (j != i) f.humans += push.from(discs_[static_cast<std::size_t>(j)]);
     };
     if (p.human_cutoff > 0.0) {
-      addNeighbourPushes(i, push, f.humans);
+      f.humans = pair_sums_[static_cast<std::size_t>(i)];
     } else {
       for (int j = 0; j < size(); ++j) pushedBy(j);
     }
@@ -177,31 +187,67 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
   has_last_robot_ = true;
 }
 
-// The pushes of i's neighbours within its cut-off, in increasing index
-// order: the neighbours that NeighbourGrid::within(position, cut-off) gives,
-// by the same test. A pair's look (direction and exp, DiscPush::Look) is
-// worked out by the first of the two to come and left, mirrored, in the
-// other's slot, when both push through the lists, see each other within
-// their cut-offs, stand apart and share B and step_time.
-void Crowd::addNeighbourPushes(int i, const DiscPush& push, Vec2& sum) {
-  const PairSide& self = sides_[static_cast<std::size_t>(i)];
-  const Vec2& position = discs_[static_cast<std::size_t>(i)].position;
-  for (int s = pairs_.begin(i); s < pairs_.end(i); ++s) {
-    const int j = pairs_.neighbour(s);
-    const std::size_t k = static_cast<std::size_t>(j);
-    const Disc& disc = discs_[k];
-    const double d2 = (disc.position - position).squaredNorm();
-    if (!(d2 <= self.cutoff_squared)) continue;
-    const PairSide& other = sides_[k];
-    const bool shared = other.pushes && d2 <= other.cutoff_squared && d2 > 0.0 && other.range == self.range &&
-                        other.step_time == self.step_time;
-    if (shared && j < i) {
-      sum += push.from(looks_[static_cast<std::size_t>(s)]);  // left by j
-      continue;
+// The lists hold every pair within cutoff + skin when they were built, so
+// they still hold every pair within the cut-off while no one has moved more
+// than half the skin since (the triangle inequality: |p_i - p_j| <= cutoff now
+// gives at most cutoff + skin then). The rebuild comes a little before half
+// the skin, so that rounding in the squared distances cannot matter.
+bool Crowd::listsStale(double cutoff) const {
+  if (listed_positions_.size() != positions_.size() || listed_cutoff_ != cutoff) return true;
+  const double moved = 0.45 * kListSkin;
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    if (!((positions_[i] - listed_positions_[i]).squaredNorm() <= moved * moved)) return true;
+  }
+  return false;
+}
+
+// The pair pushes of everyone who has a cut-off, summed in pair_sums_: each
+// pair within the lists once, in their order (the lower index i increasing,
+// then the higher j). A human's sum so gets its terms in increasing index of
+// the other, as the loop over everyone adds them: those from lower indices
+// while the pass is at them, then those from higher ones at its own turn.
+// Each end takes the push only within its own cut-off (the same test as
+// NeighbourGrid::within). Where both ends push, stand apart and share B and
+// step_time, the lower one's look (direction and exp, DiscPush::Look) serves
+// the other end mirrored: the same bits as its own.
+void Crowd::addPairPushes() {
+  pair_sums_.assign(states_.size(), Vec2::Zero());
+  for (int i = 0; i < size(); ++i) {
+    const std::size_t a = static_cast<std::size_t>(i);
+    const PairSide& low = sides_[a];
+    const Vec2& position = discs_[a].position;
+    // In three passes over i's list, so that the square roots, divisions
+    // and exps of one pair need not wait for the last pair's: who feels
+    // whom and the lower end's looks up to their exps; the exps; the pushes.
+    feels_.clear();
+    batch_.clear();
+    for (int s = pairs_.begin(i); s < pairs_.end(i); ++s) {
+      const std::size_t b = static_cast<std::size_t>(pairs_.neighbour(s));
+      const PairSide& high = sides_[b];
+      // The same bits from either end: the offset only changes sign.
+      const double d2 = (discs_[b].position - position).squaredNorm();
+      const bool low_feels = low.pushes && d2 <= low.cutoff_squared;
+      const bool high_feels = high.pushes && d2 <= high.cutoff_squared;
+      const bool shared = d2 > 0.0 && high.range == low.range && high.step_time == low.step_time;
+      feels_.push_back(static_cast<std::uint8_t>((low_feels ? kLowFeels : 0) | (high_feels ? kHighFeels : 0) |
+                                                 (shared ? kShared : 0)));
+      if (low_feels) batch_.push_back(pushes_[a].exponentOf(discs_[b]));
     }
-    const DiscPush::Look look = push.look(disc);
-    if (shared) looks_[static_cast<std::size_t>(pairs_.mirror(s))] = look.mirrored();
-    sum += push.from(look);
+    for (DiscPush::Look& look : batch_) look.closeness = disc_push::boundedExp(look.closeness);
+    std::size_t k = 0;
+    for (int s = pairs_.begin(i); s < pairs_.end(i); ++s) {
+      const std::uint8_t feels = feels_[static_cast<std::size_t>(s - pairs_.begin(i))];
+      if (feels == 0 || feels == kShared) continue;
+      const std::size_t b = static_cast<std::size_t>(pairs_.neighbour(s));
+      if (!(feels & kLowFeels)) {
+        pair_sums_[b] += pushes_[b].from(discs_[a]);
+        continue;
+      }
+      const DiscPush::Look& look = batch_[k++];
+      pair_sums_[a] += pushes_[a].from(look);
+      if (!(feels & kHighFeels)) continue;
+      pair_sums_[b] += (feels & kShared) ? pushes_[b].from(look.mirrored()) : pushes_[b].from(discs_[a]);
+    }
   }
 }
 

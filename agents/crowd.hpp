@@ -3,6 +3,7 @@
 // following or track replay, and social-force avoidance. Stepped once per
 // physics step.
 
+#include <cstdint>
 #include <vector>
 
 #include "lookout/agents/human.hpp"
@@ -62,10 +63,27 @@ class Crowd {
     double step_time = 0.0;
     bool pushes = false;          // walks its neighbour list this step
   };
-  void addNeighbourPushes(int i, const DiscPush& push, Vec2& sum);
-  NeighbourPairs pairs_;           // of positions_, within the largest cut-off
+  void addPairPushes();
+  // Whether pairs_ may miss a pair within `cutoff` (someone moved too far
+  // since the lists were built, or the cut-off changed).
+  bool listsStale(double cutoff) const;
+  // The lists are built kListSkin (m) wider than the largest cut-off and kept
+  // while no one has moved nearly half of it: at walking pace (at most
+  // 1.7 m/s) one build lasts a dozen steps of 10 ms or more.
+  static constexpr double kListSkin = 0.4;
+  NeighbourPairs pairs_;           // within the largest cut-off plus the skin, at listed_positions_
+  std::vector<Vec2> listed_positions_;  // the positions pairs_ was built at
+  double listed_cutoff_ = 0.0;
   std::vector<PairSide> sides_;
-  std::vector<DiscPush::Look> looks_;  // per slot of pairs_, left by a pair's first human
+  std::vector<DiscPush> pushes_;   // each human's, for the pair pass
+  std::vector<Vec2> pair_sums_;    // each human's pushes of its neighbours this step
+  // addPairPushes' scratch for one human's list: per slot who feels whom,
+  // and the lower end's looks.
+  static constexpr std::uint8_t kLowFeels = 1;
+  static constexpr std::uint8_t kHighFeels = 2;
+  static constexpr std::uint8_t kShared = 4;  // apart, same B and step_time
+  std::vector<std::uint8_t> feels_;
+  std::vector<DiscPush::Look> batch_;
   sim::World& world_;
   const sim::DistanceField& field_;
   sim::NearestSquareCache walls_{&field_};  // the wall force's look-ups

@@ -68,6 +68,15 @@ class DiscPush {
   };
 
   Look look(const Disc& other) const {
+    Look look = exponentOf(other);
+    look.closeness = disc_push::boundedExp(look.closeness);
+    return look;
+  }
+
+  // look(other) with the exponent (r_self + r_other - b) / B in place of
+  // its exp: for a loop that takes many exps in a row, each independent
+  // of the one before.
+  Look exponentOf(const Disc& other) const {
     const Vec2 offset = self_.position - other.position;
     const double distance = offset.norm();
     // Two centres on one point: back off against the heading, deterministically.
@@ -77,7 +86,7 @@ class DiscPush {
     const Vec2 step = (other.velocity - self_.velocity) * params_.step_time;
     const double b = disc_push::semiMinor(offset, distance, step);
     // |-away| = |away|: the norm of the direction towards the other.
-    return {away, away.norm(), disc_push::boundedExp((self_.radius + other.radius - b) / range_)};
+    return {away, away.norm(), (self_.radius + other.radius - b) / range_};
   }
 
   // The push (m/s^2) of what this human sees in `look`.

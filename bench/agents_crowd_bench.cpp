@@ -16,6 +16,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "lookout/agents/crowd.hpp"
@@ -92,6 +94,18 @@ void CrowdStep(benchmark::State& state) {
     for (const agents::HumanState& b : crowd.states()) pairs += (a.position - b.position).norm() <= 5.0 ? 1 : 0;
   }
   state.counters["within_5m"] = static_cast<double>(pairs - n) / n;
+
+  // The final positions' bits, folded (FNV-1a): equal across two builds
+  // when they walked the crowd bit for bit alike.
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const agents::HumanState& a : crowd.states()) {
+    for (const double v : {a.position.x(), a.position.y()}) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &v, sizeof(bits));
+      hash = (hash ^ bits) * 1099511628211ULL;
+    }
+  }
+  state.counters["positions_hash"] = static_cast<double>(hash >> 12);  // 52 bits: exact in a double
 }
 BENCHMARK(CrowdStep)
     ->ArgsProduct({{10, 50, 100, 200, 500}, {0, 5}})

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "lookout/agents/social_force.hpp"
@@ -103,6 +104,42 @@ TEST(ForceCutoff, FiveAndOneAndAHalfMetresMovePeopleByMillimetres) {
   // 0.6 mm/s). Box2D's contacts amplify differences; 5 cm is the bound.
   const double gap = largestGap(walk(0.0, 0.0), walk(5.0, 1.5));
   EXPECT_LT(gap, 0.05);
+}
+
+// The crowd keeps its neighbour lists for many steps (built a skin wider
+// than the cut-off, rebuilt once someone has moved nearly half of it). With
+// a 3 m cut-off the crossing groups walk 16 m through each other in 20 s, so
+// the lists are rebuilt many times and pairs come within the cut-off
+// between builds; at every step each person's push must still be the sum,
+// in index order, of discRepulsion over exactly the others within 3 m of
+// the step's snapshot, bit for bit. (A rebuild at the full skin's
+// displacement instead of half of it lets pairs slip through.)
+TEST(ForceCutoff, KeptNeighbourListsMissNoPairAsPeopleWalk) {
+  const double cutoff = 3.0;
+  const std::vector<HumanConfig> humans = crossingCrowd(cutoff, 0.0);
+  SmallWorld w = hall();
+  Crowd crowd(humans, w.world, w.field);
+  int within_checked = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::vector<HumanState> before = crowd.states();
+    testing::step(w, crowd, testing::robotAt({-50.0, -50.0}));
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const SocialForceParams& p = humans[i].social;
+      const Disc self{before[i].position, humans[i].radius, before[i].velocity};
+      const Vec2 heading(std::cos(before[i].yaw), std::sin(before[i].yaw));
+      Vec2 expected = Vec2::Zero();
+      for (std::size_t j = 0; j < before.size(); ++j) {
+        if (j == i || !((before[j].position - before[i].position).squaredNorm() <= cutoff * cutoff)) continue;
+        const Disc other{before[j].position, humans[j].radius, before[j].velocity};
+        expected += discRepulsion(self, heading, other, p.human_strength, p.human_range, p);
+        ++within_checked;
+      }
+      ASSERT_EQ(crowd.forces()[i].humans, expected) << "step " << k << " person " << i;
+    }
+  }
+  // The groups meet: many pairs were within the cut-off (each counted at
+  // both ends, every step).
+  EXPECT_GT(within_checked, 100000);
 }
 
 TEST(ForceCutoff, APairBeyondTheCutoffDoesNotPush) {
