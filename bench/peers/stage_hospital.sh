@@ -5,7 +5,8 @@
 #
 #   bench/peers/stage_hospital.sh STAGE_CHECKOUT [SIM_SECONDS]
 #
-# Needs Debian's libfltk1.3-dev and libltdl-dev (and cmake, libpng, libjpeg,
+# Needs Debian's libfltk1.3-dev, fluid (FLTK's CMake files refuse to load without
+# /usr/bin/fluid) and libltdl-dev (and cmake, libpng, libjpeg,
 # GL headers). Builds Stage into $STAGE_BUILD (default /tmp/lookout-stage),
 # then runs it headless (`stage -g`) with one Pioneer, a laser like Lookout's
 # map scan (270 deg, 1081 rays, 7 m) and Stage's own `wander` controller for
