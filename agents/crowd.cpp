@@ -163,14 +163,13 @@ void Crowd::beforePhysics(double time, double dt, const RobotView& robot) {
     const Disc self{state.position, human.radius, state.velocity};
     const Vec2 heading = headingOf(state);
     f.driving = drivingForce(desiredVelocity(human, state), state.velocity, p.relaxation_time);
-    const DiscPush push(self, heading, p.human_strength, p.human_range, p);
-    auto pushedBy = [&](int j) {
-      if (j != i) f.humans += push.from(discs_[static_cast<std::size_t>(j)]);
-    };
     if (p.human_cutoff > 0.0) {
       f.humans = pair_sums_[static_cast<std::size_t>(i)];
     } else {
-      for (int j = 0; j < size(); ++j) pushedBy(j);
+      const DiscPush push(self, heading, p.human_strength, p.human_range, p);
+      for (int j = 0; j < size(); ++j) {
+        if (j != i) f.humans += push.from(discs_[static_cast<std::size_t>(j)]);
+      }
     }
     if (state.sees_robot) {
       f.robot = discRepulsion(self, heading, robot_disc, p.robot_strength, p.robot_range, p);

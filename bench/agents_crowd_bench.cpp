@@ -16,12 +16,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "lookout/agents/crowd.hpp"
 #include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/fnv1a.hpp"
 #include "lookout/sim/occupancy_grid.hpp"
 #include "lookout/sim/world.hpp"
 #include "thread_time.hpp"
@@ -95,17 +94,11 @@ void CrowdStep(benchmark::State& state) {
   }
   state.counters["within_5m"] = static_cast<double>(pairs - n) / n;
 
-  // The final positions' bits, folded (FNV-1a): equal across two builds
-  // when they walked the crowd bit for bit alike.
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (const agents::HumanState& a : crowd.states()) {
-    for (const double v : {a.position.x(), a.position.y()}) {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &v, sizeof(bits));
-      hash = (hash ^ bits) * 1099511628211ULL;
-    }
-  }
-  state.counters["positions_hash"] = static_cast<double>(hash >> 12);  // 52 bits: exact in a double
+  // The final positions' bits, hashed: equal across two builds when they
+  // walked the crowd bit for bit alike.
+  sim::Fnv1a hash;
+  for (const agents::HumanState& a : crowd.states()) hash.add(a.position.data(), 2 * sizeof(double));
+  state.counters["positions_hash"] = static_cast<double>(hash.value() >> 12);  // 52 bits: exact in a double
 }
 BENCHMARK(CrowdStep)
     ->ArgsProduct({{10, 50, 100, 200, 500}, {0, 5}})

@@ -1,11 +1,11 @@
 #include "lookout/experiments/sweep_plan.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "lookout/sim/fnv1a.hpp"
 #include "lookout/sim/input_error.hpp"
 
 namespace lookout::experiments {
@@ -154,14 +154,7 @@ std::string fileHash(const std::string& path) {
   if (!in) return "";
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : bytes.str()) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  char text[17];
-  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
-  return text;
+  return sim::Fnv1a().add(bytes.str()).hex();
 }
 
 }  // namespace lookout::experiments

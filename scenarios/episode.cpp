@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -18,6 +17,7 @@
 #include "lookout/sim/input_error.hpp"
 #include "lookout/sim/programmer_error.hpp"
 #include "lookout/sim/distance_field.hpp"
+#include "lookout/sim/fnv1a.hpp"
 #include "lookout/sim/rng.hpp"
 #include "lookout/scenarios/variation.hpp"
 #include "lookout/sim/world.hpp"
@@ -79,11 +79,8 @@ Scenario resolveScenario(const Scenario& scenario, const EpisodeOptions& options
 std::string resolvedScenarioHash(const Scenario& resolved, const sim::OccupancyGrid& grid) {
   // FNV-1a, 64 bits: the scenario as a file, without the map file's path
   // (which differs from one machine to the next), then the grid itself.
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  auto add = [&hash](const void* data, size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 0x100000001b3ull;
-  };
+  sim::Fnv1a hash;
+  auto add = [&hash](const void* data, size_t size) { hash.add(data, size); };
   Scenario portable = resolved;
   portable.map.file.clear();
   // A track by its file's name and its rows, not by its path.
@@ -108,9 +105,7 @@ std::string resolvedScenarioHash(const Scenario& resolved, const sim::OccupancyG
       add(&cell, 1);
     }
   }
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
-  return hex;
+  return hash.hex();
 }
 
 struct Episode::State {

@@ -15,25 +15,10 @@
 #include "lookout/scenarios/csv_log.hpp"
 #include "lookout/scenarios/episode.hpp"
 #include "lookout/scenarios/scenario_loader.hpp"
+#include "lookout/sim/fnv1a.hpp"
 
 namespace lookout::scenarios {
 namespace {
-
-// FNV-1a, 64 bits.
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : bytes) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
-TEST(Fnv1a, KnownVectors) {
-  // Published FNV-1a 64 test vectors: "" and "a".
-  EXPECT_EQ(fnv1a(""), 0xcbf29ce484222325ull);
-  EXPECT_EQ(fnv1a("a"), 0xaf63dc4c8601ec8cull);
-}
 
 std::string logOf(const std::string& name) {
   testing::TempDir dir;
@@ -62,7 +47,8 @@ class GoldenLog : public ::testing::TestWithParam<Golden> {};
 TEST_P(GoldenLog, MatchesRecordedHash) {
   const std::string log = logOf(GetParam().scenario);
   ASSERT_GT(log.size(), 0u);
-  EXPECT_EQ(fnv1a(log), GetParam().hash) << "new hash: 0x" << std::hex << fnv1a(log) << "ull";
+  const std::uint64_t hash = sim::Fnv1a().add(log).value();
+  EXPECT_EQ(hash, GetParam().hash) << "new hash: 0x" << std::hex << hash << "ull";
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
