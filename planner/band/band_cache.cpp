@@ -22,17 +22,28 @@ void BandCache::reset(const PlanningScene& scene, const Band& band) {
   for (int k = 0; k + 1 < n; ++k) segments_[k] = segmentVelocity(band, k);
   robot_velocity_.assign(poses_, Vec2::Zero());
   robot_speed_.assign(poses_, 0.0);
+  robot_vx_.assign(poses_, 0.0);
+  robot_vy_.assign(poses_, 0.0);
   if (n >= 2) {
     for (int k = 1; k < n; ++k) {
       const int j = k + 1 < n ? k : k - 1;  // the interval giving the velocity
       robot_velocity_[k] = (band.poses[j + 1].position() - band.poses[j].position()) / band.dts[j];
       robot_speed_[k] = robot_velocity_[k].norm();
+      robot_vx_[k] = robot_velocity_[k].x();
+      robot_vy_[k] = robot_velocity_[k].y();
     }
   }
   reach_ = n > 0 ? bandReach(band) : BandReach{};
   const std::size_t humans = scene.humans.size();
   samples_.resize(humans * poses_);
   sampled_.assign(humans, 0);
+  offset_x_.resize(humans * poses_);
+  offset_y_.resize(humans * poses_);
+  offset_squared_.resize(humans * poses_);
+  human_vx_.resize(humans * poses_);
+  human_vy_.resize(humans * poses_);
+  motions_.resize(poses_);
+  has_motion_.assign(poses_, 0);
   extents_.resize(humans);
   has_extent_.assign(humans, 0);
 }
@@ -41,6 +52,15 @@ void BandCache::sampleHuman(int h) const {
   const HumanMotion& human = (*humans_)[h];
   HumanMotion::Sample* out = &samples_[static_cast<std::size_t>(h) * poses_];
   human.sampleAll(band_->times.data(), static_cast<int>(poses_), out);
+  const std::size_t at = static_cast<std::size_t>(h) * poses_;
+  for (std::size_t k = 0; k < poses_; ++k) {
+    const Vec2 offset = out[k].position - band_->poses[k].position();
+    offset_x_[at + k] = offset.x();
+    offset_y_[at + k] = offset.y();
+    offset_squared_[at + k] = offset.squaredNorm();
+    human_vx_[at + k] = out[k].velocity.x();
+    human_vy_[at + k] = out[k].velocity.y();
+  }
   sampled_[h] = 1;
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "lookout/planner/band/terms/directional_term.hpp"
 #include "lookout/planner/band/terms/human_safety_term.hpp"
 #include "lookout/planner/band/terms/invisible_human_term.hpp"
+#include "lookout/planner/band/terms/time_to_collision_term.hpp"
 #include "lookout/planner/band/terms/visibility_term.hpp"
 
 namespace lookout::planner {
@@ -87,32 +89,31 @@ TEST(ReachSkipTest, TheSafetyCostByHandWithAPoseJustBeyondItsReach) {
   expectIdentical(skipping, evaluate(HumanSafetyTerm(config, false), scene, band));
 }
 
-// Random bands, walking people and hidden ones, many of them at the edge of
-// a term's reach: skipping changes nothing.
-TEST(ReachSkipTest, SkippingGivesTheCostAndGradientOfEveryPair) {
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto between = [&](double a, double b) { return a + (b - a) * unit(random); };
-  const DirectionalTermConfig directional;
-  const HumanSafetyTermConfig safety;
-  const VisibilityTermConfig visibility;
-  const InvisibleHumanTermConfig invisible;  // the paper's formulation
-  int active = 0;  // pairs with a cost, so that the case is not empty
-  for (int trial = 0; trial < 200; ++trial) {
+// A random band of n poses heading along +x, and people around it, some of
+// them walking a prediction that turns, and three hidden ones.
+struct RandomScenes {
+  std::mt19937 random{11};
+  std::uniform_real_distribution<double> unit{0.0, 1.0};
+  double between(double a, double b) { return a + (b - a) * unit(random); }
+
+  Band band(int n, double step) {
     Band band;
-    const int n = 3 + trial % 20;
     Pose2 pose{0.0, 0.0, between(-0.5, 0.5)};
     for (int k = 0; k < n; ++k) {
       band.poses.push_back(pose);
-      pose.x += between(0.0, 0.3);
+      pose.x += between(0.0, step);
       pose.y += between(-0.1, 0.1);
       pose.yaw += between(-0.2, 0.2);
       if (k + 1 < n) band.dts.push_back(between(0.1, 0.5));
     }
     band.refreshTimes();
+    return band;
+  }
+
+  PlanningScene scene(int people, double x_max) {
     PlanningScene scene;
-    for (int i = 0; i < 8; ++i) {
-      PlannedHuman h = standing(between(-3.0, 8.0), between(-3.0, 3.0));
+    for (int i = 0; i < people; ++i) {
+      PlannedHuman h = standing(between(-3.0, x_max), between(-3.0, 3.0));
       h.velocity = {between(-1.2, 1.2), between(-0.5, 0.5)};
       if (i % 3 == 0) {  // a prediction that turns, uniform knots 0.4 s apart
         Vec2 p = h.position;
@@ -125,21 +126,93 @@ TEST(ReachSkipTest, SkippingGivesTheCostAndGradientOfEveryPair) {
     }
     for (int i = 0; i < 3; ++i) {
       InvisibleHuman hidden;
-      hidden.position = {between(-2.0, 6.0), between(-3.0, 3.0)};
+      hidden.position = {between(-2.0, x_max - 2.0), between(-3.0, 3.0)};
       scene.invisible_humans.push_back(hidden);
     }
-    const Evaluated d = evaluate(DirectionalTerm(directional), scene, band);
-    expectIdentical(d, evaluate(DirectionalTerm(directional, false), scene, band));
-    const Evaluated s = evaluate(HumanSafetyTerm(safety), scene, band);
-    expectIdentical(s, evaluate(HumanSafetyTerm(safety, false), scene, band));
-    const Evaluated v = evaluate(VisibilityTerm(visibility), scene, band);
-    expectIdentical(v, evaluate(VisibilityTerm(visibility, false), scene, band));
-    const Evaluated i = evaluate(InvisibleHumanTerm(invisible), scene, band);
-    expectIdentical(i, evaluate(InvisibleHumanTerm(invisible, false), scene, band));
-    active += (d.cost > 0.0) + (s.cost > 0.0) + (v.cost > 0.0) + (i.cost > 0.0);
+    return scene;
+  }
+};
+
+// Skipping on and off; returns how many of the four terms had a cost.
+int expectSkippingChangesNothing(const PlanningScene& scene, const Band& band) {
+  const Evaluated d = evaluate(DirectionalTerm(DirectionalTermConfig{}), scene, band);
+  expectIdentical(d, evaluate(DirectionalTerm(DirectionalTermConfig{}, false), scene, band));
+  const Evaluated s = evaluate(HumanSafetyTerm(HumanSafetyTermConfig{}), scene, band);
+  expectIdentical(s, evaluate(HumanSafetyTerm(HumanSafetyTermConfig{}, false), scene, band));
+  const Evaluated v = evaluate(VisibilityTerm(VisibilityTermConfig{}), scene, band);
+  expectIdentical(v, evaluate(VisibilityTerm(VisibilityTermConfig{}, false), scene, band));
+  const InvisibleHumanTermConfig invisible;  // the paper's formulation
+  const Evaluated i = evaluate(InvisibleHumanTerm(invisible), scene, band);
+  expectIdentical(i, evaluate(InvisibleHumanTerm(invisible, false), scene, band));
+  return (d.cost > 0.0) + (s.cost > 0.0) + (v.cost > 0.0) + (i.cost > 0.0);
+}
+
+// Random bands, walking people and hidden ones, many of them at the edge of
+// a term's reach: skipping changes nothing.
+TEST(ReachSkipTest, SkippingGivesTheCostAndGradientOfEveryPair) {
+  RandomScenes random;
+  int active = 0;  // pairs with a cost, so that the case is not empty
+  for (int trial = 0; trial < 200; ++trial) {
+    const Band band = random.band(3 + trial % 20, 0.3);
+    const PlanningScene scene = random.scene(8, 8.0);
+    active += expectSkippingChangesNothing(scene, band);
     if (testing::Test::HasFailure()) FAIL() << "trial " << trial;
   }
   EXPECT_GT(active, 300);  // most trials have costs to compare
+}
+
+// The terms keep their marks on the stack for up to 256 poses and, for the
+// directional cost, 64 people a word: a longer band and a larger crowd take
+// the other paths.
+TEST(ReachSkipTest, LongBandsAndLargeCrowdsToo) {
+  RandomScenes random;
+  for (int trial = 0; trial < 4; ++trial) {
+    const Band band = random.band(trial % 2 == 0 ? 300 : 40, 0.05);  // 15 m or 2 m
+    const PlanningScene scene = random.scene(trial < 2 ? 70 : 130, 16.0);
+    // with 70 or more people about, at least three of the four terms cost
+    EXPECT_GE(expectSkippingChangesNothing(scene, band), 3) << "trial " << trial;
+    if (testing::Test::HasFailure()) FAIL() << "trial " << trial;
+  }
+}
+
+// The time-to-collision term marks the poses that may be on a collision
+// course two at a time, then decides those: its cost must be that of the
+// plain formula over every pair (TimeToCollisionTerm's header), here on a
+// band of 300 poses with 70 people, and on a short one.
+TEST(ReachSkipTest, TheTimeToCollisionCostIsThatOfEveryPair) {
+  RandomScenes random;
+  const TimeToCollisionTermConfig config;  // threshold 5 s, margin 0, weight 2
+  for (int trial = 0; trial < 4; ++trial) {
+    const Band band = random.band(trial % 2 == 0 ? 300 : 12, 0.05);
+    const PlanningScene scene = random.scene(70, 16.0);
+    const BandCache cache(scene, band);
+    double expected = 0.0;
+    int pairs = 0;
+    for (int h = 0; h < static_cast<int>(scene.humans.size()); ++h) {
+      const double R = scene.robot_radius + scene.humans[h].radius() + config.margin;
+      for (int k = 1; k < band.size(); ++k) {
+        const HumanMotion::Sample s = scene.humans[h].sample(band.times[k]);
+        const Vec2 C = s.position - band.poses[k].position();
+        const Vec2 V = cache.robotVelocity(k) - s.velocity;
+        const double cc = C.dot(C), cv = C.dot(V), vv = V.dot(V);
+        double error = 0.0;
+        if (cc <= R * R) {
+          error = config.threshold;
+        } else {
+          const double disc = cv * cv - vv * (cc - R * R);
+          if (vv < 1e-9 || cv <= 0.0 || disc <= 0.0) continue;
+          const double tau = (cv - std::sqrt(disc)) / vv;
+          if (tau >= config.threshold) continue;
+          error = (config.threshold - tau) * disc / (vv * R * R);
+        }
+        expected += config.weight * error * error;
+        ++pairs;
+      }
+    }
+    EXPECT_GT(pairs, 0) << "trial " << trial;
+    const Evaluated got = evaluate(TimeToCollisionTerm(config), scene, band);
+    EXPECT_NEAR(got.cost, expected, 1e-9 * expected) << "trial " << trial << ", " << pairs << " pairs";
+  }
 }
 
 }  // namespace

@@ -3,10 +3,17 @@
 #include "lookout/planner/band/terms/time_to_collision_term.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/robot_motion_ad.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
+#include "lookout/planner/band/terms/index_marks.hpp"
 #include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -27,15 +34,51 @@ const sim::FieldListOf<TimeToCollisionTermConfig>& timeToCollisionTermFields() {
 namespace {
 
 // Plain doubles first: touching now, or closing in on a course that hits
-// within the threshold? (The AutoDiff pass below only runs then.)
-// p and v_robot are the pose's position and the robot's velocity there
-// (BandCache::robotVelocity).
-bool onCollisionCourse(const Vec2& p, const Vec2& v_robot, const HumanMotion::Sample& human, double R,
-                       double threshold) {
-  const Vec2 C = human.position - p;
-  const Vec2 V = v_robot - human.velocity;
-  const double cc = C.squaredNorm(), cv = C.dot(V), vv = V.squaredNorm();
+// within the threshold? (The AutoDiff pass below only runs then.) In two
+// passes over the poses: mayHit marks, without a branch (so that the
+// compiler takes two poses at a time), every pose that can pass; then
+// onCollisionCourse decides the marked ones, from the same values. The
+// arrays are BandCache's, indexed by pose: from the pose to the human (x, y
+// and squared), the human's and the robot's velocities.
+void mayHit(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int poses, double R,
+            IndexMarks& marks) {
+  const double R2 = R * R;
+  int k = 1;
+#ifdef __SSE2__
+  // The same operations on two poses at once (each lane rounds as the scalar
+  // code does; SSE2 has no fused multiply-add to change that).
+  const __m128d r2 = _mm_set1_pd(R2), slow = _mm_set1_pd(1e-9), zero = _mm_setzero_pd();
+  for (; k + 1 < poses; k += 2) {
+    const __m128d cc = _mm_loadu_pd(o.squared + k);
+    const __m128d vx = _mm_sub_pd(_mm_loadu_pd(robot_vx + k), _mm_loadu_pd(o.velocity_x + k));
+    const __m128d vy = _mm_sub_pd(_mm_loadu_pd(robot_vy + k), _mm_loadu_pd(o.velocity_y + k));
+    const __m128d cv = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(o.x + k), vx), _mm_mul_pd(_mm_loadu_pd(o.y + k), vy));
+    const __m128d vv = _mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy));
+    const __m128d disc = _mm_sub_pd(_mm_mul_pd(cv, cv), _mm_mul_pd(vv, _mm_sub_pd(cc, r2)));
+    // !(vv < 1e-9) and !(cv <= 0) and disc > 0, or cc <= R^2
+    const __m128d closing = _mm_and_pd(_mm_and_pd(_mm_cmpnlt_pd(vv, slow), _mm_cmpnle_pd(cv, zero)),
+                                       _mm_cmpgt_pd(disc, zero));
+    marks.setTwo(k, _mm_movemask_pd(_mm_or_pd(_mm_cmple_pd(cc, r2), closing)));
+  }
+#endif
+  for (; k < poses; ++k) {
+    const double cc = o.squared[k];
+    const double vx = robot_vx[k] - o.velocity_x[k];
+    const double vy = robot_vy[k] - o.velocity_y[k];
+    const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;  // C.dot(V), V.squaredNorm()
+    const double disc = cv * cv - vv * (cc - R2);
+    const bool closing = !(vv < 1e-9) && !(cv <= 0.0) && disc > 0.0;
+    marks.set(k, static_cast<int>(cc <= R2 || closing));
+  }
+}
+
+bool onCollisionCourse(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int k,
+                       double R, double threshold) {
+  const double cc = o.squared[k];
   if (cc <= R * R) return true;
+  const double vx = robot_vx[k] - o.velocity_x[k];
+  const double vy = robot_vy[k] - o.velocity_y[k];
+  const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;
   if (vv < 1e-9 || cv <= 0.0) return false;
   const double disc = cv * cv - vv * (cc - R * R);
   return disc > 0.0 && (cv - std::sqrt(disc)) / vv < threshold;
@@ -56,10 +99,16 @@ double TimeToCollisionTerm::compute(const PlanningScene& scene, const Band& band
     const HumanMotion::Extent& e = cache.humanExtent(h);
     if (staysBeyond(reach, e, R + (reach.max_speed + e.max_speed) * config_.threshold)) continue;
     const HumanMotion::Sample* samples = cache.humanSamples(h);
-    for (int k = 1; k < band.size(); ++k) {
+    const BandCache::Offsets offsets = cache.humanOffsets(h);
+    const int poses = band.size();
+    IndexMarks marks(poses);
+    mayHit(offsets, cache.robotVelocityX(), cache.robotVelocityY(), poses, R, marks);
+    marks.forEach([&](int k) {
+      if (!onCollisionCourse(offsets, cache.robotVelocityX(), cache.robotVelocityY(), k, R, config_.threshold)) {
+        return;
+      }
       const HumanMotion::Sample& s = samples[k];
-      if (!onCollisionCourse(band.poses[k].position(), cache.robotVelocity(k), s, R, config_.threshold)) continue;
-      const RobotMotionAd m = robotMotionAt(band, k);
+      const RobotMotionAd& m = cache.robotMotion(k);
       const Vec2& vh = s.velocity;
       // C from the robot to the human, V the robot's velocity relative to the human.
       const AdVec2 C = humanPositionAd(s, m.t) - m.position;
@@ -71,16 +120,16 @@ double TimeToCollisionTerm::compute(const PlanningScene& scene, const Band& band
       if (cc.value() <= R * R) {
         error = Ad(config_.threshold);  // touching now: the largest cost, left to the safety term to undo
       } else {
-        if (vv.value() < 1e-9 || cv.value() <= 0.0) continue;  // not closing in
+        if (vv.value() < 1e-9 || cv.value() <= 0.0) return;  // not closing in
         const Ad disc = cv * cv - vv * (cc - R * R);
-        if (disc.value() <= 0.0) continue;  // the course misses
+        if (disc.value() <= 0.0) return;  // the course misses
         const Ad tau = (cv - sqrt(disc)) / vv;
-        if (tau.value() >= config_.threshold) continue;
+        if (tau.value() >= config_.threshold) return;
         error = (config_.threshold - tau) * (disc / (vv * R * R));  // disc / (vv R^2) = 1 - b^2 / R^2
       }
       cost += config_.weight * error.value() * error.value();
       addAdGradient(m, error.derivatives(), 2.0 * config_.weight * error.value(), grad);
-    }
+    });
   }
   return cost;
 }
