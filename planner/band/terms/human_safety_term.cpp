@@ -5,7 +5,6 @@
 #include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/term_fields.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
-#include "lookout/planner/band/terms/index_marks.hpp"
 
 namespace lookout::planner {
 
@@ -33,29 +32,25 @@ double HumanSafetyTerm::compute(const PlanningScene& scene, const Band& band, co
     // relative slack far above the rounding) the shortfall is exactly zero.
     const double beyond_squared = beyond * beyond * (1.0 + 1e-9);
     const HumanMotion::Sample* samples = cache.humanSamples(h);
+    const double* distance_squared = cache.humanOffsets(h).squared;
     const int poses = band.size();
-    IndexMarks near(poses);
-    if (skip_out_of_reach_) {
-      markNotBeyond(cache.humanOffsets(h).squared, 1, poses, beyond_squared, near);
-    } else {
-      markAll(1, poses, near);
-    }
-    near.forEach([&](int k) {
+    for (int k = 1; k < poses; ++k) {
+      if (skip_out_of_reach_ && distance_squared[k] > beyond_squared) continue;
       const HumanMotion::Sample& s = samples[k];
       const Vec2 offset = band.poses[k].position() - s.position;
       const double centre = offset.norm();
       const double d = centre - scene.robot_radius - human.radius();
       const double short_by = excessAbove(config_.min_distance - d, 0.0);
-      if (short_by == 0.0) return;
+      if (short_by == 0.0) continue;
       cost += config_.weight * short_by * short_by;
-      if (centre < 1e-12) return;
+      if (centre < 1e-12) continue;
       // d cost / d d, with d d / d p = u and d d / d t = -u . v_h (u = offset / |offset|).
       const double dc_dd = -2.0 * config_.weight * short_by;
       const Vec2 u = offset / centre;
       grad.x[k] += dc_dd * u.x();
       grad.y[k] += dc_dd * u.y();
       grad.t[k] -= dc_dd * u.dot(s.velocity);
-    });
+    }
   }
   return cost;
 }

@@ -8,10 +8,6 @@
 #include <cstdint>
 #include <vector>
 
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-
 namespace lookout::planner {
 
 class IndexMarks {
@@ -27,14 +23,11 @@ class IndexMarks {
   IndexMarks& operator=(const IndexMarks&) = delete;
 
   void set(int index) { data_[index >> 6] |= std::uint64_t{1} << (index & 63); }
-  // Marks index when bit 0 of bits is set and index + 1 when bit 1 is (an
-  // SSE2 movemask of two lanes).
-  void setTwo(int index, int bits) {
-    set(index, bits & 1);
-    set(index + 1, (bits >> 1) & 1);
-  }
   // Marks index when on (0 or 1).
   void set(int index, int on) { data_[index >> 6] |= static_cast<std::uint64_t>(on) << (index & 63); }
+  // Marks [64 w, 64 w + 64) as the bits of `bits` (bit i: index 64 w + i).
+  void setWord(int w, std::uint64_t bits) { data_[w] = bits; }
+  void clear(int index) { data_[index >> 6] &= ~(std::uint64_t{1} << (index & 63)); }
 
   // f(index) for every marked index, in increasing order.
   template <class F>
@@ -57,22 +50,5 @@ class IndexMarks {
   std::vector<std::uint64_t> heap_;
   std::uint64_t* data_;
 };
-
-// Marks every index k in [from, size) with !(squared[k] > limit), two at a
-// time where SSE2 is there: the indices a loop skipping "squared[k] > limit"
-// would not skip.
-inline void markNotBeyond(const double* squared, int from, int size, double limit, IndexMarks& marks) {
-  int k = from;
-#ifdef __SSE2__
-  const __m128d l = _mm_set1_pd(limit);
-  for (; k + 1 < size; k += 2) marks.setTwo(k, _mm_movemask_pd(_mm_cmpngt_pd(_mm_loadu_pd(squared + k), l)));
-#endif
-  for (; k < size; ++k) marks.set(k, static_cast<int>(!(squared[k] > limit)));
-}
-
-// Marks every index in [from, size).
-inline void markAll(int from, int size, IndexMarks& marks) {
-  for (int k = from; k < size; ++k) marks.set(k);
-}
 
 }  // namespace lookout::planner

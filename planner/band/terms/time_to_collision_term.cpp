@@ -2,6 +2,7 @@
 
 #include "lookout/planner/band/terms/time_to_collision_term.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -43,33 +44,42 @@ namespace {
 void mayHit(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int poses, double R,
             IndexMarks& marks) {
   const double R2 = R * R;
-  int k = 1;
+  // Pose 0 too (its values are there), so that the pairs of poses never
+  // straddle two words; it is unmarked at the end.
+  for (int w = 0; w * 64 < poses; ++w) {
+    const int end = std::min(poses, w * 64 + 64);
+    std::uint64_t bits = 0;
+    int k = w * 64;
 #ifdef __SSE2__
-  // The same operations on two poses at once (each lane rounds as the scalar
-  // code does; SSE2 has no fused multiply-add to change that).
-  const __m128d r2 = _mm_set1_pd(R2), slow = _mm_set1_pd(1e-9), zero = _mm_setzero_pd();
-  for (; k + 1 < poses; k += 2) {
-    const __m128d cc = _mm_loadu_pd(o.squared + k);
-    const __m128d vx = _mm_sub_pd(_mm_loadu_pd(robot_vx + k), _mm_loadu_pd(o.velocity_x + k));
-    const __m128d vy = _mm_sub_pd(_mm_loadu_pd(robot_vy + k), _mm_loadu_pd(o.velocity_y + k));
-    const __m128d cv = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(o.x + k), vx), _mm_mul_pd(_mm_loadu_pd(o.y + k), vy));
-    const __m128d vv = _mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy));
-    const __m128d disc = _mm_sub_pd(_mm_mul_pd(cv, cv), _mm_mul_pd(vv, _mm_sub_pd(cc, r2)));
-    // !(vv < 1e-9) and !(cv <= 0) and disc > 0, or cc <= R^2
-    const __m128d closing = _mm_and_pd(_mm_and_pd(_mm_cmpnlt_pd(vv, slow), _mm_cmpnle_pd(cv, zero)),
-                                       _mm_cmpgt_pd(disc, zero));
-    marks.setTwo(k, _mm_movemask_pd(_mm_or_pd(_mm_cmple_pd(cc, r2), closing)));
-  }
+    // The same operations on two poses at once (each lane rounds as the
+    // scalar code does; SSE2 has no fused multiply-add to change that).
+    const __m128d r2 = _mm_set1_pd(R2), slow = _mm_set1_pd(1e-9), zero = _mm_setzero_pd();
+    for (; k + 1 < end; k += 2) {
+      const __m128d cc = _mm_loadu_pd(o.squared + k);
+      const __m128d vx = _mm_sub_pd(_mm_loadu_pd(robot_vx + k), _mm_loadu_pd(o.velocity_x + k));
+      const __m128d vy = _mm_sub_pd(_mm_loadu_pd(robot_vy + k), _mm_loadu_pd(o.velocity_y + k));
+      const __m128d cv = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(o.x + k), vx), _mm_mul_pd(_mm_loadu_pd(o.y + k), vy));
+      const __m128d vv = _mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy));
+      const __m128d disc = _mm_sub_pd(_mm_mul_pd(cv, cv), _mm_mul_pd(vv, _mm_sub_pd(cc, r2)));
+      // !(vv < 1e-9) and !(cv <= 0) and disc > 0, or cc <= R^2
+      const __m128d closing = _mm_and_pd(_mm_and_pd(_mm_cmpnlt_pd(vv, slow), _mm_cmpnle_pd(cv, zero)),
+                                         _mm_cmpgt_pd(disc, zero));
+      const int two = _mm_movemask_pd(_mm_or_pd(_mm_cmple_pd(cc, r2), closing));
+      bits |= static_cast<std::uint64_t>(two) << (k & 63);
+    }
 #endif
-  for (; k < poses; ++k) {
-    const double cc = o.squared[k];
-    const double vx = robot_vx[k] - o.velocity_x[k];
-    const double vy = robot_vy[k] - o.velocity_y[k];
-    const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;  // C.dot(V), V.squaredNorm()
-    const double disc = cv * cv - vv * (cc - R2);
-    const bool closing = !(vv < 1e-9) && !(cv <= 0.0) && disc > 0.0;
-    marks.set(k, static_cast<int>(cc <= R2 || closing));
+    for (; k < end; ++k) {
+      const double cc = o.squared[k];
+      const double vx = robot_vx[k] - o.velocity_x[k];
+      const double vy = robot_vy[k] - o.velocity_y[k];
+      const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;  // C.dot(V), V.squaredNorm()
+      const double disc = cv * cv - vv * (cc - R2);
+      const bool closing = !(vv < 1e-9) && !(cv <= 0.0) && disc > 0.0;
+      bits |= static_cast<std::uint64_t>(cc <= R2 || closing) << (k & 63);
+    }
+    marks.setWord(w, bits);
   }
+  marks.clear(0);
 }
 
 bool onCollisionCourse(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int k,
