@@ -126,21 +126,20 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
       mayCost(cache.robotSpeeds(), near[i].distance_squared, near[i].max_speed, poses, min_squared,
               threshold_squared, i, groups, who);
     } else {
-      for (int k = 1; k < poses; ++k) who[static_cast<std::size_t>(k * groups + (i >> 6))] |= std::uint64_t{1} << (i & 63);
+      for (int k = 1; k < poses; ++k) who[k * groups + (i >> 6)] |= std::uint64_t{1} << (i & 63);
     }
   }
   double cost = 0.0;
   for (int k = 1; k < poses; ++k) {
     const Vec2& v_robot = cache.robotVelocity(k);
     const Vec2 p = band.poses[k].position();
-    for (int g = 0; g < groups; ++g) {
-     for (std::uint64_t bits = who[static_cast<std::size_t>(k * groups + g)]; bits != 0; bits &= bits - 1) {
-      const int i = g * 64 + __builtin_ctzll(bits);
+    Ad speed(0.0);  // |v_r| at pose k, the same for every person there: set at the first who costs
+    bool has_speed = false;
+    // Person i at pose k, in the order of i.
+    auto pair = [&](int i) {
       const HumanMotion::Sample& s = near[i].samples[k];
       const Vec2& vh = s.velocity;
-      if (directionalValue(s.position - p, v_robot, vh, config_.min_distance) <= config_.threshold) {
-        continue;
-      }
+      if (directionalValue(s.position - p, v_robot, vh, config_.min_distance) <= config_.threshold) return;
       const RobotMotionAd& m = cache.robotMotion(k);
       const AdVec2 d = humanPositionAd(s, m.t) - m.position;  // robot to human
       Ad distance = sqrt(d.dot(d));
@@ -148,12 +147,19 @@ double DirectionalTerm::compute(const PlanningScene& scene, const Band& band, co
       const AdVec2 relative(m.velocity.x() - vh.x(), m.velocity.y() - vh.y());
       Ad closing = relative.dot(d) / distance;
       if (closing.value() < 0.0) closing = Ad(0.0);
-      const Ad vv = m.velocity.dot(m.velocity);
-      const Ad speed = vv.value() > 1e-12 ? Ad(sqrt(vv)) : Ad(0.0);
+      if (!has_speed) {
+        const Ad vv = m.velocity.dot(m.velocity);
+        speed = vv.value() > 1e-12 ? Ad(sqrt(vv)) : Ad(0.0);
+        has_speed = true;
+      }
       const Ad over = (closing + speed + 1.0) / distance - config_.threshold;
       cost += config_.weight * over.value() * over.value();
       addAdGradient(m, over.derivatives(), 2.0 * config_.weight * over.value(), grad);
-     }
+    };
+    for (int g = 0; g < groups; ++g) {
+      for (std::uint64_t bits = who[k * groups + g]; bits != 0; bits &= bits - 1) {
+        pair(g * 64 + __builtin_ctzll(bits));
+      }
     }
   }
   return cost;

@@ -5,8 +5,13 @@
 // in the order the loop over every pair would have met them (so costs and
 // gradients add up in the same order, bit for bit).
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace lookout::planner {
 
@@ -50,5 +55,26 @@ class IndexMarks {
   std::vector<std::uint64_t> heap_;
   std::uint64_t* data_;
 };
+
+// Marks every index k in [1, size) with !(squared[k] > limit): those a loop
+// skipping "squared[k] > limit" would not skip. Two at a time where SSE2 is
+// there (index 0 is compared too, so that pairs never straddle two words,
+// then unmarked).
+inline void markNotBeyond(const double* squared, int size, double limit, IndexMarks& marks) {
+  for (int w = 0; w * 64 < size; ++w) {
+    const int end = std::min(size, w * 64 + 64);
+    std::uint64_t bits = 0;
+    int k = w * 64;
+#ifdef __SSE2__
+    const __m128d l = _mm_set1_pd(limit);
+    for (; k + 1 < end; k += 2) {
+      bits |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpngt_pd(_mm_loadu_pd(squared + k), l))) << (k & 63);
+    }
+#endif
+    for (; k < end; ++k) bits |= static_cast<std::uint64_t>(!(squared[k] > limit)) << (k & 63);
+    marks.setWord(w, bits);
+  }
+  marks.clear(0);
+}
 
 }  // namespace lookout::planner

@@ -7,6 +7,7 @@
 #include "lookout/planner/band/band_cache.hpp"
 #include "lookout/planner/band/robot_motion_ad.hpp"
 #include "lookout/planner/band/terms/human_reach.hpp"
+#include "lookout/planner/band/terms/index_marks.hpp"
 #include "lookout/planner/band/term_fields.hpp"
 
 namespace lookout::planner {
@@ -41,16 +42,20 @@ double VisibilityTerm::compute(const PlanningScene& scene, const Band& band, con
     // slack far above the rounding) the test below skips the pose too.
     const double range_squared = config_.range * config_.range * (1.0 + 1e-9);
     const HumanMotion::Sample* samples = cache.humanSamples(h);
-    const double* distance_squared = cache.humanOffsets(h).squared;
     const int poses = band.size();
-    for (int k = 1; k < poses; ++k) {
+    IndexMarks near(poses);
+    if (skip_out_of_reach_) {
+      markNotBeyond(cache.humanOffsets(h).squared, poses, range_squared, near);
+    } else {
+      for (int k = 1; k < poses; ++k) near.set(k);
+    }
+    near.forEach([&](int k) {
       // Plain doubles first: near enough, and out of view?
-      if (skip_out_of_reach_ && distance_squared[k] > range_squared) continue;
       const HumanMotion::Sample& s = samples[k];
       const Vec2 offset = band.poses[k].position() - s.position;
       const double n_value = offset.norm();
-      if (n_value >= config_.range || n_value < 1e-9) continue;
-      if (facing->dot(offset) / n_value >= cos_half_fov) continue;  // in view
+      if (n_value >= config_.range || n_value < 1e-9) return;
+      if (facing->dot(offset) / n_value >= cos_half_fov) return;  // in view
 
       const RobotMotionAd& m = cache.robotMotion(k);
       const AdVec2 d = m.position - humanPositionAd(s, m.t);  // human to robot
@@ -59,7 +64,7 @@ double VisibilityTerm::compute(const PlanningScene& scene, const Band& band, con
       const Ad value = (cos_half_fov - cos_psi) * (config_.range - n) / config_.range;
       cost += config_.weight * value.value() * value.value();
       addAdGradient(m, value.derivatives(), 2.0 * config_.weight * value.value(), grad);
-    }
+    });
   }
   return cost;
 }
