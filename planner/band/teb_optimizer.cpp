@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <nlopt.hpp>
 #include <stdexcept>
 
@@ -89,13 +90,22 @@ struct Objective {
   double best_f = std::numeric_limits<double>::infinity();
   int evaluations = 0;
   bool non_finite = false;
+  // The start (packed), and the cost there when the first evaluation was at
+  // it: NLopt starts where it is told, so the cost before the solve is that
+  // evaluation's, not one more.
+  std::vector<double> start_x;
+  std::optional<double> start_f;
+  // Each term's cost at the best point so far (the solution's breakdown,
+  // without evaluating it again).
+  std::vector<TermCost> costs, best_costs;
 };
 
 double objective(unsigned n, const double* x, double* gradient, void* data) {
   Objective& o = *static_cast<Objective*>(data);
   ++o.evaluations;
   unpack(x, o.band);
-  const double f = o.optimizer->evaluate(*o.scene, o.band, o.cache, o.grad);
+  const double f = o.optimizer->evaluate(*o.scene, o.band, o.cache, o.grad, &o.costs);
+  if (o.evaluations == 1 && o.start_x.size() == n && std::equal(x, x + n, o.start_x.begin())) o.start_f = f;
   if (!std::isfinite(f)) {
     o.non_finite = true;
     throw nlopt::forced_stop();
@@ -112,6 +122,7 @@ double objective(unsigned n, const double* x, double* gradient, void* data) {
   if (f < o.best_f) {
     o.best_f = f;
     o.best_x.assign(x, x + n);
+    o.best_costs = o.costs;
   }
   return f;
 }
@@ -152,12 +163,17 @@ double TebOptimizer::evaluate(const PlanningScene& scene, const Band& band, Band
                               BandGradient& grad, std::vector<TermCost>* costs) const {
   grad.reset(band.size());
   cache.reset(scene, band);
-  if (costs != nullptr) costs->clear();
+  // Written in place, so that a vector kept across evaluations (the solve's)
+  // reuses its names' storage.
+  if (costs != nullptr) costs->resize(terms_.size());
   double total = 0.0;
-  for (const auto& term : terms_) {
-    const double c = term->evaluate(scene, band, cache, grad);
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const double c = terms_[i]->evaluate(scene, band, cache, grad);
     total += c;
-    if (costs != nullptr) costs->push_back({term->name(), c});
+    if (costs != nullptr) {
+      (*costs)[i].name = terms_[i]->name();
+      (*costs)[i].cost = c;
+    }
   }
   // t_k = dt_0 + ... + dt_{k-1}: d/d dt_j gets the sum of d/d t_k over k > j.
   double suffix = 0.0;
@@ -177,9 +193,10 @@ OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min
   }
   for (double& dt : band.dts) dt = std::clamp(dt, dt_min, dt_max);
   band.refreshTimes();
-  Objective o{this, &scene, band, {}, {}, {}, std::numeric_limits<double>::infinity(), 0, false};
+  Objective o{this, &scene, band, {}, {}, {}, std::numeric_limits<double>::infinity(), 0, false, {}, {}, {}, {}};
   std::vector<double> x;
   pack(band, x);
+  o.start_x = x;
   const unsigned n = static_cast<unsigned>(x.size());
 
   nlopt::opt opt(static_cast<nlopt::algorithm>(algorithm_), n);
@@ -198,8 +215,6 @@ OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min
   if (config_.max_time_ms > 0.0) opt.set_maxtime(config_.max_time_ms * 1e-3);
   if (config_.algorithm == "lbfgs") opt.set_vector_storage(static_cast<unsigned>(config_.lbfgs_storage));
 
-  BandGradient grad;
-  result.initial_cost = evaluate(scene, band, grad);
   double f = 0.0;
   try {
     result.status = resultName(opt.optimize(x, f));
@@ -213,11 +228,22 @@ OptimizerResult TebOptimizer::optimize(const PlanningScene& scene, double dt_min
     result.status = e.what();
   }
   result.evaluations = o.evaluations;
-  if (o.best_x.size() == n && std::isfinite(o.best_f)) {
-    unpack(o.best_x.data(), band);
-  }
+  BandGradient grad;
+  const Band start = o.start_f ? Band{} : band;  // kept only when its cost is still to be worked out
+  const bool best = o.best_x.size() == n && std::isfinite(o.best_f);
+  if (best) unpack(o.best_x.data(), band);
   if (!band.finite()) result.ok = false;
-  result.cost = evaluate(scene, band, grad, &result.costs);
+  // The costs at the start and at the solution are those of evaluations the
+  // solve made (each evaluation is a function of the band alone, so
+  // evaluating again would give the same bits); worked out here only when
+  // the solve did not make them.
+  result.initial_cost = o.start_f ? *o.start_f : evaluate(scene, start, grad);
+  if (best) {
+    result.cost = o.best_f;
+    result.costs = o.best_costs;
+  } else {
+    result.cost = evaluate(scene, band, grad, &result.costs);
+  }
   if (!std::isfinite(result.cost)) result.ok = false;
   return result;
 }

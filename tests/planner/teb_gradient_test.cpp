@@ -182,5 +182,29 @@ TEST(TermGradientCases, EveryTermAndEveryFormulationHasACase) {
   EXPECT_EQ(names.size(), costTermRegistry().size() + 1);  // one term has a choice of two formulations
 }
 
+// The solve reports the costs at its start and at its solution from the
+// evaluations it made: they must be what evaluating those bands gives, bit
+// for bit, term by term.
+TEST(TebOptimizerCosts, TheStartAndTheSolutionCostWhatEvaluatingThemGives) {
+  CostTerms all;
+  for (const CostTermEntry& entry : costTermRegistry()) all.push_back(entry.make(TebConfig{}));
+  const TebOptimizer optimizer(OptimizerConfig{}, std::move(all));
+  const GradientScene g;
+  Band band = g.band;  // its intervals lie within [0.05, 1] s, so the solve starts from it as it is
+  const OptimizerResult result = optimizer.optimize(g.scene, 0.05, 1.0, band);
+  ASSERT_TRUE(result.ok) << result.status;
+  BandGradient grad;
+  EXPECT_EQ(result.initial_cost, optimizer.evaluate(g.scene, g.band, grad));
+  std::vector<TermCost> costs;
+  EXPECT_EQ(result.cost, optimizer.evaluate(g.scene, band, grad, &costs));
+  ASSERT_EQ(result.costs.size(), costs.size());
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    EXPECT_EQ(result.costs[i].name, costs[i].name);
+    EXPECT_EQ(result.costs[i].cost, costs[i].cost) << costs[i].name;
+  }
+  EXPECT_LT(result.cost, result.initial_cost);  // the solve improved on its start
+  EXPECT_GT(result.evaluations, 1);
+}
+
 }  // namespace
 }  // namespace lookout::planner
