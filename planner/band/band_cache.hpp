@@ -6,10 +6,11 @@
 // each visible human's predicted sample at every pose time and extent over
 // the band, the offset from each pose to the human's sample at its time (the
 // four human-aware terms), and the robot's motion at each pose as AutoDiff
-// scalars (robotMotionAt, for every pair a human-aware term counts). Each value is the expression the
-// terms evaluated themselves, so a term reading it gives the same cost and
-// gradient bit for bit; it only saves the repeats (bench/RESULTS.md: the
-// crowd's cycle is 77 evaluations x poses x people, four terms each).
+// scalars (robotMotionAt, for every pair a human-aware term counts). Each
+// value is the expression the terms evaluated themselves, so a term reading
+// it gives the same cost and gradient bit for bit; it only saves the repeats
+// (bench/RESULTS.md: the crowd's cycle is 77 evaluations x poses x people,
+// four terms each).
 //
 // The human parts are filled on first use, per human: a human every term
 // skips for the whole band is never sampled.

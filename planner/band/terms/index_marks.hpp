@@ -1,9 +1,9 @@
 #pragma once
-// A set of pose indices (or of people, for one pose) kept as bits of 64-bit
-// words and visited in increasing order: the human-aware terms mark, two
-// poses at a time, the pairs that can cost at all, then visit only those,
-// in the order the loop over every pair would have met them (so costs and
-// gradients add up in the same order, bit for bit).
+// A set of pose indices kept as bits of 64-bit words and visited in
+// increasing order: the time-to-collision and visibility terms mark, two
+// poses at a time, the poses where a person can cost at all, then visit
+// only those, in the order the loop over every pose would have met them (so
+// costs and gradients add up in the same order, bit for bit).
 
 #include <algorithm>
 #include <cstdint>
@@ -28,8 +28,6 @@ class IndexMarks {
   IndexMarks& operator=(const IndexMarks&) = delete;
 
   void set(int index) { data_[index >> 6] |= std::uint64_t{1} << (index & 63); }
-  // Marks index when on (0 or 1).
-  void set(int index, int on) { data_[index >> 6] |= static_cast<std::uint64_t>(on) << (index & 63); }
   // Marks [64 w, 64 w + 64) as the bits of `bits` (bit i: index 64 w + i).
   void setWord(int w, std::uint64_t bits) { data_[w] = bits; }
   void clear(int index) { data_[index >> 6] &= ~(std::uint64_t{1} << (index & 63)); }

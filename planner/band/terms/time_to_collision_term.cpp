@@ -36,11 +36,13 @@ namespace {
 
 // Plain doubles first: touching now, or closing in on a course that hits
 // within the threshold? (The AutoDiff pass below only runs then.) In two
-// passes over the poses: mayHit marks, without a branch (so that the
-// compiler takes two poses at a time), every pose that can pass; then
-// onCollisionCourse decides the marked ones, from the same values. The
-// arrays are BandCache's, indexed by pose: from the pose to the human (x, y
-// and squared), the human's and the robot's velocities.
+// passes over the poses: mayHit marks, two poses at a time with SSE2, every
+// pose that can pass; then onCollisionCourse decides the marked ones, from
+// the same values. The arrays are BandCache's, indexed by pose: from the
+// pose to the human (x, y and squared), the human's and the robot's
+// velocities. (Both passes round alike as long as the compiler does not fuse
+// the scalar code's multiplies and adds, which the default x86-64 target,
+// without FMA, cannot.)
 void mayHit(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int poses, double R,
             IndexMarks& marks) {
   const double R2 = R * R;
@@ -51,8 +53,8 @@ void mayHit(const BandCache::Offsets& o, const double* robot_vx, const double* r
     std::uint64_t bits = 0;
     int k = w * 64;
 #ifdef __SSE2__
-    // The same operations on two poses at once (each lane rounds as the
-    // scalar code does; SSE2 has no fused multiply-add to change that).
+    // The same operations on two poses at once, each lane rounding as the
+    // scalar code does.
     const __m128d r2 = _mm_set1_pd(R2), slow = _mm_set1_pd(1e-9), zero = _mm_setzero_pd();
     for (; k + 1 < end; k += 2) {
       const __m128d cc = _mm_loadu_pd(o.squared + k);
