@@ -53,13 +53,22 @@ void BandCache::sampleHuman(int h) const {
   HumanMotion::Sample* out = &samples_[static_cast<std::size_t>(h) * poses_];
   human.sampleAll(band_->times.data(), static_cast<int>(poses_), out);
   const std::size_t at = static_cast<std::size_t>(h) * poses_;
+  double* const ox = &offset_x_[at];
+  double* const oy = &offset_y_[at];
+  double* const squared = &offset_squared_[at];
+  double* const vx = &human_vx_[at];
+  double* const vy = &human_vy_[at];
+  const Pose2* const poses = band_->poses.data();
   for (std::size_t k = 0; k < poses_; ++k) {
-    const Vec2 offset = out[k].position - band_->poses[k].position();
-    offset_x_[at + k] = offset.x();
-    offset_y_[at + k] = offset.y();
-    offset_squared_[at + k] = offset.squaredNorm();
-    human_vx_[at + k] = out[k].velocity.x();
-    human_vy_[at + k] = out[k].velocity.y();
+    // offset.x(), offset.y() and offset.squaredNorm() of the Vec2 offset
+    // out[k].position - poses[k].position(), written out
+    const double x = out[k].position.x() - poses[k].x;
+    const double y = out[k].position.y() - poses[k].y;
+    ox[k] = x;
+    oy[k] = y;
+    squared[k] = x * x + y * y;
+    vx[k] = out[k].velocity.x();
+    vy[k] = out[k].velocity.y();
   }
   sampled_[h] = 1;
 }

@@ -60,7 +60,28 @@ void HumanMotion::sampleAll(const double* times, int n, Sample* out) const {
     for (int k = 0; k < n; ++k) out[k] = {position_ + velocity_ * times[k], velocity_};
     return;
   }
-  for (int k = 0; k < n; ++k) out[k] = sampleOn(segmentAt(times[k]), times[k]);
+  // The segment walked forward while the times do not go back (a band's
+  // do not), each segment's velocity worked out once: the same segments and
+  // values as sampleOn(segmentAt(t), t) at each time.
+  const int last = static_cast<int>(prediction_.size()) - 2;
+  int i = -1;
+  Vec2 v = Vec2::Zero();
+  for (int k = 0; k < n; ++k) {
+    const double t = times[k];
+    int j = i;
+    if (j < 0 || t < times[k - 1]) {
+      j = segmentAt(t);
+    } else {
+      while (j < last && prediction_[j + 1].t <= t) ++j;
+    }
+    const TimedPose& a = prediction_[j];
+    if (j != i) {
+      const TimedPose& b = prediction_[j + 1];
+      v = (b.pose.position() - a.pose.position()) / (b.t - a.t);
+      i = j;
+    }
+    out[k] = {a.pose.position() + v * (t - a.t), v};
+  }
 }
 
 Vec2 HumanMotion::velocity(double t) const { return sampleOn(segmentAt(t), t).velocity; }
