@@ -178,12 +178,12 @@ TEST(ReachSkipTest, LongBandsAndLargeCrowdsToo) {
 // The time-to-collision term marks the poses that may be on a collision
 // course two at a time, then decides those: its cost must be that of the
 // plain formula over every pair (TimeToCollisionTerm's header), here on a
-// band of 300 poses with 70 people, and on a short one.
+// band of 301 poses with 70 people, and on a short one.
 TEST(ReachSkipTest, TheTimeToCollisionCostIsThatOfEveryPair) {
   RandomScenes random;
   const TimeToCollisionTermConfig config;  // threshold 5 s, margin 0, weight 2
   for (int trial = 0; trial < 4; ++trial) {
-    const Band band = random.band(trial % 2 == 0 ? 300 : 12, 0.05);
+    const Band band = random.band(trial % 2 == 0 ? 301 : 13, 0.05);  // odd: the last pose takes the scalar test
     const PlanningScene scene = random.scene(70, 16.0);
     const BandCache cache(scene, band);
     double expected = 0.0;

@@ -43,8 +43,20 @@ namespace {
 // velocities. (Both passes round alike as long as the compiler does not fuse
 // the scalar code's multiplies and adds, which the default x86-64 target,
 // without FMA, cannot.)
+bool onCollisionCourse(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int k,
+                       double R, double threshold) {
+  const double cc = o.squared[k];
+  if (cc <= R * R) return true;
+  const double vx = robot_vx[k] - o.velocity_x[k];
+  const double vy = robot_vy[k] - o.velocity_y[k];
+  const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;
+  if (vv < 1e-9 || cv <= 0.0) return false;
+  const double disc = cv * cv - vv * (cc - R * R);
+  return disc > 0.0 && (cv - std::sqrt(disc)) / vv < threshold;
+}
+
 void mayHit(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int poses, double R,
-            IndexMarks& marks) {
+            double threshold, IndexMarks& marks) {
   const double R2 = R * R;
   // Pose 0 too (its values are there), so that the pairs of poses never
   // straddle two words; it is unmarked at the end.
@@ -70,30 +82,14 @@ void mayHit(const BandCache::Offsets& o, const double* robot_vx, const double* r
       bits |= static_cast<std::uint64_t>(two) << (k & 63);
     }
 #endif
+    // The poses left over (or all of them without SSE2), by the exact test:
+    // it passes no pose the screen above would not.
     for (; k < end; ++k) {
-      const double cc = o.squared[k];
-      const double vx = robot_vx[k] - o.velocity_x[k];
-      const double vy = robot_vy[k] - o.velocity_y[k];
-      const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;  // C.dot(V), V.squaredNorm()
-      const double disc = cv * cv - vv * (cc - R2);
-      const bool closing = !(vv < 1e-9) && !(cv <= 0.0) && disc > 0.0;
-      bits |= static_cast<std::uint64_t>(cc <= R2 || closing) << (k & 63);
+      bits |= static_cast<std::uint64_t>(onCollisionCourse(o, robot_vx, robot_vy, k, R, threshold)) << (k & 63);
     }
     marks.setWord(w, bits);
   }
   marks.clear(0);
-}
-
-bool onCollisionCourse(const BandCache::Offsets& o, const double* robot_vx, const double* robot_vy, int k,
-                       double R, double threshold) {
-  const double cc = o.squared[k];
-  if (cc <= R * R) return true;
-  const double vx = robot_vx[k] - o.velocity_x[k];
-  const double vy = robot_vy[k] - o.velocity_y[k];
-  const double cv = o.x[k] * vx + o.y[k] * vy, vv = vx * vx + vy * vy;
-  if (vv < 1e-9 || cv <= 0.0) return false;
-  const double disc = cv * cv - vv * (cc - R * R);
-  return disc > 0.0 && (cv - std::sqrt(disc)) / vv < threshold;
 }
 
 }  // namespace
@@ -114,7 +110,7 @@ double TimeToCollisionTerm::compute(const PlanningScene& scene, const Band& band
     const BandCache::Offsets offsets = cache.humanOffsets(h);
     const int poses = band.size();
     IndexMarks marks(poses);
-    mayHit(offsets, cache.robotVelocityX(), cache.robotVelocityY(), poses, R, marks);
+    mayHit(offsets, cache.robotVelocityX(), cache.robotVelocityY(), poses, R, config_.threshold, marks);
     marks.forEach([&](int k) {
       if (!onCollisionCourse(offsets, cache.robotVelocityX(), cache.robotVelocityY(), k, R, config_.threshold)) {
         return;
