@@ -11,6 +11,7 @@
 #include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
 #include "lookout/planner/rollout.hpp"
+#include "lookout/planner/simple/pull_over.hpp"
 #include "lookout/sim/field_checks.hpp"
 
 namespace lookout::planner {
@@ -98,9 +99,16 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
     l.number("pass_still_speed", &C::pass_still_speed, between(0.0, 10.0)).unitIs("m/s")
         .means("held (yield_after) by a human who moved slower than this over the hold, the robot goes round "
                "them on a detour (the path shifted sideways) clear of the walls, if either side has room, "
-               "instead of backing away (0: never)");
+               "instead of pulling over or backing away (0: never)");
     l.number("pass_gap", &C::pass_gap, between(0.0, 10.0)).unitIs("m")
         .means("surface to surface, the gap the detour keeps from the standing human");
+    l.boolean("pull_over", &C::pull_over)
+        .means("giving way to a human who is walking (or cannot be gone round), the robot backs to a spot "
+               "behind it and aside, away from them, and waits there for them to pass (true), or backs "
+               "straight away along its heading (false)");
+    l.number("pull_over_wait", &C::pull_over_wait, aboveUpTo(0.0, 600.0)).unitIs("s")
+        .means("pulled over, the robot waits at most this long for the human to pass, then follows the path "
+               "again");
     l.boolean("admissible_speed", &C::admissible_speed)
         .means("lower the forward speed until braking to rest from it keeps the robot radius plus "
                "clearance_margin from the walls (true), or not (false)");
@@ -276,6 +284,43 @@ Twist SimpleFollower::yieldCommand(const LocalPlannerInput& input) const {
   return Twist{-speed, 0.0};
 }
 
+bool SimpleFollower::pullOverHolderPast(const LocalPlannerInput& input) const {
+  const auto holder = std::find_if(input.humans.begin(), input.humans.end(),
+                                   [&](const PlannedHuman& h) { return h.id == pull_over_holder_; });
+  if (holder == input.humans.end() || !holder->position.allFinite()) return true;
+  const std::vector<Vec2>& path = *input.global_path;
+  const Vec2 robot = input.robot.pose.position();
+  const double s = projectOntoPath(path, robot).arc_length;
+  const Vec2 along = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
+  return (holder->position - robot).dot(along) <= 0.0;
+}
+
+LocalPlannerOutput SimpleFollower::pullOverOutput(const LocalPlannerInput& input) const {
+  const Pose2& pose = input.robot.pose;
+  LocalPlannerOutput out;
+  out.mode = PlannerMode::Normal;
+  out.ok = true;
+  const sim::DiffDriveLimits& limits = robot_.limits;
+  // Someone has come into the way to the spot: wait.
+  if (!pullOverWayClear(pose.position(), robot_.radius, *pull_over_spot_, config_.corridor_margin, input.humans)) {
+    out.command = Twist{};
+    out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
+    return out;
+  }
+  out.command = pullOverCommand(pose, *pull_over_spot_, limits.max_backward, config_.goal_decel, limits,
+                                config_.turn_in_place_angle, config_.turn_gain);
+  if (config_.admissible_speed && input.field != nullptr && out.command.v < 0.0) {
+    const double clearance = robot_.radius + config_.clearance_margin;
+    const double w = out.command.w;
+    out.command.v = admissibleSpeedBy(out.command.v, [&](double speed) {
+      return brakingKeepsClear(pose, input.robot.twist, {speed, w}, limits, kControlPeriod, *input.field,
+                               clearance);
+    });
+  }
+  out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
+  return out;
+}
+
 LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   const Pose2& pose = input.robot.pose;
   LocalPlannerOutput out;
@@ -298,6 +343,14 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   const Vec2 robot = pose.position();
   const double to_end = (path.back() - robot).norm();
   if (to_end <= config_.goal_tolerance) return stop(true);
+
+  // Pulled over for a human walking up: until they are past, or the wait is over.
+  if (pull_over_spot_) {
+    if (input.time < pull_over_until_ && !pullOverHolderPast(input)) return pullOverOutput(input);
+    pull_over_spot_.reset();
+    held_since_ = -1.0;
+    holder_id_ = -1;
+  }
 
   // Going round a standing human: the detour is the route until the robot is past them.
   if (!detour_.empty()) {
@@ -387,6 +440,19 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
           }
         }
         detour_.clear();
+        if (config_.pull_over && holder != nullptr && input.field != nullptr) {
+          const Vec2 moved = holder->id == holder_id_ ? Vec2(holder->position - holder_from_) : Vec2(Vec2::Zero());
+          pull_over_spot_ = pullOverSpot(pose, robot_.radius, holder->position, moved,
+                                         robot_.radius + config_.clearance_margin, config_.corridor_margin,
+                                         input.humans, *input.field);
+          if (pull_over_spot_) {
+            pull_over_until_ = input.time + config_.pull_over_wait;
+            pull_over_holder_ = holder->id;
+            held_since_ = -1.0;
+            holder_id_ = -1;
+            return pullOverOutput(input);
+          }
+        }
         yield_until_ = input.time + config_.yield_time;
       }
     }

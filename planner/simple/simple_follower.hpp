@@ -41,9 +41,15 @@
 //   ends once the robot is past its ramp back (or more than 1 m off it);
 //   while on it, "human ahead" applies along it, so anyone else on it stops
 //   the robot as on the path.
-// - Backing away: otherwise (the human is walking, or neither side is clear)
-//   the robot backs straight away at yield_speed for yield_time seconds,
-//   while the way behind stays clear of walls, then waits again.
+// - Pulling over (pull_over): otherwise (the human is walking, or neither side
+//   is clear) the robot backs at up to max_backward to a spot behind it and
+//   aside, away from the human (pull_over.hpp), and waits there until they
+//   are past (behind the robot along the path's direction at its projection,
+//   or out of sight) or pull_over_wait seconds are over, then follows the path
+//   again (and is held, and gives way, afresh).
+// - Backing away: with no such spot, the robot backs straight away at
+//   yield_speed for yield_time seconds, while the way behind stays clear of
+//   walls, then waits again.
 // Without them a person coming head-on through a door and the robot stopped in
 // it stand facing each other until the time limit (the social force holds the
 // person as the stop holds the robot). Backing away alone did not end that at
@@ -63,6 +69,7 @@
 // that turns up slowly (0.4 rad/s^2) swings wide out of a tight turn: it
 // touched a door jamb of the office in 3 of 10 runs.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,6 +100,8 @@ struct SimpleFollowerConfig {
   double yield_time = 2.0;       // s of backing away each time
   double pass_still_speed = 0.25;  // m/s: held by a human slower than this, go round them (0: never)
   double pass_gap = 0.2;           // m, surface to surface, kept from the human going round
+  bool pull_over = true;           // give way to a walking human by backing aside (pull_over.hpp)
+  double pull_over_wait = 8.0;     // s at most, pulled over, before following the path again
   bool admissible_speed = true;    // lower the speed until braking to rest keeps off the walls
   double plan_horizon = 2.0;     // s, the reported trajectory
   double plan_dt = 0.1;          // s between its poses
@@ -154,6 +163,10 @@ class SimpleFollower : public LocalPlanner {
  private:
   // The command while giving way: backwards while the way behind is clear, else a stop.
   Twist yieldCommand(const LocalPlannerInput& input) const;
+  // Pulled over: true when the human it gave way to is past (or gone).
+  bool pullOverHolderPast(const LocalPlannerInput& input) const;
+  // Pulled over: back to the spot (braking kept off the walls), then stand.
+  LocalPlannerOutput pullOverOutput(const LocalPlannerInput& input) const;
 
   SimpleFollowerConfig config_;
   sim::RobotDescription robot_;
@@ -164,6 +177,9 @@ class SimpleFollower : public LocalPlanner {
   double holder_since_ = 0.0;        // hold the robot: its speed over the hold
   std::vector<Vec2> detour_;   // going round a standing human: the route instead of the path (empty: none)
   double detour_end_ = 0.0;    // m along detour_: past this the detour is over
+  std::optional<Vec2> pull_over_spot_;  // pulling over: where to (none: not pulling over)
+  double pull_over_until_ = -1.0;       // s: pulled over until then at most
+  int pull_over_holder_ = -1;           // the human given way to
 };
 
 }  // namespace lookout::planner

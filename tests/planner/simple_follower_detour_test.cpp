@@ -1,5 +1,5 @@
 // The simple follower going round a standing person (the detour, by hand
-// and in closed loop), not going round a person walking up, and the braking
+// and in closed loop), pulling over for a person walking up, and the braking
 // check of its admissible speed against the walls.
 
 #include <gtest/gtest.h>
@@ -156,24 +156,32 @@ TEST(SimpleFollowerTest, HeldByAStandingPersonItGoesRoundThemOnTheSideWithRoom) 
   EXPECT_LT(driveRoundStandingPerson({}, both_field).pose.x, 2.0);
 }
 
-TEST(SimpleFollowerTest, APersonWalkingUpIsNotGoneRound) {
+TEST(SimpleFollowerTest, APersonWalkingUpIsNotGoneRoundButPulledOverFor) {
   // The robot held at (2, 2) as above, planned every 0.1 s without moving.
   // The person standing at (3.3, 2.3): at t = 2.1 s (past yield_after) the
   // follower is on the detour, moving off to the right (v > 0, w < 0). The
   // person walking up at 0.3 m/s along -x instead (3.3 - 0.3 t): over the hold
-  // it moved 0.3 m/s, not under pass_still_speed 0.25, so it backs away, at
-  // -0.2 m/s (it is still held: at t = 2 s the gap is
-  // sqrt(0.7^2 + 0.3^2) - 0.64 = 0.12 m).
+  // it moved 0.3 m/s, not under pass_still_speed 0.25, so it is not gone
+  // round (it is still held: at t = 2 s the gap is sqrt(0.7^2 + 0.3^2) - 0.64
+  // = 0.12 m). It moved (-0.6, 0), towards the robot, and is 0.3 m to its
+  // left, so the robot pulls over to the right: the spot (2 - a, 2 - a), a =
+  // 1 m (clearance 0.8, its chord clear, 2.1 m from the person), 45 degrees
+  // off its back at sqrt 2 m: curvature 2 sin 45 / sqrt 2 = 1, full speed
+  // backwards, (-0.4, 0.4). Without pulling over it backs straight away at
+  // -0.2 m/s.
   const sim::DistanceField field(corridorGrid(76));
-  for (const double speed : {0.0, 0.3}) {
-    SimpleFollower follower({}, kPr2);
+  for (const double speed : {0.0, 0.3, -0.3}) {
+    SimpleFollowerConfig config;
+    config.pull_over = speed >= 0.0;
+    SimpleFollower follower(config, kPr2);
+    const double walk = std::abs(speed);
     LocalPlannerOutput out;
     for (int k = 0; k <= 21; ++k) {
       LocalPlannerInput input = inputAt({2.0, 2.0, 0.0}, &corridorPath());
       input.time = 0.1 * k;
       input.field = &field;
-      PlannedHuman person = humanAt(3.3 - speed * input.time, 2.3);
-      person.velocity = Vec2(-speed, 0.0);
+      PlannedHuman person = humanAt(3.3 - walk * input.time, 2.3);
+      person.velocity = Vec2(-walk, 0.0);
       input.humans = {person};
       out = follower.plan(input);
       if (k < 20) {
@@ -183,6 +191,9 @@ TEST(SimpleFollowerTest, APersonWalkingUpIsNotGoneRound) {
     if (speed == 0.0) {
       EXPECT_GT(out.command.v, 0.0);
       EXPECT_LT(out.command.w, 0.0);
+    } else if (speed > 0.0) {
+      EXPECT_NEAR(out.command.v, -0.4, 1e-12);
+      EXPECT_NEAR(out.command.w, 0.4, 1e-12);
     } else {
       EXPECT_DOUBLE_EQ(out.command.v, -0.2);
       EXPECT_EQ(out.command.w, 0.0);

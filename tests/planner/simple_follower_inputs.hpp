@@ -37,10 +37,12 @@ inline PlannedHuman humanAt(double x, double y) {
   return human;
 }
 
-// Going round switched off (pass_still_speed 0), to test the backing away.
+// Going round and pulling over switched off (pass_still_speed 0, pull_over
+// false), to test the backing away.
 inline SimpleFollowerConfig noPassing() {
   SimpleFollowerConfig config;
   config.pass_still_speed = 0.0;
+  config.pull_over = false;
   return config;
 }
 

@@ -205,6 +205,35 @@ TEST(Library, TheSimpleProfileGoesRoundAStandingPersonInTheWard) {
   }
 }
 
+// `simple` at the blind L-corner (issue 11: no time-out). The person comes
+// down the upper leg and round the corner into the lower one; the robot,
+// held by her, used to back straight away down the lower corridor, on its
+// centre line, where it leaves her no room to pass (1.8 m between the walls,
+// 0.56 m beside a PR2 there, she is 0.6 m wide): she followed it, pushing,
+// for up to 30 s, and at seeds 11 and 17 the robot ran out of the 60 s
+// limit. Pulling over (backing to a spot behind it and aside, away from her,
+// and waiting there for her to pass) the robot reaches the goal at both
+// without touching her; backing straight (pull_over false) it does not.
+TEST(Library, TheSimpleProfilePullsOverForThePersonRoundTheLCorner) {
+  for (const std::uint64_t seed : {11ull, 17ull}) {
+    for (const bool pulls_over : {true, false}) {
+      Scenario scenario = loadScenario((kLibrary / "l_corner.yaml").string());
+      scenario.planner.params.simple.pull_over = pulls_over;
+      EpisodeOptions options;
+      options.planner = "simple";
+      options.seed = seed;
+      SCOPED_TRACE("seed " + std::to_string(seed) + (pulls_over ? "" : " backing straight"));
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_EQ(s.reached_goal, pulls_over);
+      EXPECT_EQ(s.contacts.robot_wall, 0);
+      if (pulls_over) {
+        EXPECT_LT(s.time_to_goal_s, 45.0);  // 36.9 and 36.6 s
+        EXPECT_EQ(s.contacts.robot_human, 0);
+      }
+    }
+  }
+}
+
 // `simple` in the office: pure pursuit on the PR2's slowly turning base
 // swings wide out of the first room's door and touched its jamb at seeds 3,
 // 6 and 7 of 1-10; the admissible speed (braking from the command must keep

@@ -1,0 +1,85 @@
+#include "lookout/planner/simple/pull_over.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lookout/planner/chord_clearance.hpp"
+
+namespace lookout::planner {
+
+namespace {
+
+constexpr double kArrived = 0.05;  // m from the spot
+
+}  // namespace
+
+
+namespace {
+
+// +1 to pull over to the robot's left, -1 to its right (see the header).
+double pullOverSide(const Vec2& robot, const Vec2& left, const Vec2& holder, const Vec2& moved) {
+  const Vec2 to_robot = robot - holder;
+  const double moved_by = moved.norm();
+  const bool crossing = moved_by >= 0.1 && moved.dot(to_robot) < 0.5 * moved_by * to_robot.norm();
+  if (crossing) return moved.dot(left) > 0.0 ? -1.0 : 1.0;
+  return (holder - robot).dot(left) < -0.05 ? 1.0 : -1.0;
+}
+
+}  // namespace
+
+bool pullOverWayClear(const Vec2& robot, double robot_radius, const Vec2& spot, double gap,
+                      const std::vector<PlannedHuman>& humans) {
+  for (const PlannedHuman& human : humans) {
+    if (!human.position.allFinite() || !std::isfinite(human.radius)) continue;
+    if ((human.position - robot).dot(spot - robot) <= 0.0) continue;  // not where the robot goes
+    if (sim::distanceToSegment(human.position, {robot, spot}) < robot_radius + human.radius + gap) return false;
+  }
+  return true;
+}
+
+std::optional<Vec2> pullOverSpot(const Pose2& pose, double robot_radius, const Vec2& holder, const Vec2& moved,
+                                 double clearance, double gap, const std::vector<PlannedHuman>& humans,
+                                 const sim::DistanceField& field) {
+  const Vec2 robot = pose.position();
+  if (!robot.allFinite() || !holder.allFinite() || !moved.allFinite() || !std::isfinite(pose.yaw)) {
+    return std::nullopt;
+  }
+  const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  const Vec2 left(-heading.y(), heading.x());
+  const double side = pullOverSide(robot, left, holder, moved);
+  const double floor = std::min(clearance, field.clearance(robot)) - 1e-3;
+  const double from_holder = (holder - robot).norm();
+  // 1.0, 0.95, ... 0.3 m, counted in whole steps so that no rounding skips one.
+  for (int k = 20; k >= 6; --k) {
+    const double aside = 0.05 * k;
+    const Vec2 spot = robot - aside * heading + side * aside * left;
+    if ((spot - holder).norm() < from_holder) continue;
+    if (field.clearance(spot) < clearance) continue;
+    if (!chordKeepsClearance(field, robot, spot, floor)) continue;
+    if (!pullOverWayClear(robot, robot_radius, spot, gap, humans)) continue;
+    return spot;
+  }
+  return std::nullopt;
+}
+
+bool atPullOverSpot(const Pose2& pose, const Vec2& spot) { return (spot - pose.position()).norm() <= kArrived; }
+
+Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double decel,
+                      const sim::DiffDriveLimits& limits, double turn_in_place_angle, double turn_gain) {
+  const Vec2 to_spot = spot - pose.position();
+  const double distance = to_spot.norm();
+  if (!(distance > kArrived) || !std::isfinite(distance)) return Twist{};
+  // The robot's back faces yaw + pi; turning the robot turns its back alike.
+  const double error = sim::wrapAngle(std::atan2(to_spot.y(), to_spot.x()) - (pose.yaw + sim::kPi));
+  const double stoppable = std::sqrt(2.0 * limits.max_angular_accel * std::abs(error));
+  const double max_turn = std::min(limits.max_turn, stoppable);
+  if (std::abs(error) > turn_in_place_angle) {
+    return Twist{0.0, std::clamp(turn_gain * error, -max_turn, max_turn)};
+  }
+  double v = std::min({speed, limits.max_backward, std::sqrt(2.0 * decel * distance)});
+  const double curvature = 2.0 * std::sin(error) / distance;  // of the back's arc through the spot
+  if (std::abs(curvature) * v > max_turn) v = max_turn / std::abs(curvature);
+  return Twist{-v, std::clamp(v * curvature, -max_turn, max_turn)};
+}
+
+}  // namespace lookout::planner
