@@ -19,6 +19,7 @@
 
 #include "lookout/planner/band/terms/acceleration_term.hpp"
 #include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/band_pull_over.hpp"
 #include "lookout/planner/band/keep_right.hpp"
 #include "lookout/planner/band/patience.hpp"
 #include "lookout/planner/band/terms/directional_term.hpp"
@@ -101,6 +102,7 @@ struct TebConfig {
   FallbackConfig fallback;
   PatienceConfig patience;
   KeepRightConfig keep_right;
+  BandPullOverConfig pull_over;
 
   // One block per cost term, named by its `planner.teb.<name>` key (the
   // registry's order).

@@ -142,6 +142,7 @@ const sim::FieldListOf<TebConfig>& tebConfigFields() {
     l.block("fallback", &TebConfig::fallback, fallbackFields());
     l.block("patience", &TebConfig::patience, patienceFields());
     l.block("keep_right", &TebConfig::keep_right, keepRightFields());
+    l.block("pull_over", &TebConfig::pull_over, bandPullOverFields());
     // One block per cost term, from the term's own list, in the registry's order.
     for (const CostTermEntry& term : costTermRegistry()) term.add_fields(l);
     return l;

@@ -52,7 +52,8 @@ TebPlanner::TebPlanner(const TebConfig& config, const TebProfile& profile, const
       robot_(validated(robot)),
       optimizer_(config.optimizer, std::move(terms)),
       modes_(config.modes),
-      patience_(config.patience) {}
+      patience_(config.patience),
+      pull_over_(config.pull_over) {}
 
 LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   const Pose2& pose = input.robot.pose;
@@ -156,6 +157,13 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   out.ok = true;
   out.mode = mode;
   out.costs = last_result_.costs;
+  // Pulling over (band_pull_over.hpp): backing aside instead of straight.
+  if (std::optional<Twist> aside = pull_over_.update(input, out.command, robot_,
+                                                     robot_.radius + config_.fallback.wall_margin,
+                                                     config_.control_period)) {
+    out.command = *aside;
+    out.trajectory = rolloutTwist(pose, out.command, 1.0, 0.1);
+  }
 
   StoredPlan stored;
   stored.time = input.time;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "lookout/planner/band/band.hpp"
+#include "lookout/planner/band/band_pull_over.hpp"
 #include "lookout/planner/local_planner.hpp"
 #include "lookout/planner/band/patience.hpp"
 #include "lookout/planner/band/planner_modes.hpp"
@@ -62,6 +63,7 @@ class TebPlanner : public LocalPlanner {
   TebOptimizer optimizer_;
   ModeSwitcher modes_;
   Patience patience_;
+  BandPullOver pull_over_;
   Band band_;
   sim::NearestSquareCache walls_;  // the obstacle term's look-ups, kept across cycles
   OptimizerResult last_result_;

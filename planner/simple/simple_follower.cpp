@@ -11,7 +11,7 @@
 #include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
 #include "lookout/planner/rollout.hpp"
-#include "lookout/planner/simple/pull_over.hpp"
+#include "lookout/planner/pull_over.hpp"
 #include "lookout/sim/field_checks.hpp"
 
 namespace lookout::planner {
@@ -288,11 +288,7 @@ bool SimpleFollower::pullOverHolderPast(const LocalPlannerInput& input) const {
   const auto holder = std::find_if(input.humans.begin(), input.humans.end(),
                                    [&](const PlannedHuman& h) { return h.id == pull_over_holder_; });
   if (holder == input.humans.end() || !holder->position.allFinite()) return true;
-  const std::vector<Vec2>& path = *input.global_path;
-  const Vec2 robot = input.robot.pose.position();
-  const double s = projectOntoPath(path, robot).arc_length;
-  const Vec2 along = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
-  return (holder->position - robot).dot(along) <= 0.0;
+  return pastAlongPath(*input.global_path, input.robot.pose.position(), holder->position);
 }
 
 LocalPlannerOutput SimpleFollower::pullOverOutput(const LocalPlannerInput& input) const {

@@ -1,10 +1,10 @@
-// Pulling over (planner/simple/pull_over.hpp), on a corridor worked by hand:
+// Pulling over (planner/pull_over.hpp), on a corridor worked by hand:
 // a 12 m x 4 m grid of 0.05 m cells whose rows below y = 1 and from y = 3
 // are wall, so the corridor is free for 1 <= y < 3 and a point's clearance
 // there is min(y - 1, 3 - y). The robot (radius 0.34, clearance 0.34 + 0.05
 // = 0.39) stands on its centre line at (6, 2) facing +x.
 
-#include "lookout/planner/simple/pull_over.hpp"
+#include "lookout/planner/pull_over.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,7 +43,7 @@ PlannedHuman personAt(double x, double y) {
   return h;
 }
 
-TEST_F(PullOverTest, AwayFromAPersonAheadOnTheLeftItBacksToTheRightAsFarAsTheWallAllows) {
+TEST_F(PullOverTest, HeldByAPersonAheadItBacksToTheRightAsFarAsTheWallAllows) {
   // She stands at (6.9, 2.3), 0.3 m left of the robot's line: the spot is
   // (6 - a, 2 - a). Its clearance 1 - a must be at least 0.39, so a <= 0.61:
   // a = 0.60 of the 5 cm steps, the spot (5.4, 1.4), clearance 0.40. Its
@@ -55,40 +55,48 @@ TEST_F(PullOverTest, AwayFromAPersonAheadOnTheLeftItBacksToTheRightAsFarAsTheWal
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
 }
 
-TEST_F(PullOverTest, APersonOnTheRightSendsItLeftAndOneOnItsLineSendsItRight) {
-  // (6.9, 1.7) is 0.3 m right: the spot (6 - a, 2 + a), 3 - (2 + a) >= 0.39,
-  // a = 0.60 again: (5.4, 2.6).
+TEST_F(PullOverTest, TheRightComesFirstWhereverSheIsAndTheLeftWhenTheRightHasNoRoom) {
+  // (6.9, 1.7), 0.3 m right of its line: still the right, (5.4, 1.4), as the
+  // two pass left shoulder to left shoulder.
   std::optional<Vec2> s = spot(Vec2(6.9, 1.7), Vec2::Zero());
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->x(), 5.4, 1e-9);
-  EXPECT_NEAR(s->y(), 2.6, 1e-9);
-  // 4 cm off the line (within 5 cm) counts as on it: the right, as people keep.
-  s = spot(Vec2(6.9, 1.96), Vec2::Zero());
-  ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
+  // The robot at (6, 1.6), clearance 0.6: a spot (6 - a, 1.6 - a) on the
+  // right needs 0.6 - a >= 0.39, a <= 0.21, under the 0.3 m least; on the
+  // left (6 - a, 1.6 + a) needs 3 - 1.6 - a >= 0.39, a <= 1.01: a = 1.0, the
+  // spot (5, 2.6), 2.02 m from her at (6.9, 1.9), farther than the 0.95 m now.
+  s = pullOverSpot(Pose2{6.0, 1.6, 0.0}, kRadius, Vec2(6.9, 1.9), Vec2::Zero(), kClearance, kGap, {}, field_);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(s->x(), 5.0, 1e-9);
+  EXPECT_NEAR(s->y(), 2.6, 1e-9);
 }
 
 TEST_F(PullOverTest, APersonCrossingItsWayIsLetGoOnAndTheRobotPullsOverBehindThem) {
-  // At (6.9, 1.7), on the right, but having moved (0, 0.5): across the robot's
-  // way, to its left. Towards the robot is (-0.9, 0.3) from her; the move's
-  // share along it, 0.15 / (0.5 * 0.949) = 0.32, is under cos 60 = 0.5, so
-  // she is crossing, and the robot pulls over to the side she leaves, the
-  // right: (5.4, 1.4), not (5.4, 2.6) into where she goes.
-  std::optional<Vec2> s = spot(Vec2(6.9, 1.7), Vec2(0.0, 0.5));
+  // At (6.9, 2.3), having moved (0, -0.5): across the robot's way, to its
+  // right. Towards the robot is (-0.9, -0.3) from her; the move's share along
+  // it, 0.15 / (0.5 * 0.949) = 0.32, is under cos 60 = 0.5, so she is
+  // crossing, and the side she leaves, the left, comes first: (5.4, 2.6),
+  // not (5.4, 1.4) into where she goes.
+  std::optional<Vec2> s = spot(Vec2(6.9, 2.3), Vec2(0.0, -0.5));
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(s->y(), 2.6, 1e-9);
+  // Crossing to the left, (0, 0.5): the right, (5.4, 1.4).
+  s = spot(Vec2(6.9, 2.3), Vec2(0.0, 0.5));
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
-  // Coming at it instead, (-0.5, 0): 0.45 / (0.5 * 0.949) = 0.95 >= 0.5, the
-  // side away from her, the left.
-  s = spot(Vec2(6.9, 1.7), Vec2(-0.5, 0.0));
+  // Coming at it instead, (-0.5, 0): 0.45 / (0.5 * 0.949) = 0.95 >= 0.5, not
+  // crossing: the right.
+  s = spot(Vec2(6.9, 2.3), Vec2(-0.5, 0.0));
   ASSERT_TRUE(s.has_value());
-  EXPECT_NEAR(s->y(), 2.6, 1e-9);
-  // A move under 0.1 m tells nothing: the side away from her, the left.
-  s = spot(Vec2(6.9, 1.7), Vec2(0.0, 0.09));
+  EXPECT_NEAR(s->y(), 1.4, 1e-9);
+  // A move under 0.1 m tells nothing: the right.
+  s = spot(Vec2(6.9, 2.3), Vec2(0.0, -0.09));
   ASSERT_TRUE(s.has_value());
-  EXPECT_NEAR(s->y(), 2.6, 1e-9);
+  EXPECT_NEAR(s->y(), 1.4, 1e-9);
 }
 
-TEST_F(PullOverTest, SomeoneBehindShortensTheMoveOrLeavesNoSpot) {
+TEST_F(PullOverTest, SomeoneBehindShortensTheMoveOrSendsItTheOtherWay) {
   // A person at (5, 1.4) behind the robot, where it would go. The chord from
   // (6, 2) to (6 - a, 2 - a) comes nearest her at its end (her projection on
   // it, 1.13 m along, is past its a sqrt(2) <= 0.85 m): sqrt((1 - a)^2 +
@@ -100,13 +108,18 @@ TEST_F(PullOverTest, SomeoneBehindShortensTheMoveOrLeavesNoSpot) {
   EXPECT_NEAR(s->x(), 5.7, 1e-9);
   EXPECT_NEAR(s->y(), 1.7, 1e-9);
   // The holder herself, beyond the robot from every spot, is not in the way
-  // (above); someone at (5.6, 1.6), nearer than 0.74 m to every chord, is.
-  EXPECT_FALSE(spot(holder.position, Vec2::Zero(), {holder, personAt(5.6, 1.6)}).has_value());
-  // Nor is there a spot where the wall leaves under 0.3 m of move: the robot
-  // at y = 1.6 (clearance 0.6), the holder on its left, the spot at y = 1.6 - a
-  // needs a <= 0.21.
-  EXPECT_FALSE(pullOverSpot(Pose2{6.0, 1.6, 0.0}, kRadius, Vec2(6.9, 1.9), Vec2::Zero(), kClearance, kGap, {},
-                            field_)
+  // (above). Someone at (5.65, 1.55), 0.07 m off the right-hand chords' line
+  // 0.57 m along it (or 0.16 m from the ends of the shortest), is: the left
+  // then, (5.4, 2.6), whose way points away from them ((-0.35, -0.45) .
+  // (-a, a) = -0.1 a).
+  s = spot(holder.position, Vec2::Zero(), {holder, personAt(5.65, 1.55)});
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(s->x(), 5.4, 1e-9);
+  EXPECT_NEAR(s->y(), 2.6, 1e-9);
+  // From (6, 1.6), where the right has no room (above), someone at (5.5, 2.1)
+  // on the left-hand chords' line leaves no spot at all.
+  EXPECT_FALSE(pullOverSpot(Pose2{6.0, 1.6, 0.0}, kRadius, Vec2(6.9, 1.9), Vec2::Zero(), kClearance, kGap,
+                            {personAt(5.5, 2.1)}, field_)
                    .has_value());
 }
 

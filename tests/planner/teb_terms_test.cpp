@@ -195,7 +195,7 @@ TEST(TermListTest, EachTermsConfigBlockIsItsOwnListUnderItsName) {
   // registry's order, each the list from the term's own files.
   std::vector<std::string> keys;
   for (const sim::FieldSpec& spec : tebConfigFields().fields()) keys.push_back(spec.key);
-  std::vector<std::string> expected{"band", "optimizer", "modes", "fallback", "patience", "keep_right"};
+  std::vector<std::string> expected{"band", "optimizer", "modes", "fallback", "patience", "keep_right", "pull_over"};
   for (const CostTermEntry& entry : costTermRegistry()) expected.push_back(entry.name);
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(tebConfigFields().find("human_safety")->block, &humanSafetyTermFields());

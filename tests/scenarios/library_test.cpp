@@ -174,8 +174,9 @@ TEST(Library, PatienceEndsTheBandPlannersFreezes) {
 // wall): in the ward the visitor stands at the end of their route, by the
 // door the robot turns into. Held 2 s by a standing person, the robot goes
 // round them on the side with room (the detour, clear of the walls); without
-// that (pass_still_speed 0: back away and wait again) the runs below stood
-// in each other's way until the time limit. (The rule was made on the
+// that (pass_still_speed 0) and without pulling over (pull_over false: back
+// away and wait again) the runs below stood in each other's way until the
+// time limit. (Pulling over alone gets three of the four through too.) (The rule was made on the
 // L-corner as it was then, its person held against the inner wall by a leg
 // through it; since her route rounds the corner she no longer stands there.)
 TEST(Library, TheSimpleProfileGoesRoundAStandingPersonInTheWard) {
@@ -187,7 +188,10 @@ TEST(Library, TheSimpleProfileGoesRoundAStandingPersonInTheWard) {
     for (const std::uint64_t seed : {0ull, 1ull, 6ull, 7ull}) {
       for (const bool goes_round : {true, false}) {
         Scenario scenario = loadScenario((kLibrary / (std::string(c.scene) + ".yaml")).string());
-        if (!goes_round) scenario.planner.params.simple.pass_still_speed = 0.0;
+        if (!goes_round) {
+          scenario.planner.params.simple.pass_still_speed = 0.0;
+          scenario.planner.params.simple.pull_over = false;
+        }
         EpisodeOptions options;
         options.planner = "simple";
         options.canonical = seed == 0;
@@ -229,6 +233,32 @@ TEST(Library, TheSimpleProfilePullsOverForThePersonRoundTheLCorner) {
       if (pulls_over) {
         EXPECT_LT(s.time_to_goal_s, 45.0);  // 36.9 and 36.6 s
         EXPECT_EQ(s.contacts.robot_human, 0);
+      }
+    }
+  }
+}
+
+// The band planner pulling over (planner/band/band_pull_over.hpp, off by
+// default): cohan at the L-corner, seeds 12 and 14, backed away from the
+// person down the lower corridor and was walked into (14 and 12 contact
+// steps); pulling over to the outer corner's side it lets her by untouched.
+TEST(Library, PullingOverKeepsCohanOffTheLCornersPerson) {
+  for (const std::uint64_t seed : {12ull, 14ull}) {
+    for (const bool pulls_over : {true, false}) {
+      Scenario scenario = loadScenario((kLibrary / "l_corner.yaml").string());
+      scenario.planner.params.teb.pull_over.enabled = pulls_over;
+      EpisodeOptions options;
+      options.planner = "cohan";
+      options.seed = seed;
+      SCOPED_TRACE("seed " + std::to_string(seed) + (pulls_over ? "" : " backing straight"));
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_TRUE(s.reached_goal);
+      EXPECT_EQ(s.contacts.robot_wall, 0);
+      if (pulls_over) {
+        EXPECT_EQ(s.contacts.robot_human, 0);
+        EXPECT_GT(s.min_human_distance_m, 0.7);  // 0.745 and 0.738 m
+      } else {
+        EXPECT_GT(s.contacts.robot_human, 0);
       }
     }
   }

@@ -1,9 +1,10 @@
-#include "lookout/planner/simple/pull_over.hpp"
+#include "lookout/planner/pull_over.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "lookout/planner/chord_clearance.hpp"
+#include "lookout/planner/polyline.hpp"
 
 namespace lookout::planner {
 
@@ -16,13 +17,13 @@ constexpr double kArrived = 0.05;  // m from the spot
 
 namespace {
 
-// +1 to pull over to the robot's left, -1 to its right (see the header).
-double pullOverSide(const Vec2& robot, const Vec2& left, const Vec2& holder, const Vec2& moved) {
+// +1 to try the robot's left first, -1 its right (see the header).
+double firstSide(const Vec2& robot, const Vec2& left, const Vec2& holder, const Vec2& moved) {
   const Vec2 to_robot = robot - holder;
   const double moved_by = moved.norm();
   const bool crossing = moved_by >= 0.1 && moved.dot(to_robot) < 0.5 * moved_by * to_robot.norm();
   if (crossing) return moved.dot(left) > 0.0 ? -1.0 : 1.0;
-  return (holder - robot).dot(left) < -0.05 ? 1.0 : -1.0;
+  return -1.0;
 }
 
 }  // namespace
@@ -41,25 +42,40 @@ std::optional<Vec2> pullOverSpot(const Pose2& pose, double robot_radius, const V
                                  double clearance, double gap, const std::vector<PlannedHuman>& humans,
                                  const sim::DistanceField& field) {
   const Vec2 robot = pose.position();
-  if (!robot.allFinite() || !holder.allFinite() || !moved.allFinite() || !std::isfinite(pose.yaw)) {
+  if (!robot.allFinite() || !std::isfinite(pose.yaw) || !holder.allFinite() || !moved.allFinite()) {
     return std::nullopt;
   }
   const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
   const Vec2 left(-heading.y(), heading.x());
-  const double side = pullOverSide(robot, left, holder, moved);
+  const double first = firstSide(robot, left, holder, moved);
   const double floor = std::min(clearance, field.clearance(robot)) - 1e-3;
   const double from_holder = (holder - robot).norm();
-  // 1.0, 0.95, ... 0.3 m, counted in whole steps so that no rounding skips one.
-  for (int k = 20; k >= 6; --k) {
-    const double aside = 0.05 * k;
-    const Vec2 spot = robot - aside * heading + side * aside * left;
-    if ((spot - holder).norm() < from_holder) continue;
-    if (field.clearance(spot) < clearance) continue;
-    if (!chordKeepsClearance(field, robot, spot, floor)) continue;
-    if (!pullOverWayClear(robot, robot_radius, spot, gap, humans)) continue;
-    return spot;
+  for (const double side : {first, -first}) {
+    // 1.0, 0.95, ... 0.3 m, counted in whole steps so that no rounding skips one.
+    for (int k = 20; k >= 6; --k) {
+      const double aside = 0.05 * k;
+      const Vec2 spot = robot - aside * heading + side * aside * left;
+      if ((spot - holder).norm() < from_holder) continue;
+      if (field.clearance(spot) < clearance) continue;
+      if (!chordKeepsClearance(field, robot, spot, floor)) continue;
+      if (!pullOverWayClear(robot, robot_radius, spot, gap, humans)) continue;
+      return spot;
+    }
   }
   return std::nullopt;
+}
+
+Vec2 pathDirectionAt(const std::vector<Vec2>& path, const Vec2& robot, double yaw) {
+  const Vec2 heading(std::cos(yaw), std::sin(yaw));
+  if (path.size() < 2) return heading;
+  const double s = projectOntoPath(path, robot).arc_length;
+  const Vec2 along = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
+  return along.norm() > 1e-9 ? Vec2(along / along.norm()) : heading;
+}
+
+bool pastAlongPath(const std::vector<Vec2>& path, const Vec2& robot, const Vec2& point) {
+  if (path.empty()) return true;
+  return (point - robot).dot(pathDirectionAt(path, robot, 0.0)) <= 0.0;
 }
 
 bool atPullOverSpot(const Pose2& pose, const Vec2& spot) { return (spot - pose.position()).norm() <= kArrived; }

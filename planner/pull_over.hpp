@@ -1,6 +1,7 @@
 #pragma once
-// Pulling over: how the simple follower gives way to a person walking towards
-// it where the two cannot pass side by side.
+// Pulling over: how a robot gives way to a person walking towards it where
+// the two cannot pass side by side (the simple follower, and the band
+// planner's planner/band/band_pull_over.hpp).
 //
 // A 2 m corridor between walls 0.2 m thick leaves 1.8 m; a PR2 of radius 0.34
 // on its centre line leaves 0.56 m on either side, less than a person's 0.6 m
@@ -9,26 +10,29 @@
 // L-corner: she followed it for up to 30 s). So the robot backs to a spot
 // aside instead, on the side away from her, and waits there for her to pass.
 //
-// The spot: from the robot's centre, `aside` metres behind it and as many to
-// one side, for aside from 1 m down to 0.3 m in steps of 5 cm, the first
-// whose chord from the robot keeps min(clearance, the robot's clearance now)
-// from the walls and whose point keeps `clearance`, that is no nearer the
-// holder than the robot is, and whose way is clear (pullOverWayClear). None: no spot (the follower backs straight away).
+// The spot: from the robot's centre, `aside` metres behind it (against its
+// heading: the base backs straight there, or on a gentle arc, at once) and
+// as many to one side, for aside from 1 m down to 0.3 m in steps of 5 cm, the
+// first whose chord from the robot keeps min(clearance, the robot's clearance
+// now) from the walls and whose point keeps `clearance`, that is no nearer
+// the holder than the robot is, and whose way is clear (pullOverWayClear);
+// one side first, then the other. None: no spot. (A spot straight aside of
+// the line to the person, tried too, made the PR2 turn on the spot for two
+// seconds first, and she reached it meanwhile.)
 //
-// The side: `moved` is how far the holder went while holding the robot. A
-// holder who moved 0.1 m or more, and not towards the robot (more than 60
-// degrees off the line to it), is crossing its way: the robot pulls over to
-// the side she is moving away from, behind her (a person crossing a corridor
-// into a door held the robot; pulled over away from her, it stood in that
-// door). Otherwise (standing, or coming at it) the side away from her: her
-// offset across the robot's heading tells it; within 5 cm of its line, the
-// robot's right, as people keep to the right.
+// The side first: the robot's right, so that the two pass left shoulder to
+// left shoulder, each keeping to the right (the social force's evasion,
+// agents/social_force.hpp, passes on the right too). But a holder who moved
+// 0.1 m or more (`moved`, how far she went while holding the robot), not
+// towards the robot (more than 60 degrees off the line to it), is crossing
+// its way: the side she moves away from comes first, behind her (a person
+// crossing a corridor into a door held the robot; pulled over the other
+// way, it stood in that door).
 
 #include <optional>
 #include <vector>
 
 #include "lookout/planner/local_planner.hpp"
-
 #include "lookout/sim/diff_drive.hpp"
 #include "lookout/sim/distance_field.hpp"
 #include "lookout/sim/geometry.hpp"
@@ -42,6 +46,10 @@ using sim::Vec2;
 std::optional<Vec2> pullOverSpot(const Pose2& pose, double robot_radius, const Vec2& holder, const Vec2& moved,
                                  double clearance, double gap, const std::vector<PlannedHuman>& humans,
                                  const sim::DistanceField& field);
+
+// The unit direction of `path` at the robot's projection onto it (over 5 cm
+// either side); the heading `yaw` where the path has none.
+Vec2 pathDirectionAt(const std::vector<Vec2>& path, const Vec2& robot, double yaw);
 
 // True unless a human the robot would move towards (ahead of it along the
 // chord to the spot) has their disc within `gap` of the robot's along that
@@ -60,5 +68,10 @@ Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double 
 
 // Within 5 cm of the spot.
 bool atPullOverSpot(const Pose2& pose, const Vec2& spot);
+
+// True when `point` is behind the robot along the path's direction at the
+// robot's projection onto it (taken over 5 cm either side): a person given
+// way to is past.
+bool pastAlongPath(const std::vector<Vec2>& path, const Vec2& robot, const Vec2& point);
 
 }  // namespace lookout::planner
