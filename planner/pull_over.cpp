@@ -11,14 +11,15 @@ namespace lookout::planner {
 namespace {
 
 constexpr double kArrived = 0.05;  // m from the spot
+constexpr double kTurnInPlace = sim::kPi / 2.0;  // rad off the back: turn on the spot first
 
 }  // namespace
 
 
 namespace {
 
-// +1 to try the robot's left first, -1 its right (see the header).
-double firstSide(const Vec2& robot, const Vec2& left, const Vec2& holder, const Vec2& moved) {
+// +1 to pull over to the robot's left, -1 to its right (see the header).
+double pullOverSide(const Vec2& robot, const Vec2& left, const Vec2& holder, const Vec2& moved) {
   const Vec2 to_robot = robot - holder;
   const double moved_by = moved.norm();
   const bool crossing = moved_by >= 0.1 && moved.dot(to_robot) < 0.5 * moved_by * to_robot.norm();
@@ -47,20 +48,21 @@ std::optional<Vec2> pullOverSpot(const Pose2& pose, double robot_radius, const V
   }
   const Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
   const Vec2 left(-heading.y(), heading.x());
-  const double first = firstSide(robot, left, holder, moved);
+  const double side = pullOverSide(robot, left, holder, moved);
   const double floor = std::min(clearance, field.clearance(robot)) - 1e-3;
   const double from_holder = (holder - robot).norm();
-  for (const double side : {first, -first}) {
-    // 1.0, 0.95, ... 0.3 m, counted in whole steps so that no rounding skips one.
-    for (int k = 20; k >= 6; --k) {
-      const double aside = 0.05 * k;
-      const Vec2 spot = robot - aside * heading + side * aside * left;
-      if ((spot - holder).norm() < from_holder) continue;
-      if (field.clearance(spot) < clearance) continue;
-      if (!chordKeepsClearance(field, robot, spot, floor)) continue;
-      if (!pullOverWayClear(robot, robot_radius, spot, gap, humans)) continue;
-      return spot;
-    }
+  if (!(from_holder > 1e-9)) return std::nullopt;
+  // The way to the spot, within 60 degrees of straight away from her.
+  const Vec2 away = (robot - holder) / from_holder;
+  if ((side * left - heading).dot(away) / std::sqrt(2.0) < 0.5) return std::nullopt;
+  // 1.0, 0.95, ... 0.3 m, counted in whole steps so that no rounding skips one.
+  for (int k = 20; k >= 6; --k) {
+    const double aside = 0.05 * k;
+    const Vec2 spot = robot - aside * heading + side * aside * left;
+    if (field.clearance(spot) < clearance) continue;
+    if (!chordKeepsClearance(field, robot, spot, floor)) continue;
+    if (!pullOverWayClear(robot, robot_radius, spot, gap, humans)) continue;
+    return spot;
   }
   return std::nullopt;
 }
@@ -81,7 +83,7 @@ bool pastAlongPath(const std::vector<Vec2>& path, const Vec2& robot, const Vec2&
 bool atPullOverSpot(const Pose2& pose, const Vec2& spot) { return (spot - pose.position()).norm() <= kArrived; }
 
 Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double decel,
-                      const sim::DiffDriveLimits& limits, double turn_in_place_angle, double turn_gain) {
+                      const sim::DiffDriveLimits& limits, double turn_gain) {
   const Vec2 to_spot = spot - pose.position();
   const double distance = to_spot.norm();
   if (!(distance > kArrived) || !std::isfinite(distance)) return Twist{};
@@ -89,7 +91,7 @@ Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double 
   const double error = sim::wrapAngle(std::atan2(to_spot.y(), to_spot.x()) - (pose.yaw + sim::kPi));
   const double stoppable = std::sqrt(2.0 * limits.max_angular_accel * std::abs(error));
   const double max_turn = std::min(limits.max_turn, stoppable);
-  if (std::abs(error) > turn_in_place_angle) {
+  if (std::abs(error) > kTurnInPlace) {
     return Twist{0.0, std::clamp(turn_gain * error, -max_turn, max_turn)};
   }
   double v = std::min({speed, limits.max_backward, std::sqrt(2.0 * decel * distance)});

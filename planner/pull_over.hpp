@@ -14,20 +14,24 @@
 // heading: the base backs straight there, or on a gentle arc, at once) and
 // as many to one side, for aside from 1 m down to 0.3 m in steps of 5 cm, the
 // first whose chord from the robot keeps min(clearance, the robot's clearance
-// now) from the walls and whose point keeps `clearance`, that is no nearer
-// the holder than the robot is, and whose way is clear (pullOverWayClear);
-// one side first, then the other. None: no spot. (A spot straight aside of
-// the line to the person, tried too, made the PR2 turn on the spot for two
-// seconds first, and she reached it meanwhile.)
+// now) from the walls and whose point keeps `clearance`, and whose way is
+// clear (pullOverWayClear). The side is taken only if the way to it leads
+// within 60 degrees of straight away from the holder, so that the gap to her
+// opens from the first step (a robot turned towards the inner corner,
+// pulling over on a way square to the line to her, was walked into before it
+// got there). None: no spot. (A spot straight aside of the line to the
+// person, tried too, made the PR2 turn on the spot for two seconds first,
+// and she reached it meanwhile; falling back on the other side, tried too,
+// backed the robot along her way, as backing straight does.)
 //
-// The side first: the robot's right, so that the two pass left shoulder to
-// left shoulder, each keeping to the right (the social force's evasion,
+// The side: the robot's right, so that the two pass left shoulder to left
+// shoulder, each keeping to the right (the social force's evasion,
 // agents/social_force.hpp, passes on the right too). But a holder who moved
 // 0.1 m or more (`moved`, how far she went while holding the robot), not
 // towards the robot (more than 60 degrees off the line to it), is crossing
-// its way: the side she moves away from comes first, behind her (a person
-// crossing a corridor into a door held the robot; pulled over the other
-// way, it stood in that door).
+// its way: the side she moves away from, behind her (a person crossing a
+// corridor into a door held the robot; pulled over the other way, it stood
+// in that door).
 
 #include <optional>
 #include <vector>
@@ -58,13 +62,16 @@ Vec2 pathDirectionAt(const std::vector<Vec2>& path, const Vec2& robot, double ya
 bool pullOverWayClear(const Vec2& robot, double robot_radius, const Vec2& spot, double gap,
                       const std::vector<PlannedHuman>& humans);
 
-// How to back to the spot: turning on the spot (at turn_gain per rad of
-// error, no faster than the base can stop at the bearing) while the spot is
-// more than turn_in_place_angle off the robot's back, else backing on the
-// arc through it (pure pursuit in reverse) at up to `speed`, slowing to stop
-// there (speed at most sqrt(2 decel distance)). A stop within 5 cm of it.
+// How to back to the spot: backing on the arc through it (pure pursuit in
+// reverse) at up to `speed`, slowing to stop there (speed at most
+// sqrt(2 decel distance)), the speed lowered where the arc would turn faster
+// than the base can (or than it can stop turning at the bearing); turning
+// on the spot (at turn_gain per rad, as fast) only while the spot is more
+// than 90 degrees off the robot's back. (With the follower's 60 degrees the
+// base, still turning the other way as it began, swung past 60 and stood
+// turning on the spot while the person reached it.) A stop within 5 cm of it.
 Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double decel,
-                      const sim::DiffDriveLimits& limits, double turn_in_place_angle, double turn_gain);
+                      const sim::DiffDriveLimits& limits, double turn_gain);
 
 // Within 5 cm of the spot.
 bool atPullOverSpot(const Pose2& pose, const Vec2& spot);

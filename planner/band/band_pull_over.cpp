@@ -13,7 +13,6 @@ namespace {
 
 // The follower's defaults for the ramp and the turn on the spot.
 constexpr double kDecel = 0.25;         // m/s^2: speed at most sqrt(2 kDecel distance)
-constexpr double kInPlace = sim::kPi / 3.0;  // rad off the back: turn first
 constexpr double kTurnGain = 2.0;       // 1/s
 constexpr double kGap = 0.1;            // m between the robot's disc and anyone in its way
 
@@ -47,7 +46,7 @@ std::optional<Twist> BandPullOver::command(const LocalPlannerInput& input, const
                                            double clearance, double control_period) const {
   const Pose2& pose = input.robot.pose;
   if (!pullOverWayClear(pose.position(), robot.radius, *spot_, kGap, input.humans)) return Twist{};
-  Twist out = pullOverCommand(pose, *spot_, robot.limits.max_backward, kDecel, robot.limits, kInPlace, kTurnGain);
+  Twist out = pullOverCommand(pose, *spot_, robot.limits.max_backward, kDecel, robot.limits, kTurnGain);
   if (input.field != nullptr && out.v < 0.0) {
     out.v = admissibleSpeed(pose, out, robot.limits, control_period, *input.field, clearance);
   }

@@ -19,13 +19,13 @@
 // its command is not used. Off (enabled false, the default), the planner is
 // as before, bit for bit.
 //
-// Off by default, measured (README, "Pulling over"): over the library at
-// seeds 1-20 it takes cohan's runs touching the L-corner's person from 10 to
-// 3, and the run 3.5 s sooner, but cohan-invisible's from 5 to 11: there the
-// slower robot meets her in the lower corridor while she still walks, turned
-// towards the inner corner, and backing aside from a standstill takes longer
-// than she does to reach it. Over the whole library the band profiles' runs
-// touching a person or a wall go from 22 to 26.
+// Off by default, measured (README, "Pulling over, for the band planners"):
+// over the library at seeds 1-20 it takes cohan's runs touching the
+// L-corner's person from 10 to 4, but cohan-invisible's from 5 to 6, and the
+// ward's from 0 to 4: 22 band runs touching, as without it, and one time-out
+// more. cohan-invisible, slower, meets her in the lower corridor while she
+// still walks, turned towards the inner corner, where backing aside opens
+// the gap too slowly.
 
 #include <optional>
 

@@ -304,7 +304,7 @@ LocalPlannerOutput SimpleFollower::pullOverOutput(const LocalPlannerInput& input
     return out;
   }
   out.command = pullOverCommand(pose, *pull_over_spot_, limits.max_backward, config_.goal_decel, limits,
-                                config_.turn_in_place_angle, config_.turn_gain);
+                                config_.turn_gain);
   if (config_.admissible_speed && input.field != nullptr && out.command.v < 0.0) {
     const double clearance = robot_.radius + config_.clearance_margin;
     const double w = out.command.w;

@@ -55,48 +55,51 @@ TEST_F(PullOverTest, HeldByAPersonAheadItBacksToTheRightAsFarAsTheWallAllows) {
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
 }
 
-TEST_F(PullOverTest, TheRightComesFirstWhereverSheIsAndTheLeftWhenTheRightHasNoRoom) {
-  // (6.9, 1.7), 0.3 m right of its line: still the right, (5.4, 1.4), as the
-  // two pass left shoulder to left shoulder.
-  std::optional<Vec2> s = spot(Vec2(6.9, 1.7), Vec2::Zero());
+TEST_F(PullOverTest, OnlyTheRightAndOnlyAWayThatOpensTheGapFromTheStart) {
+  // Straight ahead at (6.9, 2): away from her is (-1, 0), the way to the
+  // right (-1, -1) / sqrt 2, 45 degrees off it: (5.4, 1.4) as above.
+  std::optional<Vec2> s = spot(Vec2(6.9, 2.0), Vec2::Zero());
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->x(), 5.4, 1e-9);
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
-  // The robot at (6, 1.6), clearance 0.6: a spot (6 - a, 1.6 - a) on the
-  // right needs 0.6 - a >= 0.39, a <= 0.21, under the 0.3 m least; on the
-  // left (6 - a, 1.6 + a) needs 3 - 1.6 - a >= 0.39, a <= 1.01: a = 1.0, the
-  // spot (5, 2.6), 2.02 m from her at (6.9, 1.9), farther than the 0.95 m now.
-  s = pullOverSpot(Pose2{6.0, 1.6, 0.0}, kRadius, Vec2(6.9, 1.9), Vec2::Zero(), kClearance, kGap, {}, field_);
-  ASSERT_TRUE(s.has_value());
-  EXPECT_NEAR(s->x(), 5.0, 1e-9);
-  EXPECT_NEAR(s->y(), 2.6, 1e-9);
+  // At (6.9, 1.7), 0.3 m right of its line: away from her is (-0.949,
+  // 0.316), and the way to the right meets it at cos = 0.447, more than 60
+  // degrees off (the gap to her would hardly open): no spot. The left is not
+  // tried: it would only back the robot along her way.
+  EXPECT_FALSE(spot(Vec2(6.9, 1.7), Vec2::Zero()).has_value());
+  // The robot at (6, 1.6), clearance 0.6, her straight ahead: a spot
+  // (6 - a, 1.6 - a) needs 0.6 - a >= 0.39, a <= 0.21, under the 0.3 m least.
+  EXPECT_FALSE(pullOverSpot(Pose2{6.0, 1.6, 0.0}, kRadius, Vec2(6.9, 1.6), Vec2::Zero(), kClearance, kGap, {},
+                            field_)
+                   .has_value());
 }
 
 TEST_F(PullOverTest, APersonCrossingItsWayIsLetGoOnAndTheRobotPullsOverBehindThem) {
-  // At (6.9, 2.3), having moved (0, -0.5): across the robot's way, to its
-  // right. Towards the robot is (-0.9, -0.3) from her; the move's share along
-  // it, 0.15 / (0.5 * 0.949) = 0.32, is under cos 60 = 0.5, so she is
-  // crossing, and the side she leaves, the left, comes first: (5.4, 2.6),
-  // not (5.4, 1.4) into where she goes.
-  std::optional<Vec2> s = spot(Vec2(6.9, 2.3), Vec2(0.0, -0.5));
+  // Straight ahead at (6.9, 2), having moved (0, -0.5): across the robot's
+  // way, to its right. Towards the robot is (-0.9, 0) from her; the move has
+  // no share along it (under cos 60 = 0.5 of it), so she is crossing, and the
+  // robot pulls over to the side she leaves, the left: (5.4, 2.6), not
+  // (5.4, 1.4) into where she goes.
+  std::optional<Vec2> s = spot(Vec2(6.9, 2.0), Vec2(0.0, -0.5));
   ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(s->x(), 5.4, 1e-9);
   EXPECT_NEAR(s->y(), 2.6, 1e-9);
   // Crossing to the left, (0, 0.5): the right, (5.4, 1.4).
-  s = spot(Vec2(6.9, 2.3), Vec2(0.0, 0.5));
+  s = spot(Vec2(6.9, 2.0), Vec2(0.0, 0.5));
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
-  // Coming at it instead, (-0.5, 0): 0.45 / (0.5 * 0.949) = 0.95 >= 0.5, not
-  // crossing: the right.
-  s = spot(Vec2(6.9, 2.3), Vec2(-0.5, 0.0));
+  // Coming at it instead, (-0.5, 0): the whole move is towards the robot,
+  // not crossing: the right.
+  s = spot(Vec2(6.9, 2.0), Vec2(-0.5, 0.0));
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
   // A move under 0.1 m tells nothing: the right.
-  s = spot(Vec2(6.9, 2.3), Vec2(0.0, -0.09));
+  s = spot(Vec2(6.9, 2.0), Vec2(0.0, -0.09));
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(s->y(), 1.4, 1e-9);
 }
 
-TEST_F(PullOverTest, SomeoneBehindShortensTheMoveOrSendsItTheOtherWay) {
+TEST_F(PullOverTest, SomeoneBehindShortensTheMoveOrLeavesNoSpot) {
   // A person at (5, 1.4) behind the robot, where it would go. The chord from
   // (6, 2) to (6 - a, 2 - a) comes nearest her at its end (her projection on
   // it, 1.13 m along, is past its a sqrt(2) <= 0.85 m): sqrt((1 - a)^2 +
@@ -108,48 +111,43 @@ TEST_F(PullOverTest, SomeoneBehindShortensTheMoveOrSendsItTheOtherWay) {
   EXPECT_NEAR(s->x(), 5.7, 1e-9);
   EXPECT_NEAR(s->y(), 1.7, 1e-9);
   // The holder herself, beyond the robot from every spot, is not in the way
-  // (above). Someone at (5.65, 1.55), 0.07 m off the right-hand chords' line
-  // 0.57 m along it (or 0.16 m from the ends of the shortest), is: the left
-  // then, (5.4, 2.6), whose way points away from them ((-0.35, -0.45) .
-  // (-a, a) = -0.1 a).
-  s = spot(holder.position, Vec2::Zero(), {holder, personAt(5.65, 1.55)});
-  ASSERT_TRUE(s.has_value());
-  EXPECT_NEAR(s->x(), 5.4, 1e-9);
-  EXPECT_NEAR(s->y(), 2.6, 1e-9);
-  // From (6, 1.6), where the right has no room (above), someone at (5.5, 2.1)
-  // on the left-hand chords' line leaves no spot at all.
-  EXPECT_FALSE(pullOverSpot(Pose2{6.0, 1.6, 0.0}, kRadius, Vec2(6.9, 1.9), Vec2::Zero(), kClearance, kGap,
-                            {personAt(5.5, 2.1)}, field_)
-                   .has_value());
+  // (above). Someone at (5.65, 1.55), 0.07 m off the chords' line 0.57 m
+  // along it (or 0.16 m from the ends of the shortest), leaves no spot.
+  EXPECT_FALSE(spot(holder.position, Vec2::Zero(), {holder, personAt(5.65, 1.55)}).has_value());
 }
 
 TEST(PullOverCommandTest, ItBacksOnTheArcThroughTheSpotOrTurnsTowardsItFirst) {
   const sim::DiffDriveLimits pr2;  // 0.4 m/s backwards, 1.2 rad/s, 0.4 rad/s^2
-  const double in_place = 60.0 * sim::kPi / 180.0;
   // Straight behind, 1 m: the back faces it; sqrt(2 0.25 1) = 0.71 does not
   // bind, so full speed backwards: (-0.4, 0).
-  Twist t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-1.0, 0.0), 0.4, 0.25, pr2, in_place, 2.0);
+  Twist t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-1.0, 0.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_DOUBLE_EQ(t.v, -0.4);
   EXPECT_DOUBLE_EQ(t.w, 0.0);
   // Behind and to the right, (-1, -1): 45 degrees anticlockwise of the back
   // (at 180 degrees, the spot at 225). The arc's curvature 2 sin 45 / sqrt 2
   // = 1, so w = 0.4 * 1, under min(1.2, sqrt(2 0.4 pi/4) = 0.79): (-0.4, 0.4).
-  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-1.0, -1.0), 0.4, 0.25, pr2, in_place, 2.0);
+  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-1.0, -1.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_NEAR(t.v, -0.4, 1e-12);
   EXPECT_NEAR(t.w, 0.4, 1e-12);
-  // Straight to the right, 90 degrees off the back: turn in place, 2 * pi/2
-  // capped at sqrt(2 0.4 pi/2) = 1.121 rad/s, anticlockwise (the back comes
-  // round from 180 to 270 degrees).
-  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(0.0, -1.0), 0.4, 0.25, pr2, in_place, 2.0);
+  // Straight to the right, 90 degrees off the back: still backing, on the
+  // arc of curvature 2 sin 90 / 1 = 2 (a quarter circle of radius 0.5): w =
+  // 0.4 * 2 = 0.8, under min(1.2, sqrt(2 0.4 pi/2) = 1.121), so full speed.
+  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(0.0, -1.0), 0.4, 0.25, pr2, 2.0);
+  EXPECT_NEAR(t.v, -0.4, 1e-12);
+  EXPECT_NEAR(t.w, 0.8, 1e-12);
+  // Ahead and to the right, (1, -1), 135 degrees off the back: turn on the
+  // spot first, 2 * 3 pi/4 capped at sqrt(2 0.4 3 pi/4) = 1.373, and at
+  // 1.2: anticlockwise (the back comes round from 180 towards 315 degrees).
+  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(1.0, -1.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_EQ(t.v, 0.0);
-  EXPECT_NEAR(t.w, std::sqrt(0.8 * sim::kPi / 2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(t.w, 1.2);
   // Within 5 cm: a stop.
-  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-0.04, 0.0), 0.4, 0.25, pr2, in_place, 2.0);
+  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-0.04, 0.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_EQ(t.v, 0.0);
   EXPECT_EQ(t.w, 0.0);
   EXPECT_TRUE(atPullOverSpot(Pose2{0.0, 0.0, 0.0}, Vec2(-0.04, 0.0)));
   // Near it, the goal ramp: 0.2 m away, sqrt(2 0.25 0.2) = 0.316 m/s.
-  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-0.2, 0.0), 0.4, 0.25, pr2, in_place, 2.0);
+  t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-0.2, 0.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_NEAR(t.v, -std::sqrt(0.1), 1e-12);
 }
 
