@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "lookout/planner/band/teb_fallback.hpp"
+#include "lookout/planner/admissible_speed.hpp"
+#include "lookout/planner/simple/simple_follower.hpp"  // brakingKeepsClear
 #include "lookout/planner/pull_over.hpp"
 
 namespace lookout::planner {
@@ -14,7 +15,8 @@ namespace {
 // The follower's defaults for the ramp and the turn on the spot.
 constexpr double kDecel = 0.25;         // m/s^2: speed at most sqrt(2 kDecel distance)
 constexpr double kTurnGain = 2.0;       // 1/s
-constexpr double kGap = 0.1;            // m between the robot's disc and anyone in its way
+constexpr double kGap = 0.1;           // m between the robot's disc and anyone in its way
+constexpr double kApproach = 0.05;     // m/s towards the robot, at least
 
 }  // namespace
 
@@ -48,7 +50,18 @@ std::optional<Twist> BandPullOver::command(const LocalPlannerInput& input, const
   if (!pullOverWayClear(pose.position(), robot.radius, *spot_, kGap, input.humans)) return Twist{};
   Twist out = pullOverCommand(pose, *spot_, robot.limits.max_backward, kDecel, robot.limits, kTurnGain);
   if (input.field != nullptr && out.v < 0.0) {
-    out.v = admissibleSpeed(pose, out, robot.limits, control_period, *input.field, clearance);
+    // Braked from the twist the robot has, not from the command: the base
+    // reaches the command only at its accelerations, and backing at 0.4 m/s
+    // it still goes 0.27 m whatever is commanded (the band's own check,
+    // admissibleSpeed, starts from the command, which a band keeps near the
+    // robot's twist; pulling over does not). Without it the ward's runs
+    // touched a wall while pulling over.
+    const Twist twist{std::isfinite(input.robot.twist.v) ? input.robot.twist.v : 0.0,
+                      std::isfinite(input.robot.twist.w) ? input.robot.twist.w : 0.0};
+    const double w = out.w;
+    out.v = admissibleSpeedBy(out.v, [&](double speed) {
+      return brakingKeepsClear(pose, twist, {speed, w}, robot.limits, control_period, *input.field, clearance);
+    });
   }
   return out;
 }
@@ -77,6 +90,9 @@ std::optional<Twist> BandPullOver::update(const LocalPlannerInput& input, const 
   for (const PlannedHuman& human : input.humans) {
     if (!human.position.allFinite() || !human.velocity.allFinite()) continue;
     if (!(human.velocity.norm() < config_.holder_speed)) continue;
+    // Coming at the robot, if slowly: someone who stands is gone round by
+    // the band, not waited for.
+    if (!(human.velocity.dot(robot_at - human.position) > kApproach * (robot_at - human.position).norm())) continue;
     const Vec2 offset = human.position - robot_at;
     const double distance = offset.norm();
     if (offset.dot(heading) > 0.0 && distance <= config_.near && distance < nearest) {

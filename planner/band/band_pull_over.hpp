@@ -16,16 +16,17 @@
 // walls) and stands there until she is past along the global path, out of
 // sight, or `wait` seconds are over; then the band drives again. While
 // pulled over the band is still solved each cycle (its state stays warm);
-// its command is not used. Off (enabled false, the default), the planner is
+// its command is not used. Not while patience (patience.hpp) relieves a
+// wait: that is the way out of a freeze, and backing aside undoes the
+// progress it counts (the ward at seed 10 then timed out). Off (enabled
+// false, the default), the planner is
 // as before, bit for bit.
 //
 // Off by default, measured (README, "Pulling over, for the band planners"):
 // over the library at seeds 1-20 it takes cohan's runs touching the
-// L-corner's person from 10 to 4, but cohan-invisible's from 5 to 6, and the
-// ward's from 0 to 4: 22 band runs touching, as without it, and one time-out
-// more. cohan-invisible, slower, meets her in the lower corridor while she
-// still walks, turned towards the inner corner, where backing aside opens
-// the gap too slowly.
+// L-corner's person from 10 to 3 (cohan-invisible's stay 5) and the band
+// runs touching anyone or a wall from 22 to 16, but one cohan ward run
+// (seed 12) then times out at the visitor who stands at her route's end.
 
 #include <optional>
 
@@ -56,6 +57,8 @@ class BandPullOver {
                               const sim::RobotDescription& robot, double clearance, double control_period);
 
   bool active() const { return spot_.has_value(); }
+  // Stops pulling over (the next update may begin afresh).
+  void cancel() { spot_.reset(); }
 
  private:
   std::optional<Twist> command(const LocalPlannerInput& input, const sim::RobotDescription& robot,

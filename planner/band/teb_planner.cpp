@@ -157,10 +157,14 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   out.ok = true;
   out.mode = mode;
   out.costs = last_result_.costs;
-  // Pulling over (band_pull_over.hpp): backing aside instead of straight.
-  if (std::optional<Twist> aside = pull_over_.update(input, out.command, robot_,
-                                                     robot_.radius + config_.fallback.wall_margin,
-                                                     config_.control_period)) {
+  // Pulling over (band_pull_over.hpp): backing aside instead of straight;
+  // not once patience has begun to relieve a wait (it is the way out of a
+  // freeze, and pulling over backs the robot off the progress it counts).
+  if (wait.relief > 0.0) {
+    pull_over_.cancel();
+  } else if (std::optional<Twist> aside = pull_over_.update(input, out.command, robot_,
+                                                            robot_.radius + config_.fallback.wall_margin,
+                                                            config_.control_period)) {
     out.command = *aside;
     out.trajectory = rolloutTwist(pose, out.command, 1.0, 0.1);
   }

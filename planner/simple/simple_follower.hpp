@@ -43,7 +43,7 @@
 //   the robot as on the path.
 // - Pulling over (pull_over): otherwise (the human is walking, or neither side
 //   is clear) the robot backs at up to max_backward to a spot behind it and
-//   aside, away from the human (pull_over.hpp), and waits there until they
+//   aside, away from the human (planner/pull_over.hpp), and waits there until they
 //   are past (behind the robot along the path's direction at its projection,
 //   or out of sight) or pull_over_wait seconds are over, then follows the path
 //   again (and is held, and gives way, afresh).

@@ -76,19 +76,19 @@ TEST_F(BandPullOverTest, ABandBackingAwayFromAPersonStandingAheadBacksToTheSpotA
 
 TEST_F(BandPullOverTest, ItWaitsAtMostWaitSecondsAndEndsWhenSheIsOutOfSight) {
   BandPullOver pull(on());
-  ASSERT_TRUE(pull.update(input(10.0, 6.9, 0.0), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
-  EXPECT_TRUE(pull.update(input(17.9, 6.9, 0.0), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
+  ASSERT_TRUE(pull.update(input(10.0, 6.9, -0.1), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
+  EXPECT_TRUE(pull.update(input(17.9, 6.9, -0.1), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
   // 8 s after it began: over (and, the band still backing, it begins afresh
   // only on the next cycle's call).
-  EXPECT_FALSE(pull.update(input(18.0, 6.9, 0.0), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
+  EXPECT_FALSE(pull.update(input(18.0, 6.9, -0.1), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
   BandPullOver other(on());
-  ASSERT_TRUE(other.update(input(10.0, 6.9, 0.0), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
-  LocalPlannerInput gone = input(10.1, 6.9, 0.0);
+  ASSERT_TRUE(other.update(input(10.0, 6.9, -0.1), Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
+  LocalPlannerInput gone = input(10.1, 6.9, -0.1);
   gone.humans.clear();
   EXPECT_FALSE(other.update(gone, Twist{-0.2, 0.0}, robot_, kClearance, kPeriod).has_value());
 }
 
-TEST_F(BandPullOverTest, OnlyABandBackingAwayFromASlowPersonAheadStartsIt) {
+TEST_F(BandPullOverTest, OnlyABandBackingAwayFromASlowPersonComingAtItStartsIt) {
   const auto starts = [&](const BandPullOverConfig& config, double x, double vx, double band_v) {
     BandPullOver pull(config);
     return pull.update(input(10.0, x, vx), Twist{band_v, 0.0}, robot_, kClearance, kPeriod).has_value();
@@ -97,6 +97,8 @@ TEST_F(BandPullOverTest, OnlyABandBackingAwayFromASlowPersonAheadStartsIt) {
   EXPECT_FALSE(starts(on(), 6.9, -0.1, 0.3));     // the band drives on
   EXPECT_FALSE(starts(on(), 6.9, -0.1, -0.04));   // backs, but slower than trigger_speed 0.05
   EXPECT_FALSE(starts(on(), 6.9, -0.31, -0.2));   // she walks faster than holder_speed 0.3
+  EXPECT_FALSE(starts(on(), 6.9, -0.04, -0.2));   // she comes at it slower than 0.05 m/s: stands
+  EXPECT_FALSE(starts(on(), 6.9, 0.1, -0.2));     // she walks away
   EXPECT_FALSE(starts(on(), 8.1, -0.1, -0.2));    // 2.1 m away, beyond near (2 m)
   EXPECT_FALSE(starts(on(), 5.5, -0.1, -0.2));    // behind the robot
   EXPECT_FALSE(starts(BandPullOverConfig{}, 6.9, -0.1, -0.2));  // off, the default
