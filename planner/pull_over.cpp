@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lookout/planner/admissible_speed.hpp"
 #include "lookout/planner/chord_clearance.hpp"
 #include "lookout/planner/polyline.hpp"
 
@@ -12,11 +13,6 @@ namespace {
 
 constexpr double kArrived = 0.05;  // m from the spot
 constexpr double kTurnInPlace = sim::kPi / 2.0;  // rad off the back: turn on the spot first
-
-}  // namespace
-
-
-namespace {
 
 // +1 to pull over to the robot's left, -1 to its right (see the header).
 double pullOverSide(const Vec2& robot, const Vec2& left, const Vec2& holder, const Vec2& moved) {
@@ -67,20 +63,38 @@ std::optional<Vec2> pullOverSpot(const Pose2& pose, double robot_radius, const V
   return std::nullopt;
 }
 
-Vec2 pathDirectionAt(const std::vector<Vec2>& path, const Vec2& robot, double yaw) {
-  const Vec2 heading(std::cos(yaw), std::sin(yaw));
-  if (path.size() < 2) return heading;
-  const double s = projectOntoPath(path, robot).arc_length;
-  const Vec2 along = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
-  return along.norm() > 1e-9 ? Vec2(along / along.norm()) : heading;
-}
-
-bool pastAlongPath(const std::vector<Vec2>& path, const Vec2& robot, const Vec2& point) {
+bool pullOverHolderPast(const LocalPlannerInput& input, int holder_id) {
+  const auto holder = std::find_if(input.humans.begin(), input.humans.end(),
+                                   [&](const PlannedHuman& h) { return h.id == holder_id; });
+  if (holder == input.humans.end() || !holder->position.allFinite() || input.global_path == nullptr) return true;
+  const std::vector<Vec2>& path = *input.global_path;
+  const Vec2 robot = input.robot.pose.position();
   if (path.empty()) return true;
-  return (point - robot).dot(pathDirectionAt(path, robot, 0.0)) <= 0.0;
+  // The path's direction over 5 cm either side of the robot's projection
+  // (+x where it has none).
+  Vec2 along(1.0, 0.0);
+  if (path.size() >= 2) {
+    const double s = projectOntoPath(path, robot).arc_length;
+    const Vec2 d = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
+    if (d.norm() > 1e-9) along = d / d.norm();
+  }
+  return (holder->position - robot).dot(along) <= 0.0;
 }
 
-bool atPullOverSpot(const Pose2& pose, const Vec2& spot) { return (spot - pose.position()).norm() <= kArrived; }
+Twist pullOverStep(const LocalPlannerInput& input, const Vec2& spot, double robot_radius,
+                   const sim::DiffDriveLimits& limits, double gap, double decel, double turn_gain, double clearance,
+                   double period, bool keep_off_walls) {
+  const Pose2& pose = input.robot.pose;
+  if (!pullOverWayClear(pose.position(), robot_radius, spot, gap, input.humans)) return Twist{};
+  Twist out = pullOverCommand(pose, spot, limits.max_backward, decel, limits, turn_gain);
+  if (keep_off_walls && input.field != nullptr && out.v < 0.0) {
+    const double w = out.w;
+    out.v = admissibleSpeedBy(out.v, [&](double speed) {
+      return brakingKeepsClear(pose, input.robot.twist, {speed, w}, limits, period, *input.field, clearance);
+    });
+  }
+  return out;
+}
 
 Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double decel,
                       const sim::DiffDriveLimits& limits, double turn_gain) {

@@ -51,10 +51,6 @@ std::optional<Vec2> pullOverSpot(const Pose2& pose, double robot_radius, const V
                                  double clearance, double gap, const std::vector<PlannedHuman>& humans,
                                  const sim::DistanceField& field);
 
-// The unit direction of `path` at the robot's projection onto it (over 5 cm
-// either side); the heading `yaw` where the path has none.
-Vec2 pathDirectionAt(const std::vector<Vec2>& path, const Vec2& robot, double yaw);
-
 // True unless a human the robot would move towards (ahead of it along the
 // chord to the spot) has their disc within `gap` of the robot's along that
 // chord; while one has, the robot waits. (The holder, on the far side of the
@@ -73,12 +69,19 @@ bool pullOverWayClear(const Vec2& robot, double robot_radius, const Vec2& spot, 
 Twist pullOverCommand(const Pose2& pose, const Vec2& spot, double speed, double decel,
                       const sim::DiffDriveLimits& limits, double turn_gain);
 
-// Within 5 cm of the spot.
-bool atPullOverSpot(const Pose2& pose, const Vec2& spot);
+// True when the person with id `holder_id` is past the robot (behind it
+// along the global path's direction where the robot is) or out of sight.
+bool pullOverHolderPast(const LocalPlannerInput& input, int holder_id);
 
-// True when `point` is behind the robot along the path's direction at the
-// robot's projection onto it (taken over 5 cm either side): a person given
-// way to is past.
-bool pastAlongPath(const std::vector<Vec2>& path, const Vec2& robot, const Vec2& point);
+// This cycle's command, pulled over towards `spot`: a stop while someone is
+// in the way (pullOverWayClear with `gap`); else pullOverCommand at up to
+// the base's max_backward, its speed lowered (with a field and
+// keep_off_walls) until braking from the twist the robot has keeps
+// `clearance` (brakingKeepsClear over `period`; not from the command: backing
+// at 0.4 m/s the base still goes 0.27 m whatever is commanded, and the ward's
+// runs touched a wall).
+Twist pullOverStep(const LocalPlannerInput& input, const Vec2& spot, double robot_radius,
+                   const sim::DiffDriveLimits& limits, double gap, double decel, double turn_gain, double clearance,
+                   double period, bool keep_off_walls = true);
 
 }  // namespace lookout::planner

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "lookout/planner/admissible_speed.hpp"
-#include "lookout/planner/simple/simple_follower.hpp"  // brakingKeepsClear
 #include "lookout/planner/pull_over.hpp"
 
 namespace lookout::planner {
@@ -44,28 +42,6 @@ const sim::FieldListOf<BandPullOverConfig>& bandPullOverFields() {
   return list;
 }
 
-std::optional<Twist> BandPullOver::command(const LocalPlannerInput& input, const sim::RobotDescription& robot,
-                                           double clearance, double control_period) const {
-  const Pose2& pose = input.robot.pose;
-  if (!pullOverWayClear(pose.position(), robot.radius, *spot_, kGap, input.humans)) return Twist{};
-  Twist out = pullOverCommand(pose, *spot_, robot.limits.max_backward, kDecel, robot.limits, kTurnGain);
-  if (input.field != nullptr && out.v < 0.0) {
-    // Braked from the twist the robot has, not from the command: the base
-    // reaches the command only at its accelerations, and backing at 0.4 m/s
-    // it still goes 0.27 m whatever is commanded (the band's own check,
-    // admissibleSpeed, starts from the command, which a band keeps near the
-    // robot's twist; pulling over does not). Without it the ward's runs
-    // touched a wall while pulling over.
-    const Twist twist{std::isfinite(input.robot.twist.v) ? input.robot.twist.v : 0.0,
-                      std::isfinite(input.robot.twist.w) ? input.robot.twist.w : 0.0};
-    const double w = out.w;
-    out.v = admissibleSpeedBy(out.v, [&](double speed) {
-      return brakingKeepsClear(pose, twist, {speed, w}, robot.limits, control_period, *input.field, clearance);
-    });
-  }
-  return out;
-}
-
 std::optional<Twist> BandPullOver::update(const LocalPlannerInput& input, const Twist& band_command,
                                           const sim::RobotDescription& robot, double clearance,
                                           double control_period) {
@@ -75,11 +51,10 @@ std::optional<Twist> BandPullOver::update(const LocalPlannerInput& input, const 
   const Pose2& pose = input.robot.pose;
   const Vec2 robot_at = pose.position();
   if (spot_) {
-    const auto holder = std::find_if(input.humans.begin(), input.humans.end(),
-                                     [&](const PlannedHuman& h) { return h.id == holder_; });
-    const bool past = holder == input.humans.end() || !holder->position.allFinite() ||
-                      pastAlongPath(*input.global_path, robot_at, holder->position);
-    if (input.time < until_ && !past) return command(input, robot, clearance, control_period);
+    if (input.time < until_ && !pullOverHolderPast(input, holder_)) {
+      return pullOverStep(input, *spot_, robot.radius, robot.limits, kGap, kDecel, kTurnGain, clearance,
+                          control_period);
+    }
     spot_.reset();
     return std::nullopt;
   }
@@ -106,7 +81,7 @@ std::optional<Twist> BandPullOver::update(const LocalPlannerInput& input, const 
   if (!spot_) return std::nullopt;
   until_ = input.time + config_.wait;
   holder_ = holder->id;
-  return command(input, robot, clearance, control_period);
+  return pullOverStep(input, *spot_, robot.radius, robot.limits, kGap, kDecel, kTurnGain, clearance, control_period);
 }
 
 }  // namespace lookout::planner

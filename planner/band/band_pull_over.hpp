@@ -61,9 +61,6 @@ class BandPullOver {
   void cancel() { spot_.reset(); }
 
  private:
-  std::optional<Twist> command(const LocalPlannerInput& input, const sim::RobotDescription& robot,
-                               double clearance, double control_period) const;
-
   BandPullOverConfig config_;
   std::optional<Vec2> spot_;
   double until_ = 0.0;  // s

@@ -52,8 +52,6 @@ void appendBetween(const std::vector<Vec2>& points, double from, double to, std:
   out.push_back(pointAtArcLength(points, to));
 }
 
-double towards(double x, double target, double step) { return x + std::clamp(target - x, -step, step); }
-
 }  // namespace
 
 const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
@@ -235,43 +233,6 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
   return best;
 }
 
-bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& command,
-                       const sim::DiffDriveLimits& limits, double period, const sim::DistanceField& field,
-                       double clearance) {
-  if (!finitePose(pose) || !std::isfinite(command.v) || !std::isfinite(command.w)) return false;
-  constexpr double kDt = 0.02;
-  const double floor = std::min(clearance, field.clearance(pose.position())) - 1e-3;
-  double v = std::isfinite(twist.v) ? twist.v : 0.0;
-  double w = std::isfinite(twist.w) ? twist.w : 0.0;
-  Pose2 p = pose;
-  // The clearance is a distance to a set, so it changes by no more than the
-  // robot moves: within `slack` of a point whose clearance exceeds the floor
-  // by slack, every point is clear too and is not looked up (the same answer
-  // as looking up every point, for a fraction of the look-ups). Off the grid
-  // the clearance drops to 0, so the slack also stays within the grid.
-  const sim::OccupancyGrid& grid = field.grid();
-  const double x0 = grid.origin().x(), y0 = grid.origin().y();
-  const double x1 = x0 + grid.widthMeters(), y1 = y0 + grid.heightMeters();
-  double slack = 0.0;  // m the robot may still move without a look-up
-  const int held = std::max(1, static_cast<int>(std::lround(period / kDt)));
-  for (int i = 0; i < held + 1000; ++i) {
-    const double target_v = i < held ? command.v : 0.0;
-    if (i >= held && v == 0.0) break;
-    v = towards(v, target_v, limits.max_linear_accel * kDt);
-    w = towards(w, command.w, limits.max_angular_accel * kDt);
-    p.x += v * kDt * std::cos(p.yaw);
-    p.y += v * kDt * std::sin(p.yaw);
-    p.yaw += w * kDt;
-    slack -= std::abs(v) * kDt;
-    if (slack > 0.0) continue;
-    const double c = field.clearance(p.position());
-    if (c < floor) return false;
-    const double edge = std::min(std::min(p.x - x0, x1 - p.x), std::min(p.y - y0, y1 - p.y));
-    slack = std::min(c - floor, edge) - 1e-9;
-  }
-  return true;
-}
-
 Twist SimpleFollower::yieldCommand(const LocalPlannerInput& input) const {
   const Pose2& pose = input.robot.pose;
   const double speed = std::min(config_.yield_speed, robot_.limits.max_backward);
@@ -284,36 +245,14 @@ Twist SimpleFollower::yieldCommand(const LocalPlannerInput& input) const {
   return Twist{-speed, 0.0};
 }
 
-bool SimpleFollower::pullOverHolderPast(const LocalPlannerInput& input) const {
-  const auto holder = std::find_if(input.humans.begin(), input.humans.end(),
-                                   [&](const PlannedHuman& h) { return h.id == pull_over_holder_; });
-  if (holder == input.humans.end() || !holder->position.allFinite()) return true;
-  return pastAlongPath(*input.global_path, input.robot.pose.position(), holder->position);
-}
-
 LocalPlannerOutput SimpleFollower::pullOverOutput(const LocalPlannerInput& input) const {
-  const Pose2& pose = input.robot.pose;
   LocalPlannerOutput out;
   out.mode = PlannerMode::Normal;
   out.ok = true;
-  const sim::DiffDriveLimits& limits = robot_.limits;
-  // Someone has come into the way to the spot: wait.
-  if (!pullOverWayClear(pose.position(), robot_.radius, *pull_over_spot_, config_.corridor_margin, input.humans)) {
-    out.command = Twist{};
-    out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
-    return out;
-  }
-  out.command = pullOverCommand(pose, *pull_over_spot_, limits.max_backward, config_.goal_decel, limits,
-                                config_.turn_gain);
-  if (config_.admissible_speed && input.field != nullptr && out.command.v < 0.0) {
-    const double clearance = robot_.radius + config_.clearance_margin;
-    const double w = out.command.w;
-    out.command.v = admissibleSpeedBy(out.command.v, [&](double speed) {
-      return brakingKeepsClear(pose, input.robot.twist, {speed, w}, limits, kControlPeriod, *input.field,
-                               clearance);
-    });
-  }
-  out.trajectory = rolloutTwist(pose, out.command, config_.plan_horizon, config_.plan_dt);
+  out.command = pullOverStep(input, *pull_over_spot_, robot_.radius, robot_.limits, config_.corridor_margin,
+                             config_.goal_decel, config_.turn_gain, robot_.radius + config_.clearance_margin,
+                             kControlPeriod, config_.admissible_speed);
+  out.trajectory = rolloutTwist(input.robot.pose, out.command, config_.plan_horizon, config_.plan_dt);
   return out;
 }
 
@@ -342,7 +281,7 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
 
   // Pulled over for a human walking up: until they are past, or the wait is over.
   if (pull_over_spot_) {
-    if (input.time < pull_over_until_ && !pullOverHolderPast(input)) return pullOverOutput(input);
+    if (input.time < pull_over_until_ && !pullOverHolderPast(input, pull_over_holder_)) return pullOverOutput(input);
     pull_over_spot_.reset();
     held_since_ = -1.0;
     holder_id_ = -1;
@@ -437,8 +376,8 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
         }
         detour_.clear();
         if (config_.pull_over && holder != nullptr && input.field != nullptr) {
-          const Vec2 moved = holder->id == holder_id_ ? Vec2(holder->position - holder_from_) : Vec2(Vec2::Zero());
-          pull_over_spot_ = pullOverSpot(pose, robot_.radius, holder->position, moved,
+          // holder_id_ is the holder's: it was set above when the holder changed.
+          pull_over_spot_ = pullOverSpot(pose, robot_.radius, holder->position, holder->position - holder_from_,
                                          robot_.radius + config_.clearance_margin, config_.corridor_margin,
                                          input.humans, *input.field);
           if (pull_over_spot_) {

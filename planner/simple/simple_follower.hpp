@@ -73,6 +73,7 @@
 #include <string>
 #include <vector>
 
+#include "lookout/planner/admissible_speed.hpp"
 #include "lookout/planner/local_planner.hpp"
 #include "lookout/sim/field_list.hpp"
 #include "lookout/sim/robot_description.hpp"
@@ -136,13 +137,6 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
                                 double robot_radius, const SimpleFollowerConfig& config,
                                 const sim::DistanceField* field, double* pass_end);
 
-// True when `command`, reached from `twist` within the limits and held for
-// `period`, then braked to rest at max_linear_accel with its turn rate kept,
-// keeps the robot's centre at least min(clearance, its clearance now) from
-// the walls (integrated every 0.02 s).
-bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& command,
-                       const sim::DiffDriveLimits& limits, double period, const sim::DistanceField& field,
-                       double clearance);
 
 class SimpleFollower : public LocalPlanner {
  public:
@@ -163,8 +157,6 @@ class SimpleFollower : public LocalPlanner {
  private:
   // The command while giving way: backwards while the way behind is clear, else a stop.
   Twist yieldCommand(const LocalPlannerInput& input) const;
-  // Pulled over: true when the human it gave way to is past (or gone).
-  bool pullOverHolderPast(const LocalPlannerInput& input) const;
   // Pulled over: back to the spot (braking kept off the walls), then stand.
   LocalPlannerOutput pullOverOutput(const LocalPlannerInput& input) const;
 

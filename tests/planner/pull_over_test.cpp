@@ -145,7 +145,6 @@ TEST(PullOverCommandTest, ItBacksOnTheArcThroughTheSpotOrTurnsTowardsItFirst) {
   t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-0.04, 0.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_EQ(t.v, 0.0);
   EXPECT_EQ(t.w, 0.0);
-  EXPECT_TRUE(atPullOverSpot(Pose2{0.0, 0.0, 0.0}, Vec2(-0.04, 0.0)));
   // Near it, the goal ramp: 0.2 m away, sqrt(2 0.25 0.2) = 0.316 m/s.
   t = pullOverCommand(Pose2{0.0, 0.0, 0.0}, Vec2(-0.2, 0.0), 0.4, 0.25, pr2, 2.0);
   EXPECT_NEAR(t.v, -std::sqrt(0.1), 1e-12);
