@@ -34,6 +34,11 @@ struct BandConfig {
   // m: a warm-started band farther than this from the global path is solved
   // alongside a fresh band from the path, and the cheaper one kept.
   double fresh_band_deviation = 1.0;
+  // A warm-started band slower than this many times the local path's length
+  // at the forward speed in force (a band stuck creeping, its poses bunched
+  // at dt_max, after cycles of a person holding it) is solved alongside a
+  // fresh band too, and the cheaper one kept. 0: never.
+  double fresh_band_slowness = 2.0;
   double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
 };
 

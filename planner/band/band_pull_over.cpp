@@ -27,7 +27,8 @@ const sim::FieldListOf<BandPullOverConfig>& bandPullOverFields() {
                           "to a spot aside, away from them, and waits there for them to pass (every band profile).");
     l.boolean("enabled", &C::enabled)
         .means("true: pull over; false: the band's own command, backing straight if it does")
-        .from(sim::FieldSource::Measured, "the library at seeds 1-20: off (README, \"Pulling over\")");
+        .from(sim::FieldSource::Measured,
+               "the library at seeds 1-20 and 21-40, with a creeping band re-seeded: on (README, \"Pulling over\")");
     l.number("near", &C::near, aboveUpTo(0.0, 100.0)).unitIs("m")
         .means("a visible person ahead within this, centre to centre, is given way to");
     l.number("trigger_speed", &C::trigger_speed, between(0.0, 10.0)).unitIs("m/s")

@@ -19,14 +19,14 @@
 // its command is not used. Not while patience (patience.hpp) relieves a
 // wait: that is the way out of a freeze, and backing aside undoes the
 // progress it counts (the ward at seed 10 then timed out). Off (enabled
-// false, the default), the planner is
-// as before, bit for bit.
+// false), the planner is as it was before pulling over, bit for bit.
 //
-// Off by default, measured (README, "Pulling over, for the band planners"):
-// over the library at seeds 1-20 it takes cohan's runs touching the
-// L-corner's person from 10 to 3 (cohan-invisible's stay 5) and the band
-// runs touching anyone or a wall from 22 to 16, but one cohan ward run
-// (seed 12) then times out at the visitor who stands at her route's end.
+// On by default since a band stuck creeping is re-seeded
+// (band.fresh_band_slowness): alone, over the library at seeds 1-20, it took
+// cohan's runs touching the L-corner's person from 10 to 3 but timed one
+// cohan ward run out (seed 12) at the visitor who stands at her route's end,
+// where the band crept; with the re-seeding no run times out (README,
+// "Pulling over, for the band planners").
 
 #include <optional>
 
@@ -37,7 +37,7 @@
 namespace lookout::planner {
 
 struct BandPullOverConfig {
-  bool enabled = false;
+  bool enabled = true;
   double near = 2.0;           // m, centre to centre
   double trigger_speed = 0.05;  // m/s: a band backing faster than this
   double holder_speed = 0.3;   // m/s: from a person slower than this (a standoff)

@@ -47,6 +47,11 @@ const FieldListOf<BandConfig>& bandFields() {
         .means("a warm-started band farther than this from the global path is solved alongside a fresh band "
                "from the path, and the cheaper one kept")
         .from(FieldSource::Measured, "the corridor's planner failures");
+    l.number("fresh_band_slowness", &BandConfig::fresh_band_slowness, between(0.0, 1000.0))
+        .means("a warm-started band taking longer than this times the local path's length over the forward "
+               "speed in force (stuck creeping) is solved alongside a fresh band, and the fresh one kept if it is "
+               "cheaper and no worse for the people; 0: never")
+        .from(FieldSource::Measured, "the ward's creeping band; the library at seeds 21-40 held out (README)");
     l.number("goal_tolerance", &BandConfig::goal_tolerance, aboveUpTo(0.0, 10.0)).unitIs("m")
         .means("this close to the goal the band planner stops the robot");
     l.relation("dt_hysteresis", "must be less than dt_ref",

@@ -18,6 +18,17 @@ namespace {
 
 bool finitePose(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
+// The summed cost of the terms about people (every term beyond the band's own).
+double peopleCost(const std::vector<TermCost>& costs) {
+  double sum = 0.0;
+  for (const TermCost& term : costs) {
+    for (const CostTermEntry& entry : costTermRegistry()) {
+      if (entry.name == term.name && entry.needs != Knowledge::Band) sum += term.cost;
+    }
+  }
+  return sum;
+}
+
 bool usablePath(const std::vector<Vec2>* path) {
   return path != nullptr && !path->empty() &&
          std::all_of(path->begin(), path->end(), [](const Vec2& p) { return p.allFinite(); });
@@ -130,10 +141,18 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   // (around an obstacle on the wrong side): a fresh band from the path is
   // solved too, with one outer iteration to bound the cycle's time, and the
   // cheaper of the two kept.
-  if (warm && maxPathDeviation(band_, local.path) > config_.band.fresh_band_deviation) {
+  // So may a warm band stuck creeping (fresh_band_slowness).
+  const double slowness = config_.band.fresh_band_slowness;
+  const bool slow = slowness > 0.0 && solved && limits.max_forward > 0.0 &&
+                    band_.duration() * limits.max_forward > slowness * polylineLength(local.path);
+  const bool strayed = warm && maxPathDeviation(band_, local.path) > config_.band.fresh_band_deviation;
+  if (warm && (slow || strayed)) {
     Band fresh = initialBand(pose, local.path, local.goal, config_.band, motion);
     OptimizerResult fresh_result;
-    if (solve(scene, fresh, fresh_result, 1) && (!solved || fresh_result.cost < last_result_.cost)) {
+    // A creeping band gives way only to one no worse for the people: its
+    // slowness may be what keeps them clear.
+    if (solve(scene, fresh, fresh_result, 1) && (!solved || fresh_result.cost < last_result_.cost) &&
+        (strayed || peopleCost(fresh_result.costs) <= peopleCost(last_result_.costs))) {
       band_ = std::move(fresh);
       last_result_ = std::move(fresh_result);
       solved = true;

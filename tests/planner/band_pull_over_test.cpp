@@ -101,7 +101,9 @@ TEST_F(BandPullOverTest, OnlyABandBackingAwayFromASlowPersonComingAtItStartsIt) 
   EXPECT_FALSE(starts(on(), 6.9, 0.1, -0.2));     // she walks away
   EXPECT_FALSE(starts(on(), 8.1, -0.1, -0.2));    // 2.1 m away, beyond near (2 m)
   EXPECT_FALSE(starts(on(), 5.5, -0.1, -0.2));    // behind the robot
-  EXPECT_FALSE(starts(BandPullOverConfig{}, 6.9, -0.1, -0.2));  // off, the default
+  BandPullOverConfig off = on();
+  off.enabled = false;
+  EXPECT_FALSE(starts(off, 6.9, -0.1, -0.2));  // off
 }
 
 }  // namespace

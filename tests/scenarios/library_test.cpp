@@ -143,7 +143,9 @@ TEST(Library, TheSimpleProfileGivesWayInTheHeadOnDoorway) {
 // person wants through the door the robot stands in; each waits for the
 // other). Without patience both wait to the time limit (120 s, 60 s); with
 // it the robot backs away after 10 s without progress, then (cohan) plans
-// people's discs smaller, and both reach the goal.
+// people's discs smaller, and both reach the goal. Pulling over and the
+// re-seeding of a creeping band came later and end both freezes on their
+// own (below), so they are off here: this is patience alone.
 TEST(Library, PatienceEndsTheBandPlannersFreezes) {
   struct Freeze {
     const char* scene;
@@ -154,6 +156,8 @@ TEST(Library, PatienceEndsTheBandPlannersFreezes) {
     for (const bool patient : {true, false}) {
       Scenario scenario = loadScenario((kLibrary / (std::string(freeze.scene) + ".yaml")).string());
       scenario.planner.params.teb.patience.enabled = patient;
+      scenario.planner.params.teb.pull_over.enabled = false;
+      scenario.planner.params.teb.band.fresh_band_slowness = 0.0;
       // Both freezes were found with straight predictions of people; with
       // predictions that turn along walls the ward's visitor is predicted
       // where she stops and cohan no longer waits there (the runs differ).
@@ -166,6 +170,35 @@ TEST(Library, PatienceEndsTheBandPlannersFreezes) {
       if (patient) {
         EXPECT_EQ(s.contacts.robot_wall, 0) << freeze.scene;
       }
+    }
+  }
+}
+
+// A band stuck creeping (planner/band/band.hpp, fresh_band_slowness):
+// `cohan` in the ward at seed 10, patience and pulling over off, as in the
+// freeze above. Held by the visitor who stands by the last door, the warm
+// band's poses bunch at dt_max (60 poses, 29 s for its 3 m: 0.1 m/s) and the
+// optimizer never leaves that minimum, so the robot dithers to the time
+// limit. A band slower than twice its path at the speed in force is solved
+// from the path as well, kept if cheaper and no worse for the people: the
+// robot reaches the goal (59.7 s), without touching anyone or a wall.
+TEST(Library, ACreepingBandIsReseededAndTheWardsFreezeEnds) {
+  for (const double slowness : {2.0, 0.0}) {
+    Scenario scenario = loadScenario((kLibrary / "ward.yaml").string());
+    scenario.planner.params.teb.patience.enabled = false;
+    scenario.planner.params.teb.pull_over.enabled = false;
+    scenario.planner.params.teb.band.fresh_band_slowness = slowness;
+    scenario.robot.perception.tracker.predict_along_walls = false;
+    EpisodeOptions options;
+    options.planner = "cohan";
+    options.seed = 10;
+    SCOPED_TRACE("fresh_band_slowness " + std::to_string(slowness));
+    const Summary s = Episode(scenario, options).run();
+    EXPECT_EQ(s.reached_goal, slowness > 0.0);
+    if (slowness > 0.0) {
+      EXPECT_LT(s.time_to_goal_s, 70.0);
+      EXPECT_EQ(s.contacts.robot_wall, 0);
+      EXPECT_EQ(s.contacts.robot_human, 0);
     }
   }
 }
@@ -256,7 +289,9 @@ TEST(Library, PullingOverKeepsCohanOffTheLCornersPerson) {
       EXPECT_EQ(s.contacts.robot_wall, 0);
       if (pulls_over) {
         EXPECT_EQ(s.contacts.robot_human, 0);
-        EXPECT_GT(s.min_human_distance_m, 0.7);  // 0.745 and 0.738 m
+        // 0.696 and 0.681 m (0.745 and 0.738 before a creeping band was
+        // re-seeded: the robot comes round sooner)
+        EXPECT_GT(s.min_human_distance_m, 0.65);
       } else {
         EXPECT_GT(s.contacts.robot_human, 0);
       }
