@@ -22,7 +22,6 @@ bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& comma
                        const sim::DiffDriveLimits& limits, double period, const sim::DistanceField& field,
                        double clearance);
 
-
 // `speed` itself when keeps_clear(speed); otherwise the largest fraction of
 // it found by seven halvings (to 1 %) whose speed keeps_clear accepts, times
 // speed; 0 when none does.

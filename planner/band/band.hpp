@@ -37,7 +37,8 @@ struct BandConfig {
   // A warm-started band slower than this many times the local path's length
   // at the forward speed in force (a band stuck creeping, its poses bunched
   // at dt_max, after cycles of a person holding it) is solved alongside a
-  // fresh band too, and the cheaper one kept. 0: never.
+  // fresh band too, and the fresh one kept if it is cheaper and its
+  // people's terms cost no more (teb_planner.cpp). 0: never.
   double fresh_band_slowness = 2.0;
   double goal_tolerance = 0.05;   // m: this close to the goal the robot stops
 };

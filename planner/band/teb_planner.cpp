@@ -138,10 +138,11 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   bool solved = solve(scene, band_, last_result_, config_.optimizer.outer_iterations);
 
   // A warm band that strayed from the path may sit in a poor local minimum
-  // (around an obstacle on the wrong side): a fresh band from the path is
-  // solved too, with one outer iteration to bound the cycle's time, and the
-  // cheaper of the two kept.
-  // So may a warm band stuck creeping (fresh_band_slowness).
+  // (around an obstacle on the wrong side), and so may one stuck creeping
+  // (fresh_band_slowness): a fresh band from the path is solved too, with
+  // one outer iteration to bound the cycle's time, and the cheaper of the
+  // two kept; for a creeping band only if the fresh one is no worse for the
+  // people, whom its slowness may be what keeps clear.
   const double slowness = config_.band.fresh_band_slowness;
   const bool slow = slowness > 0.0 && solved && limits.max_forward > 0.0 &&
                     band_.duration() * limits.max_forward > slowness * polylineLength(local.path);
@@ -149,8 +150,6 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   if (warm && (slow || strayed)) {
     Band fresh = initialBand(pose, local.path, local.goal, config_.band, motion);
     OptimizerResult fresh_result;
-    // A creeping band gives way only to one no worse for the people: its
-    // slowness may be what keeps them clear.
     if (solve(scene, fresh, fresh_result, 1) && (!solved || fresh_result.cost < last_result_.cost) &&
         (strayed || peopleCost(fresh_result.costs) <= peopleCost(last_result_.costs))) {
       band_ = std::move(fresh);
