@@ -6,7 +6,10 @@
 //   DoorEpisode/<profile>: the whole door scenario with that planner (canonical run).
 //   HospitalEpisode/<profile>: one robot along the hospital section's
 //     corridor (bench/scenarios/hospital.yaml, the map in ../shared/maps),
-//     nobody else: the Stage peer's map and laser (bench/peers/).
+//     nobody else: the Stage peer's map (bench/peers/), with the full scan
+//     and the map scan that every profile senses.
+//   HospitalEpisodeStagesLaser/simple: the same with the peer's one laser
+//     and no detectors (the map scan and Algorithm 1 off).
 
 #include <benchmark/benchmark.h>
 
@@ -66,10 +69,24 @@ void useFastGlobalPlanning(scenarios::Scenario& scenario) {
   global.replan_safety_period = 10.0;
 }
 
+// Stage's one laser (bench/peers/stage_hospital.sh: 270 deg, 1081 rays, 7 m)
+// and no detectors: Lookout's full scan given that laser's layout (its noise
+// kept), the map scan and Algorithm 1 off, as Stage has neither.
+void useStagesLaserOnly(scenarios::Scenario& scenario) {
+  perception::PerceptionConfig& perceiving = scenario.robot.perception;
+  perceiving.enable_invisible = false;
+  perceiving.lidar.rays = 1081;
+  perceiving.lidar.fov = 270.0 * sim::kPi / 180.0;
+  perceiving.lidar.range_max = 7.0;
+}
+
+enum class Variant { AsWritten, FastGlobal, StagesLaserOnly };
+
 void runEpisodes(benchmark::State& state, const std::string& path, const std::string& profile,
-                 bool fast_global = false) {
+                 Variant variant = Variant::AsWritten) {
   scenarios::Scenario scenario = scenarios::loadScenario(path);
-  if (fast_global) useFastGlobalPlanning(scenario);
+  if (variant == Variant::FastGlobal) useFastGlobalPlanning(scenario);
+  if (variant == Variant::StagesLaserOnly) useStagesLaserOnly(scenario);
   scenarios::EpisodeOptions options;
   options.planner = profile;
   options.canonical = true;  // the scenario as written, as when these figures were first taken
@@ -94,11 +111,16 @@ void HospitalEpisode(benchmark::State& state, const std::string& profile) { runE
 
 // The same with the goal field and replanning only off the path.
 void HospitalEpisodeFastGlobal(benchmark::State& state, const std::string& profile) {
-  runEpisodes(state, hospitalPath(), profile, true);
+  runEpisodes(state, hospitalPath(), profile, Variant::FastGlobal);
+}
+
+// With Stage's one laser and no detectors (the peer's sensing, like for like).
+void HospitalEpisodeStagesLaser(benchmark::State& state, const std::string& profile) {
+  runEpisodes(state, hospitalPath(), profile, Variant::StagesLaserOnly);
 }
 
 void DoorEpisodeFastGlobal(benchmark::State& state, const std::string& profile) {
-  runEpisodes(state, doorPath(), profile, true);
+  runEpisodes(state, doorPath(), profile, Variant::FastGlobal);
 }
 BENCHMARK_CAPTURE(DoorEpisode, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(DoorEpisode, smb, std::string("smb"))->Unit(benchmark::kMillisecond);
@@ -106,6 +128,7 @@ BENCHMARK_CAPTURE(DoorEpisode, cohan, std::string("cohan"))->Unit(benchmark::kMi
 BENCHMARK_CAPTURE(DoorEpisode, cohan_invisible, std::string("cohan-invisible"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(HospitalEpisode, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(HospitalEpisode, cohan_invisible, std::string("cohan-invisible"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(HospitalEpisodeStagesLaser, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(HospitalEpisodeFastGlobal, simple, std::string("simple"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(HospitalEpisodeFastGlobal, cohan_invisible, std::string("cohan-invisible"))
     ->Unit(benchmark::kMillisecond);

@@ -51,7 +51,11 @@ PerceptionResult Perception::update(double time, const Pose2& robot, const std::
                                     sim::Rng& rng) {
   PerceptionResult result;
   const SensorInput input{time, robot, humans, caster_};
-  for (const auto& sensor : sensors_) sensor->sense(input, rng, result);
+  for (const auto& sensor : sensors_) {
+    // The map scan feeds the detectors alone, and draws nothing from rng.
+    if (sensor.get() == map_scan_ && !config_.enable_invisible) continue;
+    sensor->sense(input, rng, result);
+  }
   if (config_.enable_invisible) detectStatic(result);
   result.humans = tracker_.update(time, result.full_scan, humans, rng);
   return result;

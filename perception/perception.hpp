@@ -35,7 +35,9 @@ class Perception {
   // One control step at `time` (s) with the robot at `robot` and the humans
   // as the simulator has them (the tracker sees them only through the full
   // scan). The sensors draw from rng in the registry's order, then the
-  // tracker (position noise).
+  // tracker (position noise). With config.enable_invisible false the map
+  // scan is not cast (result.map_scan is left empty): it is the detectors'
+  // laser, and noise-free, so the other readings and draws are the same.
   PerceptionResult update(double time, const Pose2& robot, const std::vector<HumanCircle>& humans, sim::Rng& rng);
 
   // The map scan and both detectors only (the other sensors' readings and the

@@ -24,7 +24,7 @@ const sim::FieldListOf<PerceptionConfig>& perceptionFields() {
     sim::FieldListOf<C> l("Perception after the scans: the visible-human tracker, the invisible-human detector "
                           "and the passage detector.");
     l.boolean("enable_invisible", &C::enable_invisible)
-        .means("off: no corners, invisible humans or passages (the map scan is still taken)");
+        .means("off: no corners, invisible humans or passages, and the map scan, their laser, is not cast (nor drawn in videos)");
     l.block("tracker", &C::tracker, trackerFields());
     l.block("invisible_humans", &C::invisible, invisibleHumanFields());
     l.block("passages", &C::passage, passageFields());

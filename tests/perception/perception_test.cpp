@@ -79,7 +79,15 @@ TEST(PerceptionTest, InvisibleHumansCanBeSwitchedOff) {
   Perception perception(config, field);
   sim::Rng rng(1);
   const PerceptionResult r = perception.update(0.0, Pose2{1.0, 1.0, 0.0}, {}, rng);
-  EXPECT_EQ(r.map_scan.ranges.size(), 1081u);
+  // The detectors' laser is not cast either; the full scan and its draws are
+  // those of a run with the detectors on (same seed, same pose).
+  EXPECT_TRUE(r.map_scan.ranges.empty());
+  Perception detecting(PerceptionConfig{}, field);
+  sim::Rng same(1);
+  const PerceptionResult d = detecting.update(0.0, Pose2{1.0, 1.0, 0.0}, {}, same);
+  EXPECT_EQ(d.map_scan.ranges.size(), 1081u);
+  EXPECT_EQ(r.full_scan.ranges, d.full_scan.ranges);
+  EXPECT_EQ(rng.uniform(), same.uniform());
   EXPECT_TRUE(r.corners.empty());
   EXPECT_TRUE(r.invisible_humans.empty());
   EXPECT_EQ(r.passage.kind, PassageKind::None);
