@@ -130,7 +130,7 @@ const sim::FieldListOf<GlobalPlannerConfig>& globalPlannerFields() {
 
 GlobalPlanner::GlobalPlanner(const sim::DistanceField& field, const GlobalPlannerConfig& config,
                              const sim::RobotDescription& robot)
-    : config_(config), robot_(robot), grid_(field, inflationOf(config, robot)) {}
+    : config_(config), robot_(robot), grid_(field, inflationOf(config, robot)), walls_(&field) {}
 
 GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
   GlobalPath path;
@@ -187,7 +187,7 @@ GlobalPath GlobalPlanner::plan(const Vec2& start, const Vec2& goal) const {
   path.raw_points = turningPoints(grid_, search.cells, path.start, path.goal);
   path.raw_length = polylineLength(path.raw_points);
   const std::vector<Vec2> shortened =
-      config_.shortcut ? shortcutPath(path.raw_points, grid_) : path.raw_points;
+      config_.shortcut ? shortcutPath(path.raw_points, grid_, &walls_) : path.raw_points;
   path.points =
       config_.resample_step > 0.0 ? resamplePolyline(shortened, config_.resample_step) : shortened;
   if (path.points.size() == 1) path.points.push_back(path.points.front());  // start == goal

@@ -88,6 +88,7 @@ class GlobalPlanner {
   InflatedGrid grid_;
   mutable GridSearch search_;  // the A* nodes, kept between plans, or the goal field
   mutable int field_goal_cell_ = -1;  // the goal field's source; -1 before the first
+  mutable sim::NearestSquareCache walls_;  // the shortcut's wall-cost look-ups, kept between plans
 };
 
 }  // namespace lookout::planner

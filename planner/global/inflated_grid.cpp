@@ -61,10 +61,17 @@ InflatedGrid::InflatedGrid(const sim::DistanceField& field, const InflationConfi
   }
 }
 
-double InflatedGrid::clearance(const Vec2& p) const {
+double InflatedGrid::clearance(const Vec2& p, sim::NearestSquareCache* walls) const {
   const double to_edge = distanceToEdge(p);
   if (!(to_edge > 0.0)) return 0.0;  // outside the grid, or NaN
-  return std::min(field_->clearance(p), to_edge);
+  if (walls == nullptr) return std::min(field_->clearance(p), to_edge);
+  LOOKOUT_CHECK(walls->field() == field_, "the wall look-ups are bound to another distance field");
+  // DistanceField::clearance, its nearest square from the kept candidates.
+  const sim::OccupancyGrid& grid = field_->grid();
+  const sim::CellIndex c = grid.cellOf(p);
+  if (!grid.inBounds(c.x(), c.y()) || grid.at(c.x(), c.y()) != sim::Cell::Free) return 0.0;
+  const sim::DistanceField::SquareHit hit = walls->nearestSquare(p);
+  return std::min(hit.found ? hit.distance : std::numeric_limits<double>::infinity(), to_edge);
 }
 
 double InflatedGrid::distanceToEdge(const Vec2& p) const {
@@ -80,13 +87,13 @@ bool InflatedGrid::clearanceAtLeast(const Vec2& p, double c) const {
   return to_edge >= c && field_->clearanceAtLeast(p, c);
 }
 
-double InflatedGrid::costFactorAt(const Vec2& p) const {
+double InflatedGrid::costFactorAt(const Vec2& p, sim::NearestSquareCache* walls) const {
   // At cost_distance or more of clearance the factor is 1 exactly.
   if (config_.cost_distance > 0.0 && config_.cost_weight > 0.0 && distanceToEdge(p) >= config_.cost_distance &&
       field_->clearanceProvedAtLeast(p, config_.cost_distance)) {
     return 1.0;
   }
-  return costFactorFor(clearance(p));
+  return costFactorFor(clearance(p, walls));
 }
 
 double InflatedGrid::costFactorFor(double clearance) const {
@@ -106,14 +113,14 @@ bool InflatedGrid::segmentIsSafe(const Vec2& a, const Vec2& b) const {
   return true;
 }
 
-double InflatedGrid::segmentCost(const Vec2& a, const Vec2& b) const {
+double InflatedGrid::segmentCost(const Vec2& a, const Vec2& b, sim::NearestSquareCache* walls) const {
   const double length = (b - a).norm();
   if (!std::isfinite(length)) return std::numeric_limits<double>::infinity();
   const int pieces = std::max(1, static_cast<int>(std::ceil(length / resolution_)));
   double factor_sum = 0.0;
   for (int k = 0; k < pieces; ++k) {
     const Vec2 mid = a + (b - a) * ((k + 0.5) / pieces);
-    factor_sum += costFactorAt(mid);
+    factor_sum += costFactorAt(mid, walls);
   }
   return length * factor_sum / pieces;
 }

@@ -25,6 +25,7 @@
 
 #include "lookout/sim/distance_field.hpp"
 #include "lookout/sim/geometry.hpp"
+#include "lookout/sim/nearest_square_cache.hpp"
 
 namespace lookout::planner {
 
@@ -61,13 +62,16 @@ class InflatedGrid {
   double costFactor(int index) const { return cost_factor_[index]; }
 
   // Metres from p to the nearest wall or the grid's edge; 0 outside the grid.
-  double clearance(const Vec2& p) const;
+  // With `walls` (bound to this grid's distance field) the wall is found
+  // among the cell's kept candidates: the same answer, sooner for cells
+  // looked up again.
+  double clearance(const Vec2& p, sim::NearestSquareCache* walls = nullptr) const;
   double costFactorFor(double clearance) const;
   // clearance(p) >= c and costFactorFor(clearance(p)), the same answers, the
   // exact clearance searched only where the distance field's constant-time
   // bound cannot tell.
   bool clearanceAtLeast(const Vec2& p, double c) const;
-  double costFactorAt(const Vec2& p) const;
+  double costFactorAt(const Vec2& p, sim::NearestSquareCache* walls = nullptr) const;
 
   // True when every sample of a->b (a excluded, b included, spacing at most one
   // cell) has at least safeClearance(); then the whole segment beyond its first
@@ -76,7 +80,7 @@ class InflatedGrid {
 
   // Length of a->b weighted by the cost factor, integrated at the midpoints of
   // pieces at most one cell long. Comparable between any two segments.
-  double segmentCost(const Vec2& a, const Vec2& b) const;
+  double segmentCost(const Vec2& a, const Vec2& b, sim::NearestSquareCache* walls = nullptr) const;
 
  private:
   double distanceToEdge(const Vec2& p) const;  // negative outside the grid

@@ -16,26 +16,28 @@ struct ChordCheck {
   const std::vector<Vec2>& points;
   const std::vector<double>& cost_to;
   const InflatedGrid& grid;
+  sim::NearestSquareCache* walls;
 
   // A chord is acceptable when it is safe and costs no more than the path it replaces.
   bool acceptable(std::size_t from, std::size_t to) const {
     const double along_path = cost_to[to] - cost_to[from];
-    const double chord = grid.segmentCost(points[from], points[to]);
+    const double chord = grid.segmentCost(points[from], points[to], walls);
     return chord <= along_path * (1.0 + 1e-6) && grid.segmentIsSafe(points[from], points[to]);
   }
 };
 
 }  // namespace
 
-std::vector<Vec2> shortcutPath(const std::vector<Vec2>& points, const InflatedGrid& grid) {
+std::vector<Vec2> shortcutPath(const std::vector<Vec2>& points, const InflatedGrid& grid,
+                               sim::NearestSquareCache* walls) {
   if (points.size() <= 2) return points;
 
   // Cost of the input path up to each point, measured the same way as a chord.
   std::vector<double> cost_to(points.size(), 0.0);
   for (std::size_t i = 1; i < points.size(); ++i) {
-    cost_to[i] = cost_to[i - 1] + grid.segmentCost(points[i - 1], points[i]);
+    cost_to[i] = cost_to[i - 1] + grid.segmentCost(points[i - 1], points[i], walls);
   }
-  const ChordCheck check{points, cost_to, grid};
+  const ChordCheck check{points, cost_to, grid, walls};
   const std::size_t last = points.size() - 1;
 
   std::vector<Vec2> out{points.front()};

@@ -14,7 +14,9 @@ namespace lookout::planner {
 
 // Greedy from the first point: from each kept point, a far later point reachable
 // by one acceptable chord (found by galloping and bisection). The first and last
-// points are always kept.
-std::vector<Vec2> shortcutPath(const std::vector<Vec2>& points, const InflatedGrid& grid);
+// points are always kept. `walls`, when given, serves the chords' wall-cost
+// look-ups (InflatedGrid::segmentCost): the same path.
+std::vector<Vec2> shortcutPath(const std::vector<Vec2>& points, const InflatedGrid& grid,
+                               sim::NearestSquareCache* walls = nullptr);
 
 }  // namespace lookout::planner

@@ -97,5 +97,40 @@ TEST(InflatedGridTest, TheQuickTestsAnswerAsTheExactClearance) {
   }
 }
 
+TEST(InflatedGridTest, KeptWallCandidatesGiveTheSameClearanceAndCosts) {
+  // The obstacle cell (5, 5) of oneObstacle(): at (0.55, 0.75) the nearest
+  // point of [0.5, 0.6]^2 is (0.55, 0.6), 0.15 m away (the edges 0.25 m and
+  // more); the same with the look-ups kept, first and second time. Then the
+  // wall row and boxes above: clearance and chord costs bit for bit as the
+  // search without candidates gives them, the cells looked up again and again.
+  const sim::DistanceField one(oneObstacle());
+  const InflatedGrid small(one, {0.1, 1.0, 2.0});
+  sim::NearestSquareCache kept(&one);
+  EXPECT_NEAR(small.clearance({0.55, 0.75}, &kept), 0.15, 1e-12);
+  EXPECT_NEAR(small.clearance({0.55, 0.75}, &kept), 0.15, 1e-12);
+  EXPECT_EQ(small.clearance({0.55, 0.55}, &kept), 0.0);  // inside the obstacle
+  EXPECT_EQ(small.clearance({-0.1, 0.5}, &kept), 0.0);   // outside the grid
+  EXPECT_NEAR(small.segmentCost({0.2, 0.25}, {0.4, 0.25}, &kept), 0.5, 1e-12);
+
+  sim::OccupancyGrid map = testing::freeGrid(80, 60, 0.05);
+  for (int x = 0; x < 80; ++x) map.set(x, 20, sim::Cell::Occupied);
+  for (int y = 35; y < 40; ++y) {
+    for (int x = 10; x < 14; ++x) map.set(x, y, sim::Cell::Occupied);
+  }
+  const sim::DistanceField field(map);
+  const InflatedGrid grid(field, {0.3, 1.0, 2.0});
+  sim::NearestSquareCache walls(&field);
+  sim::Rng rng(9);
+  for (int i = 0; i < 5000; ++i) {
+    const Vec2 a(rng.uniform(-0.2, 4.2), rng.uniform(-0.2, 3.2));
+    const Vec2 b(rng.uniform(0.0, 4.0), rng.uniform(0.0, 3.0));
+    EXPECT_EQ(grid.clearance(a, &walls), grid.clearance(a)) << a.transpose();
+    EXPECT_EQ(grid.segmentCost(a, b, &walls), grid.segmentCost(a, b)) << a.transpose() << " " << b.transpose();
+  }
+  EXPECT_GT(walls.cellsKept(), 100);
+  // Bound to another field: a broken precondition.
+  EXPECT_THROW(grid.clearance({1.0, 1.5}, &kept), sim::ProgrammerError);
+}
+
 }  // namespace
 }  // namespace lookout::planner
