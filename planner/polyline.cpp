@@ -50,6 +50,13 @@ Vec2 pointAtArcLength(const std::vector<Vec2>& points, double arc_length) {
   return points.back();
 }
 
+Vec2 directionAtArcLength(const std::vector<Vec2>& points, double arc_length, double half_window) {
+  const Vec2 d = pointAtArcLength(points, arc_length + half_window) - pointAtArcLength(points, arc_length - half_window);
+  const double length = d.norm();
+  if (!(length > 1e-9)) return Vec2::Zero();
+  return d / length;
+}
+
 std::vector<Vec2> resamplePolyline(const std::vector<Vec2>& points, double max_step) {
   std::vector<Vec2> out;
   if (points.empty()) return out;

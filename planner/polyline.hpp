@@ -28,6 +28,11 @@ PathProjection projectOntoPath(const std::vector<Vec2>& points, const Vec2& p);
 // non-empty path.
 Vec2 pointAtArcLength(const std::vector<Vec2>& points, double arc_length);
 
+// The path's unit direction at arc_length, taken over half_window metres
+// either side of it (so a corner reads as the mean of its two legs); zero
+// where the path has no length there. Requires a non-empty path.
+Vec2 directionAtArcLength(const std::vector<Vec2>& points, double arc_length, double half_window = 0.05);
+
 // Every original vertex kept, each segment cut into equal pieces of at most
 // max_step metres. Consecutive duplicate points are dropped.
 std::vector<Vec2> resamplePolyline(const std::vector<Vec2>& points, double max_step);

@@ -70,14 +70,9 @@ bool pullOverHolderPast(const LocalPlannerInput& input, int holder_id) {
   const std::vector<Vec2>& path = *input.global_path;
   const Vec2 robot = input.robot.pose.position();
   if (path.empty()) return true;
-  // The path's direction over 5 cm either side of the robot's projection
-  // (+x where it has none).
-  Vec2 along(1.0, 0.0);
-  if (path.size() >= 2) {
-    const double s = projectOntoPath(path, robot).arc_length;
-    const Vec2 d = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
-    if (d.norm() > 1e-9) along = d / d.norm();
-  }
+  // The path's direction at the robot's projection (+x where it has none).
+  Vec2 along = directionAtArcLength(path, projectOntoPath(path, robot).arc_length);
+  if (along.isZero()) along = Vec2(1.0, 0.0);
   return (holder->position - robot).dot(along) <= 0.0;
 }
 

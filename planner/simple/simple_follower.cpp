@@ -179,11 +179,10 @@ std::vector<Vec2> passingDetour(const Vec2& robot, const std::vector<Vec2>& path
   const double s_robot = projectOntoPath(path, robot).arc_length;
   const PathProjection at_human = projectOntoPath(path, human.position);
   const double s_human = at_human.arc_length;
-  // The path's left normal at arc length s (from its direction 5 cm either side).
+  // The path's left normal at arc length s (zero where it has no direction).
   auto normal = [&](double s) -> Vec2 {
-    const Vec2 t = pointAtArcLength(path, s + 0.05) - pointAtArcLength(path, s - 0.05);
-    if (!(t.norm() > 1e-9)) return Vec2(Vec2::Zero());
-    return Vec2(-t.y(), t.x()) / t.norm();
+    const Vec2 t = directionAtArcLength(path, s);
+    return Vec2(-t.y(), t.x());
   };
   const Vec2 n_human = normal(s_human);
   if (n_human.isZero()) return {};

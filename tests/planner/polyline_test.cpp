@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace lookout::planner {
 namespace {
 
@@ -38,6 +40,20 @@ TEST(PolylineTest, PointAtArcLengthIsClampedToTheEnds) {
   EXPECT_NEAR((pointAtArcLength(kPath, 1.5) - Vec2(1.5, 0.0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((pointAtArcLength(kPath, 99.0) - Vec2(3.0, 4.0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((pointAtArcLength(kPath, -1.0) - Vec2(0.0, 0.0)).norm(), 0.0, 1e-12);
+}
+
+TEST(PolylineTest, DirectionIsTakenOverAWindowEitherSide) {
+  // Along the first leg, +x. At the corner (3, 0), arc length 3: the points
+  // 0.05 m either side are (2.95, 0) and (3, 0.05), so (0.05, 0.05) / |.|,
+  // 45 degrees. Halfway up the second leg, +y; a 1 m window at arc length
+  // 3.5 spans (2.5, 0) to (3, 1.5): (0.5, 1.5) / sqrt(2.5).
+  EXPECT_NEAR((directionAtArcLength(kPath, 1.0) - Vec2(1.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((directionAtArcLength(kPath, 3.0) - Vec2(std::sqrt(0.5), std::sqrt(0.5))).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((directionAtArcLength(kPath, 5.0) - Vec2(0.0, 1.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((directionAtArcLength(kPath, 3.5, 1.0) - Vec2(0.5, 1.5) / std::sqrt(2.5)).norm(), 0.0, 1e-12);
+  // Past the end both window points are the end: no direction. Nor on a point.
+  EXPECT_TRUE(directionAtArcLength(kPath, 20.0).isZero());
+  EXPECT_TRUE(directionAtArcLength({Vec2(1.0, 2.0)}, 0.0).isZero());
 }
 
 TEST(PolylineTest, ResamplingKeepsTheCornersAndEvenSpacing) {
