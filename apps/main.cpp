@@ -10,6 +10,7 @@
 #include "lookout/apps/config_command.hpp"
 #include "lookout/apps/detect_command.hpp"
 #include "lookout/apps/eval_command.hpp"
+#include "lookout/apps/inspect_command.hpp"
 #include "lookout/apps/maze_command.hpp"
 #include "lookout/apps/plot_command.hpp"
 #include "lookout/apps/reproduce_command.hpp"
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   lookout::apps::addReproduceCommand(app, action);
   lookout::apps::addConfigCommand(app, action);
   lookout::apps::addPlotCommand(app, action);
+  lookout::apps::addInspectCommand(app, action);
 
   if (unknownCommand(app, argc, argv)) return 2;
   try {

@@ -278,6 +278,7 @@ struct Episode::State {
     drive.command(output.command);
     record.command = drive.target();
     record.plan = std::move(output.trajectory);
+    record.plan_costs = std::move(output.costs);
     record.mode = output.mode;
     record.planner_ok = output.ok;
     metrics.controlStep(record);

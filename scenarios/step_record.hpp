@@ -31,6 +31,7 @@ struct StepRecord {
   sim::Twist command;  // what the planner asked for
   std::vector<HumanRecord> humans;
   planner::TimedTrajectory plan;  // the local plan of this step
+  std::vector<planner::TermCost> plan_costs;  // its cost per term (optimizing planners; else empty)
   std::vector<sim::Vec2> global_path;
   planner::PlannerMode mode = planner::PlannerMode::Normal;
   bool planner_ok = true;
