@@ -50,6 +50,19 @@ const sim::FieldListOf<TrackerConfig>& trackerFields() {
         .means("Gaussian noise on each observed coordinate");
     l.number("velocity_smoothing", &C::velocity_smoothing, sim::aboveUpTo(0.0, 1.0))
         .means("weight of the newest finite difference in the velocity estimate (1: no smoothing)");
+    l.boolean("alpha_beta", &C::alpha_beta)
+        .means("true: each track is an alpha-beta filter (a constant-velocity prediction to the observation, "
+               "then position += alpha times the residual, velocity += beta / dt times it), which filters the "
+               "position too; false: the position as observed and velocity_smoothing on finite differences");
+    l.number("alpha", &C::alpha, sim::aboveUpTo(0.0, 1.0))
+        .means("the alpha-beta filter's position gain")
+        .from(FieldSource::Lookout, "Kalata's steady-state gains for 0.1 s steps, 0.03 m of observation noise "
+                                    "and 1 m/s^2 of walking acceleration (tracking index 0.33)");
+    l.number("beta", &C::beta, sim::aboveUpTo(0.0, 2.0))
+        .means("the alpha-beta filter's velocity gain")
+        .from(FieldSource::Lookout, "as alpha");
+    l.relation("beta", "must be below 4 - 2 alpha (a stable filter)",
+               [](const C& c) { return c.beta < 4.0 - 2.0 * c.alpha; });
     l.number("prediction_horizon", &C::prediction_horizon, sim::between(0.0, 60.0)).unitIs("s")
         .means("length of each track's prediction for the planner (at its estimated velocity, turning along walls: predict_along_walls); 0: the current pose only");
     l.number("prediction_dt", &C::prediction_dt, sim::between(0.001, 10.0)).unitIs("s")
@@ -105,15 +118,22 @@ std::vector<TrackedHuman> HumanTracker::update(double time, const Scan& full_sca
     } else {
       Track& track = found->second;
       const double dt = time - track.last_seen;
+      Vec2 estimate = observed;
       if (dt > 0.0) {
         const Vec2 difference = (observed - track.position) / dt;
-        track.velocity = track.has_velocity
-                             ? Vec2(track.velocity + config_.velocity_smoothing * (difference - track.velocity))
-                             : difference;
+        if (!track.has_velocity) {
+          track.velocity = difference;
+        } else if (config_.alpha_beta) {
+          const Vec2 residual = observed - (track.position + dt * track.velocity);
+          estimate = track.position + dt * track.velocity + config_.alpha * residual;
+          track.velocity += (config_.beta / dt) * residual;
+        } else {
+          track.velocity += config_.velocity_smoothing * (difference - track.velocity);
+        }
         track.has_velocity = true;
         if (track.velocity.norm() > 1e-3) track.yaw = std::atan2(track.velocity.y(), track.velocity.x());
       }
-      track.position = observed;
+      track.position = estimate;
       track.radius = human.radius;
       track.last_seen = time;
     }

@@ -22,6 +22,9 @@ struct TrackerConfig {
   double forget_time = 2.0;            // s
   double position_noise_stddev = 0.0;  // m
   double velocity_smoothing = 0.5;     // weight, (0, 1]
+  bool alpha_beta = false;             // an alpha-beta filter instead (position and velocity)
+  double alpha = 0.55;                 // its position gain
+  double beta = 0.22;                  // its velocity gain
   double prediction_horizon = 3.0;     // s
   double prediction_dt = 0.1;          // s
   double unseen_uncertainty_rate = 0.3;  // m/s, growth of an unseen track's uncertainty
@@ -56,7 +59,7 @@ class HumanTracker {
 
  private:
   struct Track {
-    Vec2 position = Vec2::Zero();  // last observation
+    Vec2 position = Vec2::Zero();  // last observation, or the filter's estimate (alpha_beta)
     Vec2 velocity = Vec2::Zero();
     double radius = 0.3;
     double last_seen = 0.0;        // s

@@ -111,6 +111,78 @@ TEST(HumanTrackerTest, SmoothsNoisyObservationsToWithinTenPercent) {
   EXPECT_LT((tracks[0].velocity - velocity).norm(), 0.1 * velocity.norm());
 }
 
+TEST(HumanTrackerTest, TheAlphaBetaFilterFollowsAStopByHand) {
+  // No noise, alpha 0.55, beta 0.22. A walker at 1 m/s along x, seen at
+  // t = 0, 0.1, 0.2 (x = 3.0, 3.1, 3.2): the first difference gives 1 m/s,
+  // the next observation is where the filter predicts it, so nothing moves.
+  // At t = 0.3 she has stopped at 3.2: the prediction 3.3 leaves a residual
+  // of -0.1, so the position becomes 3.3 - 0.055 = 3.245 and the velocity
+  // 1 + (0.22 / 0.1) * (-0.1) = 0.78 m/s. At t = 0.4, still at 3.2: the
+  // prediction 3.245 + 0.078 = 3.323, residual -0.123; position
+  // 3.323 - 0.06765 = 3.25535, velocity 0.78 - 2.2 * 0.123 = 0.5094 m/s.
+  TrackerConfig config;
+  config.alpha_beta = true;
+  const GridRayCaster map(test_worlds::walledGrid(20.0, 20.0));
+  const Lidar lidar(LidarConfig{});
+  HumanTracker tracker(config);
+  sim::Rng rng(2);
+  const double xs[] = {3.0, 3.1, 3.2, 3.2, 3.2};
+  std::vector<TrackedHuman> tracks;
+  for (int k = 0; k < 5; ++k) {
+    const std::vector<HumanCircle> humans{{Vec2(xs[k], 6.0), 0.3, 0}};
+    tracks = tracker.update(k * kDt, lidar.fullScan(map, Pose2{2.0, 2.0, 0.8}, humans, rng), humans, rng);
+    ASSERT_EQ(tracks.size(), 1u);
+    if (k == 2) {
+      EXPECT_NEAR(tracks[0].position.x(), 3.2, 1e-9);
+      EXPECT_NEAR(tracks[0].velocity.x(), 1.0, 1e-9);
+    }
+    if (k == 3) {
+      EXPECT_NEAR(tracks[0].position.x(), 3.245, 1e-9);
+      EXPECT_NEAR(tracks[0].velocity.x(), 0.78, 1e-9);
+    }
+  }
+  EXPECT_NEAR(tracks[0].position.x(), 3.25535, 1e-9);
+  EXPECT_NEAR(tracks[0].velocity.x(), 0.5094, 1e-9);
+  EXPECT_NEAR(tracks[0].velocity.y(), 0.0, 1e-12);
+}
+
+TEST(HumanTrackerTest, TheAlphaBetaFilterHalvesTheVelocityNoiseOfSmoothing) {
+  // Position noise 3 cm (the library's variation at its widest), a walker at
+  // 1.3 m/s for 30 s: the RMS velocity error over the last 25 s. Smoothing
+  // at weight a = 0.5 weighs the newest observation's noise by a / dt and
+  // the j-th before it by -a^2 (1 - a)^(j - 1) / dt, so its deviation per
+  // axis is 0.03 / 0.1 * a * sqrt(1 + a / (2 - a)) = 0.173 m/s, 0.245 over
+  // both; the alpha-beta filter (0.55, 0.22) leaves about a third of that
+  // (Kalata's steady state). The test asks for less than 0.6 times smoothing's.
+  auto rms = [](bool alpha_beta) {
+    TrackerConfig config;
+    config.position_noise_stddev = 0.03;
+    config.alpha_beta = alpha_beta;
+    const GridRayCaster map(test_worlds::walledGrid(50.0, 20.0));
+    const Lidar lidar(LidarConfig{});
+    HumanTracker tracker(config);
+    sim::Rng rng(4);
+    const Vec2 velocity(1.3, 0.0);
+    double sum = 0.0;
+    int n = 0;
+    for (int k = 0; k <= 300; ++k) {
+      const std::vector<HumanCircle> humans{{Vec2(3.0, 6.0) + velocity * (k * 0.1), 0.3, 0}};
+      const Pose2 robot{2.0 + 1.3 * k * 0.1, 2.0, 0.8};  // alongside, so she stays in view
+      const auto tracks = tracker.update(k * 0.1, lidar.fullScan(map, robot, humans, rng), humans, rng);
+      if (k >= 50 && tracks.size() == 1) {
+        sum += (tracks[0].velocity - velocity).squaredNorm();
+        ++n;
+      }
+    }
+    EXPECT_GT(n, 200);
+    return std::sqrt(sum / n);
+  };
+  const double smoothing = rms(false);
+  const double filtered = rms(true);
+  EXPECT_NEAR(smoothing, 0.245, 0.03);
+  EXPECT_LT(filtered, 0.6 * smoothing) << smoothing;
+}
+
 TEST(HumanTrackerTest, NeedsMinBeamsRaysOnTheHuman) {
   // 36 rays over 270 deg: 7.714 deg apart, ray 17 at -3.86 deg and ray 18 at
   // +3.86 deg. A 0.3 m human 3 m straight ahead spans asin(0.1) = 5.74 deg
