@@ -54,6 +54,44 @@ TEST(Episode, DoorIsCrossedWithSimplePlannerWithoutCollision) {
   EXPECT_NEAR(s.min_human_clearance_m, s.min_human_distance_m - 0.34 - 0.3, 1e-9);
 }
 
+// A profile that does not read the detectors runs the same with them off:
+// the map scan they read draws no noise, so the generator's draws, the
+// robot's path and the people's are the same; only the log's detector
+// columns differ. The L-corner's person rounds the blind corner, where the
+// detectors place invisible humans (seed 4, cohan and simple).
+TEST(Episode, SwitchingTheDetectorsOffChangesOnlyTheirColumns) {
+  for (const char* profile : {"simple", "cohan"}) {
+    Scenario with = loadScenario(library("l_corner"));
+    Scenario without = with;
+    without.robot.perception.enable_invisible = false;
+    EpisodeOptions options;
+    options.planner = profile;
+    options.seed = 4;
+    Episode a(with, options);
+    Episode b(without, options);
+    a.start();
+    b.start();
+    int steps = 0, detected = 0;
+    while (!a.ended() && !b.ended()) {
+      const StepRecord& ra = a.sensedStep();
+      const StepRecord& rb = b.sensedStep();
+      ASSERT_EQ(ra.robot.x, rb.robot.x) << profile << " at " << ra.time;
+      ASSERT_EQ(ra.robot.y, rb.robot.y) << profile << " at " << ra.time;
+      ASSERT_EQ(ra.humans.size(), rb.humans.size());
+      ASSERT_EQ(ra.humans[0].position, rb.humans[0].position) << profile << " at " << ra.time;
+      EXPECT_TRUE(rb.perception.invisible_humans.empty());
+      EXPECT_TRUE(rb.perception.map_scan.ranges.empty());
+      if (!ra.perception.invisible_humans.empty()) ++detected;
+      a.step();
+      b.step();
+      ++steps;
+    }
+    EXPECT_TRUE(a.ended() && b.ended()) << profile;
+    EXPECT_GT(steps, 200) << profile;     // the corner takes the robot 30 s and more
+    EXPECT_GT(detected, 20) << profile;   // and the run with the detectors found the corner
+  }
+}
+
 TEST(Episode, CorridorIsPassedWithSimplePlannerWithoutCollision) {
   const Summary s = runScenario(loadScenario(library("corridor")));
   EXPECT_TRUE(s.reached_goal);
