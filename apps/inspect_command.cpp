@@ -64,11 +64,10 @@ int runInspect(const InspectOptions& options) {
     throw sim::InputError("--to", 0, std::to_string(options.to), "must not be before --from");
   }
   const scenarios::Scenario scenario = scenarios::loadScenario(options.scenario, parseSets(options.sets, "--set"));
-  scenarios::EpisodeOptions episode_options;
-  episode_options.canonical = options.canonical;
-  if (!options.planner.empty()) episode_options.planner = options.planner;
-  if (options.has_seed) episode_options.seed = options.seed;
-  scenarios::Episode episode(scenario, episode_options);
+  scenarios::Episode episode(
+      scenario, episodeOptionsFrom(options.planner,
+                                   options.has_seed ? std::optional<std::uint64_t>(options.seed) : std::nullopt,
+                                   options.canonical));
   StepPrinter printer(options);
   episode.addObserver(&printer);
   // Up to the window's end only: the steps after it print nothing.

@@ -93,14 +93,21 @@ std::vector<scenarios::Override> parseSets(const std::vector<std::string>& sets,
   return overrides;
 }
 
+scenarios::EpisodeOptions episodeOptionsFrom(const std::string& planner, std::optional<std::uint64_t> seed,
+                                             bool canonical) {
+  scenarios::EpisodeOptions options;
+  options.canonical = canonical;
+  if (!planner.empty()) options.planner = planner;
+  options.seed = seed;
+  return options;
+}
+
 namespace {
 
 int runScenario(const RunOptions& options) {
   const scenarios::Scenario scenario = scenarios::loadScenario(options.scenario, parseSets(options.sets, "--set"));
-  scenarios::EpisodeOptions episode_options;
-  episode_options.canonical = options.canonical;
-  if (!options.planner.empty()) episode_options.planner = options.planner;
-  if (options.has_seed) episode_options.seed = options.seed;
+  scenarios::EpisodeOptions episode_options = episodeOptionsFrom(
+      options.planner, options.has_seed ? std::optional<std::uint64_t>(options.seed) : std::nullopt, options.canonical);
   auto progress = std::make_shared<Progress>(!options.quiet && !options.json);
   episode_options.progress = [progress](double t, double limit) { (*progress)(t, limit); };
 

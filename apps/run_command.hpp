@@ -4,10 +4,13 @@
 // writes DIR/summary.json, DIR/log.csv and the plots, and prints a one-line
 // summary.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lookout/apps/command.hpp"
+#include "lookout/scenarios/episode.hpp"
 #include "lookout/scenarios/scenario_loader.hpp"
 
 namespace lookout::apps {
@@ -16,5 +19,11 @@ void addRunCommand(CLI::App& app, CommandAction& action);
 
 // KEY=VALUE texts as scenario overrides; errors name `flag`.
 std::vector<scenarios::Override> parseSets(const std::vector<std::string>& sets, const std::string& flag);
+
+// The episode options of `--planner` (empty: the scenario's), `--seed` and
+// `--canonical`; run and inspect read them alike, so that the same flags
+// give the same run.
+scenarios::EpisodeOptions episodeOptionsFrom(const std::string& planner, std::optional<std::uint64_t> seed,
+                                             bool canonical);
 
 }  // namespace lookout::apps

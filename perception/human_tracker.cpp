@@ -124,8 +124,9 @@ std::vector<TrackedHuman> HumanTracker::update(double time, const Scan& full_sca
         if (!track.has_velocity) {
           track.velocity = difference;
         } else if (config_.alpha_beta) {
-          const Vec2 residual = observed - (track.position + dt * track.velocity);
-          estimate = track.position + dt * track.velocity + config_.alpha * residual;
+          const Vec2 predicted = track.position + dt * track.velocity;
+          const Vec2 residual = observed - predicted;
+          estimate = predicted + config_.alpha * residual;
           track.velocity += (config_.beta / dt) * residual;
         } else {
           track.velocity += config_.velocity_smoothing * (difference - track.velocity);

@@ -186,16 +186,20 @@ DistanceField::SquareHit DistanceField::nearestSquareAmong(const Vec2& p, const 
   return best;
 }
 
-double DistanceField::clearance(const Vec2& p) const {
+bool DistanceField::inFreeCell(const Vec2& p) const {
   const CellIndex c = grid_.cellOf(p);
-  if (!grid_.inBounds(c.x(), c.y()) || grid_.at(c.x(), c.y()) != Cell::Free) return 0.0;
+  return grid_.inBounds(c.x(), c.y()) && grid_.at(c.x(), c.y()) == Cell::Free;
+}
+
+double DistanceField::clearance(const Vec2& p) const {
+  if (!inFreeCell(p)) return 0.0;
   const SquareHit hit = nearestSquare(p);
   return hit.found ? hit.distance : kInf;
 }
 
 bool DistanceField::clearanceProvedAtLeast(const Vec2& p, double c) const {
+  if (!inFreeCell(p)) return false;
   const CellIndex cell = grid_.cellOf(p);
-  if (!grid_.inBounds(cell.x(), cell.y()) || grid_.at(cell.x(), cell.y()) != Cell::Free) return false;
   // Every obstacle square is within half a diagonal of its centre, p within
   // half a diagonal of its cell's: clearance >= centre distance - diagonal.
   // The slack keeps rounding from deciding.
@@ -208,8 +212,7 @@ bool DistanceField::clearanceAtLeast(const Vec2& p, double c) const {
 }
 
 Vec2 DistanceField::awayFromObstacle(const Vec2& p) const {
-  const CellIndex c = grid_.cellOf(p);
-  if (!grid_.inBounds(c.x(), c.y()) || grid_.at(c.x(), c.y()) != Cell::Free) return Vec2::Zero();
+  if (!inFreeCell(p)) return Vec2::Zero();
   const SquareHit hit = nearestSquare(p);
   if (!hit.found || !(hit.distance > 0.0)) return Vec2::Zero();
   const Vec2 away = p - hit.closest;

@@ -20,6 +20,10 @@ class DistanceField {
   // has no obstacle at all.
   double cellDistance(int cx, int cy) const;
 
+  // p lies in a free cell of the grid (not in an obstacle or unknown cell,
+  // not outside).
+  bool inFreeCell(const Vec2& p) const;
+
   // Metres from point p to the nearest obstacle cell's square (its boundary);
   // 0 inside an obstacle cell or outside the grid, infinity with no obstacle.
   // Exact (not an approximation from cell centres); the cost grows with the

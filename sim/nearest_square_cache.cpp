@@ -2,6 +2,8 @@
 
 #include "lookout/sim/nearest_square_cache.hpp"
 
+#include <limits>
+
 namespace lookout::sim {
 
 void NearestSquareCache::rebind(const DistanceField* field) {
@@ -29,6 +31,12 @@ DistanceField::SquareHit NearestSquareCache::nearestSquare(const Vec2& p) {
     squares_.insert(squares_.end(), scratch_.begin(), scratch_.end());
   }
   return field_->nearestSquareAmong(p, squares_.data() + found->second.first, found->second.second);
+}
+
+double NearestSquareCache::clearance(const Vec2& p) {
+  if (!field_->inFreeCell(p)) return 0.0;
+  const DistanceField::SquareHit hit = nearestSquare(p);
+  return hit.found ? hit.distance : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace lookout::sim

@@ -26,6 +26,8 @@ class NearestSquareCache {
 
   // field()->nearestSquare(p).
   DistanceField::SquareHit nearestSquare(const Vec2& p);
+  // field()->clearance(p).
+  double clearance(const Vec2& p);
 
   int cellsKept() const { return static_cast<int>(cells_.size()); }
 

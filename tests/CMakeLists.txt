@@ -87,6 +87,14 @@ if(Python3_Interpreter_FOUND)
   # The ETH/UCY converter (docs/recorded-tracks.md) on its built-in sample.
   add_test(NAME scripts.convert_eth_ucy
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/convert_eth_ucy.py --self-test)
+  # The tracker-error script reads `lookout inspect`'s text: the door's
+  # person is seen for seconds, so it must find steps to compare (it exits 1
+  # when it finds none, as a change of that text would make it).
+  add_test(NAME scripts.tracker_error
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/tracker_error.py --scenes door --seeds 1
+            --lookout $<TARGET_FILE:lookout>)
+  set_tests_properties(scripts.tracker_error PROPERTIES
+    PASS_REGULAR_EXPRESSION "steps [1-9][0-9]+, position error 0\\.0[0-9]+ m RMS, velocity error 0\\.[0-9]+ m/s RMS")
 else()
   add_test(NAME corpus.bad_input COMMAND sh -c "echo 'no python3: cannot run tests/corpus'; exit 77")
   set_tests_properties(corpus.bad_input PROPERTIES SKIP_RETURN_CODE 77)

@@ -66,12 +66,7 @@ double InflatedGrid::clearance(const Vec2& p, sim::NearestSquareCache* walls) co
   if (!(to_edge > 0.0)) return 0.0;  // outside the grid, or NaN
   if (walls == nullptr) return std::min(field_->clearance(p), to_edge);
   LOOKOUT_CHECK(walls->field() == field_, "the wall look-ups are bound to another distance field");
-  // DistanceField::clearance, its nearest square from the kept candidates.
-  const sim::OccupancyGrid& grid = field_->grid();
-  const sim::CellIndex c = grid.cellOf(p);
-  if (!grid.inBounds(c.x(), c.y()) || grid.at(c.x(), c.y()) != sim::Cell::Free) return 0.0;
-  const sim::DistanceField::SquareHit hit = walls->nearestSquare(p);
-  return std::min(hit.found ? hit.distance : std::numeric_limits<double>::infinity(), to_edge);
+  return std::min(walls->clearance(p), to_edge);
 }
 
 double InflatedGrid::distanceToEdge(const Vec2& p) const {
