@@ -107,6 +107,10 @@ const sim::FieldListOf<SimpleFollowerConfig>& simpleFollowerFields() {
     l.number("pull_over_wait", &C::pull_over_wait, aboveUpTo(0.0, 600.0)).unitIs("s")
         .means("pulled over, the robot waits at most this long for the human to pass, then follows the path "
                "again");
+    l.number("pull_over_turned_back", &C::pull_over_turned_back, between(0.0, 100.0)).unitIs("m")
+        .means("pulled over, the robot follows the path again once the human it gives way to, not yet past, "
+               "is this much farther from it than the nearest they came while it waited (they turned back); "
+               "0: it waits for them to pass or for pull_over_wait");
     l.boolean("admissible_speed", &C::admissible_speed)
         .means("lower the forward speed until braking to rest from it keeps the robot radius plus "
                "clearance_margin from the walls (true), or not (false)");
@@ -255,6 +259,17 @@ LocalPlannerOutput SimpleFollower::pullOverOutput(const LocalPlannerInput& input
   return out;
 }
 
+bool SimpleFollower::holderTurnedBack(const LocalPlannerInput& input) {
+  if (!(config_.pull_over_turned_back > 0.0)) return false;
+  for (const PlannedHuman& h : input.humans) {
+    if (h.id != pull_over_holder_ || !h.position.allFinite()) continue;
+    const double distance = (h.position - input.robot.pose.position()).norm();
+    pull_over_nearest_ = std::min(pull_over_nearest_, distance);
+    return distance > pull_over_nearest_ + config_.pull_over_turned_back;
+  }
+  return false;
+}
+
 LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
   const Pose2& pose = input.robot.pose;
   LocalPlannerOutput out;
@@ -280,7 +295,9 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
 
   // Pulled over for a human walking up: until they are past, or the wait is over.
   if (pull_over_spot_) {
-    if (input.time < pull_over_until_ && !pullOverHolderPast(input, pull_over_holder_)) return pullOverOutput(input);
+    if (input.time < pull_over_until_ && !pullOverHolderPast(input, pull_over_holder_) && !holderTurnedBack(input)) {
+      return pullOverOutput(input);
+    }
     pull_over_spot_.reset();
     held_since_ = -1.0;
     holder_id_ = -1;
@@ -382,6 +399,7 @@ LocalPlannerOutput SimpleFollower::plan(const LocalPlannerInput& input) {
           if (pull_over_spot_) {
             pull_over_until_ = input.time + config_.pull_over_wait;
             pull_over_holder_ = holder->id;
+            pull_over_nearest_ = (holder->position - robot).norm();
             held_since_ = -1.0;
             holder_id_ = -1;
             return pullOverOutput(input);

@@ -45,8 +45,12 @@
 //   is clear) the robot backs at up to max_backward to a spot behind it and
 //   aside, away from the human (planner/pull_over.hpp), and waits there until they
 //   are past (behind the robot along the path's direction at its projection,
-//   or out of sight) or pull_over_wait seconds are over, then follows the path
-//   again (and is held, and gives way, afresh).
+//   or out of sight), or have turned back (pull_over_turned_back farther off
+//   than the nearest they came), or pull_over_wait seconds are over, then
+//   follows the path again (and is held, and gives way, afresh). (Without the
+//   turned-back rule, in the hospital corridor the robot pulled over where
+//   the person pacing there turns round, and waited for her to pass, which
+//   she never did, to the time limit in 11 runs of 20.)
 // - Backing away: with no such spot, the robot backs straight away at
 //   yield_speed for yield_time seconds, while the way behind stays clear of
 //   walls, then waits again.
@@ -95,7 +99,7 @@ struct SimpleFollowerConfig {
   double slow_distance = 2.0;    // m, surface to surface: a human nearer ahead slows the robot
   double stop_distance = 0.8;    // m, surface to surface: nearer, the robot stops
   double corridor_margin = 0.1;  // m added to the robot radius on each side
-  double yield_after = 2.0;      // s held at a stop by a human before backing away (0: never)
+  double yield_after = 1.0;      // s held at a stop by a human before backing away (0: never)
   double held_speed = 0.05;      // m/s: a human ahead keeping the robot slower than this holds it
   double yield_speed = 0.2;      // m/s backwards (at most the robot's max_backward)
   double yield_time = 2.0;       // s of backing away each time
@@ -103,6 +107,10 @@ struct SimpleFollowerConfig {
   double pass_gap = 0.2;           // m, surface to surface, kept from the human going round
   bool pull_over = true;           // give way to a walking human by backing aside (pull_over.hpp)
   double pull_over_wait = 8.0;     // s at most, pulled over, before following the path again
+  // m: pulled over, follow the path again once the human given way to, not
+  // yet past, is this much farther off than the nearest they came (they
+  // turned back; 0: wait for them to pass or for pull_over_wait).
+  double pull_over_turned_back = 0.5;
   bool admissible_speed = true;    // lower the speed until braking to rest keeps off the walls
   double plan_horizon = 2.0;     // s, the reported trajectory
   double plan_dt = 0.1;          // s between its poses
@@ -157,6 +165,10 @@ class SimpleFollower : public LocalPlanner {
  private:
   // The command while giving way: backwards while the way behind is clear, else a stop.
   Twist yieldCommand(const LocalPlannerInput& input) const;
+  // Pulled over: true once the human given way to, not yet past, is
+  // pull_over_turned_back farther off than the nearest they came (which it
+  // keeps up to date).
+  bool holderTurnedBack(const LocalPlannerInput& input);
   // Pulled over: back to the spot (braking kept off the walls), then stand.
   LocalPlannerOutput pullOverOutput(const LocalPlannerInput& input) const;
 
@@ -172,6 +184,7 @@ class SimpleFollower : public LocalPlanner {
   std::optional<Vec2> pull_over_spot_;  // pulling over: where to (none: not pulling over)
   double pull_over_until_ = -1.0;       // s: pulled over until then at most
   int pull_over_holder_ = -1;           // the human given way to
+  double pull_over_nearest_ = 0.0;      // m: the nearest they came, centre to centre, while pulled over
 };
 
 }  // namespace lookout::planner

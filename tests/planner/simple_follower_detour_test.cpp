@@ -139,7 +139,7 @@ TEST(SimpleFollowerTest, HeldByAStandingPersonItGoesRoundThemOnTheSideWithRoom) 
   // then follows the detour: past the person (x > 5) and back on the path
   // (y within 0.1 m of 2) within the 20 s, never closer than the way's
   // half-width 0.74 m (centre to centre), never backwards.
-  const PassResult passed = driveRoundStandingPerson({}, field);
+  const PassResult passed = driveRoundStandingPerson(heldTwoSeconds(), field);
   EXPECT_NEAR(passed.first_move, 2.0, 1e-9);
   EXPECT_GT(passed.pose.x, 5.0);
   EXPECT_NEAR(passed.pose.y, 2.0, 0.1);
@@ -153,7 +153,7 @@ TEST(SimpleFollowerTest, HeldByAStandingPersonItGoesRoundThemOnTheSideWithRoom) 
   sim::OccupancyGrid both = corridorGrid(68);
   testing::occupy(both, 0, 0, 239, 31);
   const sim::DistanceField both_field(both);
-  EXPECT_LT(driveRoundStandingPerson({}, both_field).pose.x, 2.0);
+  EXPECT_LT(driveRoundStandingPerson(heldTwoSeconds(), both_field).pose.x, 2.0);
 }
 
 TEST(SimpleFollowerTest, APersonWalkingUpIsNotGoneRoundButPulledOverFor) {
@@ -171,7 +171,7 @@ TEST(SimpleFollowerTest, APersonWalkingUpIsNotGoneRoundButPulledOverFor) {
   // -0.2 m/s.
   const sim::DistanceField field(corridorGrid(76));
   for (const double speed : {0.0, 0.3, -0.3}) {
-    SimpleFollowerConfig config;
+    SimpleFollowerConfig config = heldTwoSeconds();
     config.pull_over = speed >= 0.0;
     SimpleFollower follower(config, kPr2);
     const double walk = std::abs(speed);
@@ -197,6 +197,43 @@ TEST(SimpleFollowerTest, APersonWalkingUpIsNotGoneRoundButPulledOverFor) {
     } else {
       EXPECT_DOUBLE_EQ(out.command.v, -0.2);
       EXPECT_EQ(out.command.w, 0.0);
+    }
+  }
+}
+
+TEST(SimpleFollowerTest, PulledOverItFollowsAgainOnceThePersonTurnsBack) {
+  // As above (the robot held at (2, 2), planned every 0.1 s without moving,
+  // held 2 s): the person walks up along -x at 0.3 m/s from (3.3, 2.3), so
+  // the robot pulls over at t = 2.0 and backs towards its spot at (-0.4,
+  // 0.4). At t = 2.1 she is at (2.67, 2.3), 0.7341 m from the robot, the
+  // nearest she comes: from then she walks back along +x at 0.3 m/s. She has
+  // turned back once 0.5 m farther off, 1.2341 m: at x = 2 + sqrt(1.2341^2 -
+  // 0.3^2) = 3.1971, t = 2.1 + 0.5271 / 0.3 = 3.857 s. So at t = 3.8 (x =
+  // 3.18) the robot is still pulled over, and from t = 3.9 (x = 3.21) it
+  // follows the path again, where she still stops it: her gap sqrt(1.21^2 +
+  // 0.3^2) - 0.64 = 0.607 m is under the stop distance 0.8 (v = 0). With the
+  // rule off (0) it stays pulled over, waiting for her to pass.
+  const sim::DistanceField field(corridorGrid(76));
+  for (const double turned_back : {0.5, 0.0}) {
+    SimpleFollowerConfig config = heldTwoSeconds();
+    config.pull_over_turned_back = turned_back;
+    SimpleFollower follower(config, kPr2);
+    for (int k = 0; k <= 45; ++k) {
+      LocalPlannerInput input = inputAt({2.0, 2.0, 0.0}, &corridorPath());
+      input.time = 0.1 * k;
+      input.field = &field;
+      const bool back = k > 21;
+      PlannedHuman person = humanAt(back ? 2.67 + 0.3 * (input.time - 2.1) : 3.3 - 0.3 * input.time, 2.3);
+      person.velocity = Vec2(back ? 0.3 : -0.3, 0.0);
+      input.humans = {person};
+      const Twist command = follower.plan(input).command;
+      SCOPED_TRACE("turned_back " + std::to_string(turned_back) + " t = " + std::to_string(input.time));
+      if (k >= 21 && (k <= 38 || turned_back == 0.0)) {
+        EXPECT_NEAR(command.v, -0.4, 1e-12);
+        EXPECT_NEAR(command.w, 0.4, 1e-12);
+      } else if (k >= 39) {
+        EXPECT_EQ(command.v, 0.0);
+      }
     }
   }
 }

@@ -37,10 +37,18 @@ inline PlannedHuman humanAt(double x, double y) {
   return human;
 }
 
-// Going round and pulling over switched off (pass_still_speed 0, pull_over
-// false), to test the backing away.
-inline SimpleFollowerConfig noPassing() {
+// The giving-way tests' timings are worked out for a hold of 2 s before the
+// robot gives way (yield_after; the default is 1 s).
+inline SimpleFollowerConfig heldTwoSeconds() {
   SimpleFollowerConfig config;
+  config.yield_after = 2.0;
+  return config;
+}
+
+// Going round and pulling over switched off (pass_still_speed 0, pull_over
+// false), to test the backing away; held 2 s.
+inline SimpleFollowerConfig noPassing() {
+  SimpleFollowerConfig config = heldTwoSeconds();
   config.pass_still_speed = 0.0;
   config.pull_over = false;
   return config;

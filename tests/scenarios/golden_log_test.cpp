@@ -54,7 +54,7 @@ TEST_P(GoldenLog, MatchesRecordedHash) {
 INSTANTIATE_TEST_SUITE_P(BuiltIn, GoldenLog,
                          ::testing::Values(Golden{"door", 0x991a4192a351a495ull},
                                            Golden{"corridor", 0x7d5fb5d6a906cd02ull},
-                                           Golden{"office", 0xca77c28838678e47ull}),
+                                           Golden{"office", 0xef5618b79dc56e7ull}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace

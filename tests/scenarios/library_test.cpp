@@ -248,11 +248,14 @@ TEST(Library, TheSimpleProfileGoesRoundAStandingPersonInTheWard) {
 // centre line, where it leaves her no room to pass (1.8 m between the walls,
 // 0.56 m beside a PR2 there, she is 0.6 m wide): she followed it, pushing,
 // for up to 30 s, and at seeds 11 and 17 the robot ran out of the 60 s
-// limit. Pulling over (backing to a spot behind it and aside, away from her,
-// and waiting there for her to pass) the robot reaches the goal at both
-// without touching her; backing straight (pull_over false) it does not.
+// limit (giving way after a 2 s hold, as it then did). Giving way after 1 s,
+// backing straight still leads her on: at seed 17 she touches the robot, at
+// seed 33 it runs out of time (seeds 1-40: 25 runs touching her and that
+// time-out, against 6 and none pulling over). Pulling over (backing to a
+// spot behind it and aside, away from her, and waiting there for her to
+// pass) it reaches the goal at both without touching her.
 TEST(Library, TheSimpleProfilePullsOverForThePersonRoundTheLCorner) {
-  for (const std::uint64_t seed : {11ull, 17ull}) {
+  for (const std::uint64_t seed : {17ull, 33ull}) {
     for (const bool pulls_over : {true, false}) {
       Scenario scenario = loadScenario((kLibrary / "l_corner.yaml").string());
       scenario.planner.params.simple.pull_over = pulls_over;
@@ -261,11 +264,13 @@ TEST(Library, TheSimpleProfilePullsOverForThePersonRoundTheLCorner) {
       options.seed = seed;
       SCOPED_TRACE("seed " + std::to_string(seed) + (pulls_over ? "" : " backing straight"));
       const Summary s = Episode(scenario, options).run();
-      EXPECT_EQ(s.reached_goal, pulls_over);
       EXPECT_EQ(s.contacts.robot_wall, 0);
       if (pulls_over) {
-        EXPECT_LT(s.time_to_goal_s, 45.0);  // 36.9 and 36.6 s
+        EXPECT_TRUE(s.reached_goal);
+        EXPECT_LT(s.time_to_goal_s, 45.0);
         EXPECT_EQ(s.contacts.robot_human, 0);
+      } else {
+        EXPECT_TRUE(s.contacts.robot_human > 0 || !s.reached_goal);
       }
     }
   }
