@@ -87,6 +87,14 @@ struct FallbackConfig {
   // rest from it keeps the robot off the walls (as DWA's admissible
   // velocities): a swerve round a person cannot end on a wall.
   bool admissible_speed = true;
+  // m, surface to surface: the solved command's speed is lowered, when it
+  // must be, until braking from it comes no nearer a person than this, or
+  // than braking at once does (planner/people_gap.hpp); 0: no such check.
+  double people_margin = 0.2;
+  // s: over that braking, people walk on at their velocity this long, then
+  // stand (0: they stand; with 0.5 cohan-invisible braked in front of the
+  // L-corner's person, and she walked into it: 5 -> 12 runs of 20 touching).
+  double people_prediction = 0.0;
 };
 
 // The robot's radius and limits are not here: the planner is given the

@@ -130,6 +130,11 @@ const FieldListOf<FallbackConfig>& fallbackFields() {
     l.boolean("admissible_speed", &FallbackConfig::admissible_speed)
         .means("the solved command's speed is lowered until braking to rest from it keeps the robot off the "
                "walls (DWA's admissible velocities)");
+    l.number("people_margin", &FallbackConfig::people_margin, between(0.0, 1.0)).unitIs("m")
+        .means("surface to surface: the solved command's speed is lowered until braking to rest from it comes "
+               "no nearer a person it sees than this, or than braking at once does (0: no such check)");
+    l.number("people_prediction", &FallbackConfig::people_prediction, between(0.0, 10.0)).unitIs("s")
+        .means("in that check, people walk on at their tracked velocity this long, then stand");
     return l;
   }();
   return list;

@@ -8,6 +8,7 @@
 #include "lookout/planner/band/cost_term_registry.hpp"
 #include "lookout/planner/band/local_goal.hpp"
 #include "lookout/planner/chord_clearance.hpp"
+#include "lookout/planner/people_gap.hpp"
 #include "lookout/planner/polyline.hpp"
 #include "lookout/planner/rollout.hpp"
 #include "lookout/planner/band/segment_velocity.hpp"
@@ -170,6 +171,11 @@ LocalPlannerOutput TebPlanner::plan(const LocalPlannerInput& input) {
   if (config_.fallback.admissible_speed && input.field != nullptr) {
     out.command.v = admissibleSpeed(pose, out.command, robot_.limits, config_.control_period, *input.field,
                                     robot_.radius + config_.fallback.wall_margin);
+  }
+  if (config_.fallback.people_margin > 0.0) {
+    out.command.v = peopleAdmissibleSpeed(pose, twist, out.command, robot_.limits, config_.control_period,
+                                          robot_.radius, input.humans, config_.fallback.people_prediction,
+                                          config_.fallback.people_margin);
   }
   out.trajectory = band_.trajectory();
   out.ok = true;

@@ -153,7 +153,7 @@ TEST_F(SweepCli, RunCanonicalIgnoresTheSeedsVariationAndSetOverridesAKey) {
   EXPECT_EQ(readFile(dir / "c1/log.csv"), readFile(dir / "c2/log.csv"));
   EXPECT_NE(readFile(dir / "c2/log.csv"), readFile(dir / "v2/log.csv"));
   const nlohmann::json canonical = nlohmann::json::parse(readFile(dir / "c1/summary.json"));
-  EXPECT_NEAR(canonical["min_human_distance_m"].get<double>(), 0.726, 0.0005);  // README's figure
+  EXPECT_NEAR(canonical["min_human_distance_m"].get<double>(), 0.723, 0.0005);  // README's figure
   // --set: the robot limited to 0.35 m/s takes longer than the 21.2 s at 0.7 m/s.
   const Result set = lookout("run scenarios/library/corridor.yaml --planner smb --canonical --set robot.limits.max_forward=0.35 --quiet --out " + out("slow"));
   ASSERT_EQ(set.code, 0) << set.output;

@@ -181,7 +181,9 @@ TEST(Library, PatienceEndsTheBandPlannersFreezes) {
 // optimizer never leaves that minimum, so the robot dithers to the time
 // limit. A band slower than twice its path at the speed in force is solved
 // from the path as well, kept if cheaper and no worse for the people: the
-// robot reaches the goal (59.7 s), without touching anyone or a wall.
+// robot reaches the goal (59.7 s; 72.5 s since the people's admissible speed
+// slows it squeezing past her, planner/people_gap.hpp), without touching
+// anyone or a wall.
 TEST(Library, ACreepingBandIsReseededAndTheWardsFreezeEnds) {
   for (const double slowness : {2.0, 0.0}) {
     Scenario scenario = loadScenario((kLibrary / "ward.yaml").string());
@@ -196,7 +198,7 @@ TEST(Library, ACreepingBandIsReseededAndTheWardsFreezeEnds) {
     const Summary s = Episode(scenario, options).run();
     EXPECT_EQ(s.reached_goal, slowness > 0.0);
     if (slowness > 0.0) {
-      EXPECT_LT(s.time_to_goal_s, 70.0);
+      EXPECT_LT(s.time_to_goal_s, 80.0);
       EXPECT_EQ(s.contacts.robot_wall, 0);
       EXPECT_EQ(s.contacts.robot_human, 0);
     }
@@ -271,6 +273,32 @@ TEST(Library, TheSimpleProfilePullsOverForThePersonRoundTheLCorner) {
         EXPECT_EQ(s.contacts.robot_human, 0);
       } else {
         EXPECT_TRUE(s.contacts.robot_human > 0 || !s.reached_goal);
+      }
+    }
+  }
+}
+
+// The people's admissible speed (planner/people_gap.hpp): cohan at the
+// L-corner, seeds 2 and 4, drove into the person as its band squeezed past
+// her (robot on person, 210 and 124 contact steps); with the command's speed
+// lowered until braking from it keeps 0.2 m from her (or as much as braking
+// at once does) it gets by untouched.
+TEST(Library, ThePeoplesAdmissibleSpeedKeepsCohanFromDrivingIntoTheLCornersPerson) {
+  for (const std::uint64_t seed : {2ull, 4ull}) {
+    for (const double margin : {0.2, 0.0}) {
+      Scenario scenario = loadScenario((kLibrary / "l_corner.yaml").string());
+      scenario.planner.params.teb.fallback.people_margin = margin;
+      EpisodeOptions options;
+      options.planner = "cohan";
+      options.seed = seed;
+      SCOPED_TRACE("seed " + std::to_string(seed) + " margin " + std::to_string(margin));
+      const Summary s = Episode(scenario, options).run();
+      EXPECT_TRUE(s.reached_goal);
+      EXPECT_EQ(s.contacts.robot_wall, 0);
+      if (margin > 0.0) {
+        EXPECT_EQ(s.contacts.robot_human, 0);
+      } else {
+        EXPECT_GT(s.contacts.robot_human, 0);
       }
     }
   }
