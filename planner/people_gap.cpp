@@ -8,12 +8,6 @@
 
 namespace lookout::planner {
 
-namespace {
-
-double towards(double x, double target, double step) { return x + std::clamp(target - x, -step, step); }
-
-}  // namespace
-
 double brakingGapToPeople(const Pose2& pose, const Twist& twist, const Twist& command,
                           const sim::DiffDriveLimits& limits, double period, double radius,
                           const std::vector<PlannedHuman>& humans, double prediction) {
@@ -31,22 +25,11 @@ double brakingGapToPeople(const Pose2& pose, const Twist& twist, const Twist& co
       gap = std::min(gap, (p.position() - at).norm() - radius - h.radius);
     }
   };
-  constexpr double kDt = 0.02;
-  double v = std::isfinite(twist.v) ? twist.v : 0.0;
-  double w = std::isfinite(twist.w) ? twist.w : 0.0;
-  Pose2 p = pose;
-  look(p, 0.0);
-  const int held = std::max(1, static_cast<int>(std::lround(period / kDt)));
-  for (int i = 0; i < held + 1000; ++i) {
-    const double target_v = i < held ? command.v : 0.0;
-    if (i >= held && v == 0.0) break;
-    v = towards(v, target_v, limits.max_linear_accel * kDt);
-    w = towards(w, command.w, limits.max_angular_accel * kDt);
-    p.x += v * kDt * std::cos(p.yaw);
-    p.y += v * kDt * std::sin(p.yaw);
-    p.yaw += w * kDt;
-    look(p, (i + 1) * kDt);
-  }
+  look(pose, 0.0);
+  forEachBrakingStep(pose, twist, command, limits, period, [&](const Pose2& p, double, double t) {
+    look(p, t);
+    return true;
+  });
   return gap;
 }
 
