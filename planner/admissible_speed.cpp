@@ -23,7 +23,7 @@ bool brakingKeepsClear(const Pose2& pose, const Twist& twist, const Twist& comma
   const double x1 = x0 + grid.widthMeters(), y1 = y0 + grid.heightMeters();
   double slack = 0.0;  // m the robot may still move without a look-up
   return forEachBrakingStep(pose, twist, command, limits, period, [&](const Pose2& p, double v, double) {
-    slack -= std::abs(v) * 0.02;
+    slack -= std::abs(v) * kBrakingStep;
     if (slack > 0.0) return true;
     const double c = field.clearance(p.position());
     if (c < floor) return false;

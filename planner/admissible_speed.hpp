@@ -17,15 +17,18 @@ namespace lookout::planner {
 using sim::Pose2;
 using sim::Twist;
 
+// s: the step of the braking roll-outs below.
+inline constexpr double kBrakingStep = 0.02;
+
 // The braking roll-out both checks make: `command`, reached from `twist`
 // within the limits (non-finite parts read as 0) and held for `period`, then
 // braked to rest at max_linear_accel with its turn rate kept, integrated every
-// 0.02 s; visit(pose, v, t) is called after each step (t seconds in, v the
-// speed then) until it returns false. True when no visit returned false.
+// kBrakingStep; visit(pose, v, t) is called after each step (t seconds in, v
+// the speed then) until it returns false. True when no visit returned false.
 template <typename Visit>
 bool forEachBrakingStep(const Pose2& pose, const Twist& twist, const Twist& command,
                         const sim::DiffDriveLimits& limits, double period, Visit&& visit) {
-  constexpr double kDt = 0.02;
+  constexpr double kDt = kBrakingStep;
   auto towards = [](double x, double target, double step) { return x + std::clamp(target - x, -step, step); };
   double v = std::isfinite(twist.v) ? twist.v : 0.0;
   double w = std::isfinite(twist.w) ? twist.w : 0.0;

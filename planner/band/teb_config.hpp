@@ -93,7 +93,7 @@ struct FallbackConfig {
   double people_margin = 0.2;
   // s: over that braking, people walk on at their velocity this long, then
   // stand (0: they stand; with 0.5 cohan-invisible braked in front of the
-  // L-corner's person, and she walked into it: 5 -> 12 runs of 20 touching).
+  // L-corner's person, and she walked into it: 5 -> 17 runs of 20 touching).
   double people_prediction = 0.0;
 };
 
